@@ -1,0 +1,41 @@
+// nodsim: run and inspect scenarios. Exit codes in exit_codes.h.
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "commands.h"
+#include "exit_codes.h"
+#include "sim/load_error.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"nodsim: deterministic simulation testbed for a nodding-laser service robot"};
+  app.require_subcommand(1);
+
+  apps::InspectOptions inspect;
+  auto* inspect_cmd = app.add_subcommand("inspect", "Load a robot, world, scenario, URDF or mesh file and print what it holds");
+  inspect_cmd->add_option("FILE", inspect.file, "File to inspect")->required();
+  inspect_cmd->add_option("--package-path", inspect.package_path, "Folder searched for package:// URIs (repeatable)");
+
+  apps::RunOptions run;
+  auto* run_cmd = app.add_subcommand("run", "Run a scenario and write its outputs");
+  run_cmd->add_option("SCENARIO", run.scenario, "Scenario YAML file")->required();
+  run_cmd->add_option("--out", run.out_dir, "Output folder (created if missing)")->required();
+  run_cmd->add_option("--package-path", run.package_path, "Folder searched for package:// URIs (repeatable)");
+  run_cmd->add_flag("--step-hashes", run.step_hashes, "Also write the state hash after every physics step");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? apps::kPassed : apps::kBadInput;
+  }
+  try {
+    if (*inspect_cmd) return apps::inspect_command(inspect);
+    return apps::run_command(run);
+  } catch (const sim::LoadError& e) {
+    std::cerr << "nodsim: error: " << e.what() << "\n";
+    return apps::kBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "nodsim: internal error: " << e.what() << "\n";
+    return apps::kInternalError;
+  }
+}

@@ -1,0 +1,23 @@
+# Project-wide compile settings, applied per target so that third-party
+# headers (included as SYSTEM) never trip -Werror.
+# -Wno-restrict: GCC 12 reports false positives inside std::string operator+ (GCC bug 105329).
+set(NODSIM_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion -Wno-restrict -Werror)
+
+function(nodsim_target_settings target)
+  target_compile_options(${target} PRIVATE ${NODSIM_WARNINGS})
+  if(NODSIM_SANITIZE)
+    target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+    target_link_options(${target} PRIVATE -fsanitize=address,undefined)
+  endif()
+endfunction()
+
+# nodsim_test(NAME lib SOURCES ... LIBS ...): one gtest binary, tests discovered into CTest.
+function(nodsim_gtest name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  nodsim_target_settings(${name})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE NODSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                       PROPERTIES LABELS "${T_LABELS}" DISCOVERY_TIMEOUT 60)
+endfunction()

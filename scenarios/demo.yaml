@@ -1,0 +1,10 @@
+# The demo: the Pioneer drives straight through the living room and under
+# the high table at 0.3 m/s (format: docs/scenarios.md).
+name: demo
+world: package://nodsim_worlds/living_room.yaml
+robot: package://pioneer3dx/robot.yaml
+package_path: [../robots, ../worlds]
+seed: 1
+duration: 12.0
+start: {x: -2.0, y: -1.2, yaw: 0.0}
+command: {linear: 0.3, angular: 0.0}

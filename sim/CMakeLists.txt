@@ -1,0 +1,36 @@
+# sim: the Bullet world, the model loaders (URDF, worlds, robots, scenarios),
+# the lockstep scheduler and the scenario runner.
+add_library(nodsim_sim
+  src/load_error.cpp
+  src/text_file.cpp
+  src/yaml_node.cpp
+  src/package_resolver.cpp
+  src/triangle_mesh.cpp
+  src/geometry.cpp
+  src/mass_properties.cpp
+  src/urdf_loader.cpp
+  src/world_loader.cpp
+  src/robot_loader.cpp
+  src/world.cpp
+  src/scheduler.cpp
+  src/scenario_loader.cpp
+  src/runner.cpp)
+target_include_directories(nodsim_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(nodsim_sim
+  PUBLIC nodsim_drivers Eigen3::Eigen yaml-cpp
+  PRIVATE nodsim_bullet nodsim_urdfdom assimp::assimp)
+nodsim_target_settings(nodsim_sim)
+
+nodsim_gtest(sim_test
+  SOURCES
+    test/yaml_node_test.cpp
+    test/package_resolver_test.cpp
+    test/urdf_loader_test.cpp
+    test/world_loader_test.cpp
+    test/bad_input_test.cpp
+    test/scheduler_test.cpp
+    test/world_test.cpp
+    test/determinism_test.cpp
+    test/test_paths.cpp
+  LIBS nodsim_sim
+  LABELS unit)

@@ -1,0 +1,45 @@
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "drivers/odometry.h"
+#include "drivers/sim_time.h"
+#include "sim/scenario.h"
+#include "sim/world.h"
+
+namespace sim {
+
+struct RunOptions {
+  bool record_step_hashes = false;                                // keep the hash after every physics step
+  drivers::TimeNs trajectory_period_ns = 100 * drivers::kNsPerMillisecond;  // sampling of the trajectory (ns)
+};
+
+struct TrajectorySample {
+  drivers::TimeNs stamp_ns = 0;  // (ns)
+  BodyState robot;               // true base_link state
+  drivers::Odometry odometry;    // what the wheels report
+};
+
+struct EventRecord {
+  drivers::TimeNs stamp_ns = 0;  // (ns)
+  std::string text;
+};
+
+struct RunResult {
+  bool passed = true;                    // every check held
+  std::vector<std::string> failures;     // what did not hold, with sim times
+  std::uint64_t final_hash = 0;          // state hash after the last step
+  drivers::TimeNs sim_time_ns = 0;       // simulated time reached (ns)
+  std::int64_t steps = 0;                // physics steps taken
+  std::vector<std::uint64_t> step_hashes;  // one per step when recorded
+  std::vector<TrajectorySample> trajectory;
+  std::vector<EventRecord> events;
+};
+
+// Runs a scenario in lockstep: physics, the velocity command, scripted events
+// and recorders as scheduler clients on the sim clock. Deterministic: the
+// same scenario gives the same result, bit for bit.
+RunResult run_scenario(const Scenario& scenario, const RunOptions& options = {});
+
+}  // namespace sim

@@ -1,0 +1,82 @@
+#pragma once
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "drivers/odometry.h"
+#include "drivers/pose2d.h"
+#include "drivers/sim_time.h"
+#include "drivers/velocity_command.h"
+#include "sim/robot_model.h"
+#include "sim/world_model.h"
+
+namespace sim {
+
+struct WorldOptions {
+  drivers::TimeNs step_ns = drivers::kNsPerMillisecond;  // fixed physics step (ns)
+};
+
+// Where the robot starts: its pose on the floor and the floor's height there.
+struct RobotPlacement {
+  drivers::Pose2D pose;  // base_link in the world plane (m, rad)
+  double floor_z_m = 0.0;  // height of the floor under the robot (m)
+};
+
+struct BodyState {
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  // body frame in the world (m)
+  Eigen::Vector3d linear_velocity = Eigen::Vector3d::Zero();   // of the centre of mass, world axes (m/s)
+  Eigen::Vector3d angular_velocity = Eigen::Vector3d::Zero();  // world axes (rad/s)
+};
+
+// The mutable simulation: a Bullet world built from immutable models, stepped
+// at a fixed period. Nothing here reads a clock; time is the step count.
+//
+// The robot is one rigid body (all of its URDF links); its base tracks the
+// commanded (v, w) within the drive's acceleration limits while its wheels
+// touch ground, so it pushes what it meets and falls where the floor ends.
+// Its movable joints (wheels, the laser's tilt) are kinematic.
+// Furniture from URDF gets one body per group of fixed-joined links and a
+// constraint with a position servo per movable joint (drawers, doors).
+class World {
+ public:
+  // The models must outlive the World. `robot` may be null (a scene only).
+  World(const WorldModel& world, const RobotModel* robot, const RobotPlacement& start,
+        const WorldOptions& options = {});
+  ~World();
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  // Advances by one fixed step.
+  void step();
+  drivers::TimeNs time_ns() const;
+  drivers::TimeNs step_ns() const;
+  std::int64_t steps() const;
+
+  void set_velocity_command(const drivers::VelocityCommand& command);
+  // Drives a furniture joint toward `position` (rad or m) at its URDF speed
+  // limit; clamped to the joint's limits. Throws std::invalid_argument for an
+  // unknown model or joint.
+  void set_joint_target(const std::string& model, const std::string& joint, double position);
+  double joint_position(const std::string& model, const std::string& joint) const;
+
+  // FNV-1a over the bit patterns of every body's pose and velocity, the
+  // robot's drive and joint state, and the time.
+  std::uint64_t state_hash() const;
+
+  std::vector<std::string> body_names() const;  // in creation order
+  BodyState body_state(const std::string& name) const;  // throws std::invalid_argument
+  bool has_robot() const;
+  const std::string& robot_body_name() const;
+  BodyState robot_state() const;  // base_link frame
+  drivers::Odometry odometry() const;  // exact: the true base motion since the start
+  double robot_joint_position(const std::string& joint) const;
+  bool robot_supported() const;  // some contact holds the robot from below
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace sim

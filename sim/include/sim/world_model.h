@@ -1,0 +1,55 @@
+#pragma once
+#include <Eigen/Geometry>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "sim/articulation.h"
+#include "sim/geometry.h"
+#include "sim/material.h"
+#include "sim/package_resolver.h"
+#include "sim/yaml_node.h"
+
+namespace sim {
+
+// A rigid body of the scene built from primitives or meshes.
+struct BodyModel {
+  std::string name;
+  bool is_static = true;                                   // static bodies never move
+  double mass_kg = 0.0;                                    // uniform density over the shapes' volumes
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  // body frame in the world at t = 0
+  std::vector<Shape> shapes;                               // in the body frame
+};
+
+// A URDF model placed in the scene (furniture with drawers and doors).
+struct ModelInstance {
+  std::string name;
+  std::shared_ptr<const Articulation> articulation;
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  // root link in the world at t = 0
+  bool fixed = true;                                       // root link welded to the world
+  std::vector<double> initial_positions;                   // per joint (rad or m)
+};
+
+// What a world file describes. Immutable after loading: the World built from
+// it holds all that changes.
+struct WorldModel {
+  std::string name;
+  std::filesystem::path source;
+  Eigen::Vector3d gravity{0.0, 0.0, -9.81};  // (m/s^2)
+  std::map<std::string, Material> materials;
+  std::vector<BodyModel> bodies;
+  std::vector<ModelInstance> models;
+};
+
+// Reads a `materials:` mapping (name -> properties) into `out`.
+void load_materials(const YamlNode& node, std::map<std::string, Material>* out);
+// Reads one shape entry ({box|cylinder|sphere|mesh: ..., pose, material}).
+Shape load_shape(const YamlNode& node, const PackageResolver& resolver,
+                 const std::map<std::string, Material>& materials);
+
+// Loads a world YAML file (format in docs/worlds.md).
+WorldModel load_world(const std::filesystem::path& file, const PackageResolver& resolver);
+
+}  // namespace sim

@@ -1,0 +1,66 @@
+#pragma once
+#include <yaml-cpp/yaml.h>
+
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <filesystem>
+#include <initializer_list>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace sim {
+
+// A YAML node that knows where it came from, so that every read can fail
+// with file:line, the dotted field path and what was expected. All numeric
+// reads reject NaN, infinities and values outside the caller's range.
+class YamlNode {
+ public:
+  // Parses a file whose top level must be a mapping.
+  static YamlNode load_file(const std::filesystem::path& file);
+
+  YamlNode(YAML::Node node, std::shared_ptr<const std::string> file, std::string path);
+
+  bool has(const std::string& key) const;
+  YamlNode operator[](const std::string& key) const;  // required field
+  std::optional<YamlNode> optional(const std::string& key) const;
+  // Rejects any key not listed, naming the ones that are allowed.
+  void allow_only(std::initializer_list<std::string_view> keys) const;
+  std::vector<std::string> keys() const;  // in file order; requires a mapping
+
+  bool is_map() const { return node_.IsMap(); }
+  bool is_sequence() const { return node_.IsSequence(); }
+  bool is_scalar() const { return node_.IsScalar(); }
+  std::size_t size() const;           // elements of a sequence
+  YamlNode at(std::size_t i) const;   // element of a sequence
+
+  double number(double lo, double hi, std::string_view unit) const;
+  double number_or(const std::string& key, double fallback, double lo, double hi,
+                   std::string_view unit) const;
+  std::int64_t integer(std::int64_t lo, std::int64_t hi) const;
+  std::string string() const;
+  std::string string_or(const std::string& key, const std::string& fallback) const;
+  bool boolean() const;
+  bool boolean_or(const std::string& key, bool fallback) const;
+  // A sequence of exactly n numbers in [lo, hi].
+  std::vector<double> numbers(std::size_t n, double lo, double hi, std::string_view unit) const;
+  Eigen::Vector3d vector3(double lo, double hi, std::string_view unit) const;
+  // {xyz: [x, y, z], rpy: [roll, pitch, yaw]}, both optional.
+  Eigen::Isometry3d pose() const;
+
+  [[noreturn]] void fail(const std::string& expected) const;
+
+  const std::string& path() const { return path_; }
+  const std::string& file() const { return *file_; }
+  int line() const;  // 1-based
+  std::filesystem::path directory() const;
+
+ private:
+  YAML::Node node_;
+  std::shared_ptr<const std::string> file_;
+  std::string path_;
+};
+
+}  // namespace sim

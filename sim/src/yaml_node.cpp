@@ -1,0 +1,214 @@
+#include "sim/yaml_node.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
+
+#include "sim/load_error.h"
+#include "sim/text_file.h"
+
+namespace sim {
+namespace {
+
+std::string join_path(const std::string& path, const std::string& key) {
+  return path.empty() ? key : path + "." + key;
+}
+
+// A scalar's text, parsed strictly: the whole text must be a finite number.
+std::optional<double> parse_finite(const std::string& text) {
+  if (text.empty()) return std::nullopt;
+  errno = 0;
+  char* end = nullptr;
+  const double value = std::strtod(text.c_str(), &end);
+  if (end != text.c_str() + text.size() || errno == ERANGE || !std::isfinite(value)) {
+    return std::nullopt;
+  }
+  return value;
+}
+
+std::string describe(const YAML::Node& node) {
+  if (!node.IsDefined() || node.IsNull()) return "nothing";
+  if (node.IsScalar()) return "'" + node.Scalar() + "'";
+  if (node.IsSequence()) return "a sequence";
+  return "a mapping";
+}
+
+std::string range_text(double lo, double hi, std::string_view unit) {
+  std::ostringstream out;
+  out << "in [" << lo << ", " << hi << "]";
+  if (!unit.empty()) out << " " << unit;
+  return out.str();
+}
+
+}  // namespace
+
+YamlNode YamlNode::load_file(const std::filesystem::path& file) {
+  const std::string text = read_text_file(file, "a YAML mapping");
+  auto name = std::make_shared<const std::string>(file.string());
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw LoadError(*name, e.mark.line >= 0 ? e.mark.line + 1 : 0, "",
+                    "malformed YAML: " + e.msg);
+  }
+  YamlNode node(root, name, "");
+  if (!root.IsMap()) node.fail("a YAML mapping at the top level, got " + describe(root));
+  return node;
+}
+
+YamlNode::YamlNode(YAML::Node node, std::shared_ptr<const std::string> file, std::string path)
+    : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)) {}
+
+int YamlNode::line() const {
+  if (!node_.IsDefined()) return 0;
+  const YAML::Mark mark = node_.Mark();
+  return mark.line >= 0 ? mark.line + 1 : 0;
+}
+
+std::filesystem::path YamlNode::directory() const {
+  return std::filesystem::path(*file_).parent_path();
+}
+
+void YamlNode::fail(const std::string& expected) const {
+  throw LoadError(*file_, line(), path_, "expected " + expected);
+}
+
+bool YamlNode::has(const std::string& key) const {
+  return node_.IsMap() && node_[key].IsDefined();
+}
+
+YamlNode YamlNode::operator[](const std::string& key) const {
+  if (!node_.IsMap()) fail("a mapping with field '" + key + "', got " + describe(node_));
+  const YAML::Node child = node_[key];
+  if (!child.IsDefined()) {
+    throw LoadError(*file_, line(), join_path(path_, key), "required field is missing");
+  }
+  return YamlNode(child, file_, join_path(path_, key));
+}
+
+std::optional<YamlNode> YamlNode::optional(const std::string& key) const {
+  if (!has(key)) return std::nullopt;
+  return (*this)[key];
+}
+
+std::vector<std::string> YamlNode::keys() const {
+  if (!node_.IsMap()) fail("a mapping, got " + describe(node_));
+  std::vector<std::string> out;
+  for (const auto& entry : node_) {
+    if (!entry.first.IsScalar()) {
+      YamlNode(entry.first, file_, path_).fail("scalar keys in a mapping");
+    }
+    out.push_back(entry.first.Scalar());
+  }
+  return out;
+}
+
+void YamlNode::allow_only(std::initializer_list<std::string_view> allowed) const {
+  for (const auto& entry : node_) {
+    const std::string key = entry.first.Scalar();
+    bool known = false;
+    for (auto a : allowed) known = known || key == a;
+    if (known) continue;
+    std::string list;
+    for (auto a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
+    throw LoadError(*file_, YamlNode(entry.first, file_, path_).line(), join_path(path_, key),
+                    "unknown field (expected one of: " + list + ")");
+  }
+}
+
+std::size_t YamlNode::size() const {
+  if (!node_.IsSequence()) fail("a sequence, got " + describe(node_));
+  return node_.size();
+}
+
+YamlNode YamlNode::at(std::size_t i) const {
+  if (!node_.IsSequence() || i >= node_.size()) fail("a sequence with element " + std::to_string(i));
+  return YamlNode(node_[i], file_, path_ + "[" + std::to_string(i) + "]");
+}
+
+double YamlNode::number(double lo, double hi, std::string_view unit) const {
+  if (!node_.IsScalar()) fail("a finite number " + range_text(lo, hi, unit) + ", got " + describe(node_));
+  const auto value = parse_finite(node_.Scalar());
+  if (!value) fail("a finite number " + range_text(lo, hi, unit) + ", got " + describe(node_));
+  if (*value < lo || *value > hi) fail("a number " + range_text(lo, hi, unit) + ", got " + node_.Scalar());
+  return *value;
+}
+
+double YamlNode::number_or(const std::string& key, double fallback, double lo, double hi,
+                           std::string_view unit) const {
+  const auto child = optional(key);
+  return child ? child->number(lo, hi, unit) : fallback;
+}
+
+std::int64_t YamlNode::integer(std::int64_t lo, std::int64_t hi) const {
+  const std::string expected =
+      "an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+  if (!node_.IsScalar()) fail(expected + ", got " + describe(node_));
+  const std::string& text = node_.Scalar();
+  errno = 0;
+  char* end = nullptr;
+  const long long value = std::strtoll(text.c_str(), &end, 10);
+  if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE || value < lo ||
+      value > hi) {
+    fail(expected + ", got '" + text + "'");
+  }
+  return value;
+}
+
+std::string YamlNode::string() const {
+  if (!node_.IsScalar() || node_.Scalar().empty()) fail("a non-empty string, got " + describe(node_));
+  return node_.Scalar();
+}
+
+std::string YamlNode::string_or(const std::string& key, const std::string& fallback) const {
+  const auto child = optional(key);
+  return child ? child->string() : fallback;
+}
+
+bool YamlNode::boolean() const {
+  if (node_.IsScalar()) {
+    const std::string& t = node_.Scalar();
+    if (t == "true") return true;
+    if (t == "false") return false;
+  }
+  fail("true or false, got " + describe(node_));
+}
+
+bool YamlNode::boolean_or(const std::string& key, bool fallback) const {
+  const auto child = optional(key);
+  return child ? child->boolean() : fallback;
+}
+
+std::vector<double> YamlNode::numbers(std::size_t n, double lo, double hi,
+                                      std::string_view unit) const {
+  if (!node_.IsSequence() || node_.size() != n) {
+    fail("a sequence of " + std::to_string(n) + " numbers " + range_text(lo, hi, unit) + ", got " +
+         describe(node_));
+  }
+  std::vector<double> out;
+  for (std::size_t i = 0; i < n; ++i) out.push_back(at(i).number(lo, hi, unit));
+  return out;
+}
+
+Eigen::Vector3d YamlNode::vector3(double lo, double hi, std::string_view unit) const {
+  const auto v = numbers(3, lo, hi, unit);
+  return {v[0], v[1], v[2]};
+}
+
+Eigen::Isometry3d YamlNode::pose() const {
+  allow_only({"xyz", "rpy"});
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  if (const auto xyz = optional("xyz")) pose.translation() = xyz->vector3(-1e4, 1e4, "m");
+  if (const auto rpy = optional("rpy")) {
+    const Eigen::Vector3d a = rpy->vector3(-10.0, 10.0, "rad");
+    pose.linear() = (Eigen::AngleAxisd(a.z(), Eigen::Vector3d::UnitZ()) *
+                     Eigen::AngleAxisd(a.y(), Eigen::Vector3d::UnitY()) *
+                     Eigen::AngleAxisd(a.x(), Eigen::Vector3d::UnitX()))
+                        .toRotationMatrix();
+  }
+  return pose;
+}
+
+}  // namespace sim

@@ -1,0 +1,122 @@
+#include "sim/world.h"
+
+#include <gtest/gtest.h>
+
+#include "sim/robot_model.h"
+#include "sim/world_model.h"
+#include "test_paths.h"
+
+namespace sim {
+namespace {
+
+struct Fixture {
+  WorldModel world;
+  RobotModel robot;
+};
+
+Fixture load(const std::string& world_file) {
+  const PackageResolver r = test::repo_resolver();
+  return {load_world(test::source_dir() / "worlds" / world_file, r),
+          load_robot(test::source_dir() / "robots/pioneer3dx/robot.yaml", r)};
+}
+
+void run_for(World* world, double seconds) {
+  const auto steps = drivers::seconds_to_ns(seconds) / world->step_ns();
+  for (std::int64_t i = 0; i < steps; ++i) world->step();
+}
+
+drivers::VelocityCommand forward(double v, double w = 0.0) {
+  drivers::VelocityCommand c;
+  c.linear_mps = v;
+  c.angular_radps = w;
+  return c;
+}
+
+TEST(World, RobotRestsOnTheFloorAndTracksTheCommandWithinItsAccelerationLimit) {
+  const Fixture f = load("living_room.yaml");
+  World world(f.world, &f.robot, {{-2.0, -1.2, 0.0}, 0.0});
+  run_for(&world, 0.05);
+  EXPECT_TRUE(world.robot_supported());
+  EXPECT_NEAR(world.robot_state().pose.translation().z(), 0.0, 0.005);
+  // Level on wheels and caster: the base's z axis points up within 1 degree.
+  EXPECT_GT(world.robot_state().pose.linear()(2, 2), std::cos(M_PI / 180.0));
+  world.set_velocity_command(forward(0.3));
+  run_for(&world, 0.1);
+  // 1 m/s^2 for 0.1 s: the base cannot be at 0.3 m/s yet.
+  EXPECT_LT(world.odometry().linear_mps, 0.11);
+  EXPECT_GT(world.odometry().linear_mps, 0.08);
+  run_for(&world, 2.0);
+  EXPECT_NEAR(world.odometry().linear_mps, 0.3, 0.003);
+  EXPECT_GT(world.robot_state().pose.linear()(2, 2), std::cos(M_PI / 180.0));
+  EXPECT_NEAR(world.odometry().pose.y_m, 0.0, 0.01);
+}
+
+TEST(World, TurnsOnTheSpotAndOdometryFollowsTheTruePose) {
+  const Fixture f = load("living_room.yaml");
+  World world(f.world, &f.robot, {{-2.0, -1.2, 0.5}, 0.0});
+  world.set_velocity_command(forward(0.0, 1.0));
+  run_for(&world, 1.5);
+  const auto odom = world.odometry();
+  EXPECT_GT(odom.pose.yaw_rad, 1.0);
+  EXPECT_LT(std::hypot(odom.pose.x_m, odom.pose.y_m), 0.02);
+  const Eigen::Matrix3d r = world.robot_state().pose.linear();
+  EXPECT_NEAR(std::remainder(std::atan2(r(1, 0), r(0, 0)) - 0.5 - odom.pose.yaw_rad, 2 * M_PI), 0.0, 1e-6);
+  // The wheels turn opposite ways on the spot.
+  EXPECT_LT(world.robot_joint_position("left_wheel_joint") * world.robot_joint_position("right_wheel_joint"), 0.0);
+}
+
+TEST(World, RobotDrivenBlindlyOffTheDescendingStairFalls) {
+  const Fixture f = load("hall.yaml");
+  World world(f.world, &f.robot, {{1.5, 0.0, 0.0}, 0.0});
+  world.set_velocity_command(forward(0.4));
+  run_for(&world, 1.0);
+  const double z_before = world.robot_state().pose.translation().z();
+  EXPECT_NEAR(z_before, 0.0, 0.01);
+  run_for(&world, 6.0);
+  const BodyState s = world.robot_state();
+  EXPECT_GT(s.pose.translation().x(), 3.0);               // it went past the edge at x = 3
+  EXPECT_LT(s.pose.translation().z(), z_before - 0.15);   // and down at least a step
+}
+
+TEST(World, RobotPushesACanItDrivesInto) {
+  const Fixture f = load("living_room.yaml");
+  // can_1 stands at (2.8, 0.4); drive straight at it from 1.5 m away.
+  World world(f.world, &f.robot, {{1.3, 0.4, 0.0}, 0.0});
+  const Eigen::Vector3d can_start = world.body_state("can_1").pose.translation();
+  world.set_velocity_command(forward(0.3));
+  run_for(&world, 7.0);
+  const Eigen::Vector3d can_end = world.body_state("can_1").pose.translation();
+  EXPECT_GT(can_end.x() - can_start.x(), 0.3);
+}
+
+TEST(World, DrawerOpensToItsLimitOnAScriptedTargetAndCloses) {
+  const Fixture f = load("kitchen.yaml");
+  World world(f.world, nullptr, {});
+  run_for(&world, 0.2);
+  EXPECT_NEAR(world.joint_position("cabinet", "drawer_joint"), 0.0, 0.002);
+  world.set_joint_target("cabinet", "drawer_joint", 0.9);  // beyond the 0.40 m limit: clamped
+  run_for(&world, 0.4);
+  const double midway = world.joint_position("cabinet", "drawer_joint");
+  EXPECT_GT(midway, 0.1);
+  EXPECT_LT(midway, 0.35);  // 0.5 m/s limit: still moving
+  run_for(&world, 1.5);
+  EXPECT_NEAR(world.joint_position("cabinet", "drawer_joint"), 0.40, 0.005);
+  // The drawer front moved into the room along the world's -x (cabinet faces -x).
+  EXPECT_LT(world.body_state("cabinet/drawer").pose.translation().x(), 2.72 - 0.35);
+  world.set_joint_target("cabinet", "drawer_joint", 0.0);
+  run_for(&world, 1.5);
+  EXPECT_NEAR(world.joint_position("cabinet", "drawer_joint"), 0.0, 0.005);
+  EXPECT_THROW(world.set_joint_target("cabinet", "no_such_joint", 0.1), std::invalid_argument);
+  EXPECT_THROW(world.set_joint_target("no_such_model", "drawer_joint", 0.1), std::invalid_argument);
+}
+
+TEST(World, CansStandStillWhenNothingTouchesThem) {
+  const Fixture f = load("kitchen.yaml");
+  World world(f.world, nullptr, {});
+  const Eigen::Vector3d start = world.body_state("can_1").pose.translation();
+  run_for(&world, 2.0);
+  EXPECT_LT((world.body_state("can_1").pose.translation() - start).norm(), 0.002);
+}
+
+}  // namespace
+}  // namespace sim

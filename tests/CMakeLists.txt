@@ -1,0 +1,91 @@
+# Cross-library tests: the layering rule, the CLI's contract and the
+# determinism of whole runs.
+set(expect ${CMAKE_CURRENT_SOURCE_DIR}/cmake/expect_run.cmake)
+set(fixtures ${CMAKE_CURRENT_SOURCE_DIR}/fixtures)
+
+# --- Layering: source level (includes) and link level (targets) ----------
+add_test(NAME layering.stack_never_includes_sim
+         COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} "-DFOLDERS=perception;nav;drivers"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/check_layering.cmake)
+add_test(NAME layering.check_catches_a_violation
+         COMMAND ${CMAKE_COMMAND} -DROOT=${fixtures}/arch_violation -DFOLDERS=perception
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/check_layering.cmake)
+set_tests_properties(layering.check_catches_a_violation PROPERTIES WILL_FAIL TRUE)
+set_tests_properties(layering.stack_never_includes_sim layering.check_catches_a_violation PROPERTIES LABELS "layering")
+
+# Link level, at configure time: a stack library that links sim fails the build.
+function(nodsim_forbid_link target forbidden)
+  if(NOT TARGET ${target})
+    return()
+  endif()
+  set(seen "")
+  set(queue ${target})
+  while(queue)
+    list(POP_FRONT queue current)
+    if(current IN_LIST seen OR NOT TARGET ${current})
+      continue()
+    endif()
+    list(APPEND seen ${current})
+    get_target_property(type ${current} TYPE)
+    set(props INTERFACE_LINK_LIBRARIES)
+    if(NOT type STREQUAL "INTERFACE_LIBRARY")
+      list(APPEND props LINK_LIBRARIES)
+    endif()
+    foreach(prop IN LISTS props)
+      get_target_property(deps ${current} ${prop})
+      if(deps)
+        foreach(dep IN LISTS deps)
+          if(dep STREQUAL forbidden)
+            message(FATAL_ERROR "${target} links ${forbidden} (through ${current}): the stack must not see the simulator")
+          endif()
+          list(APPEND queue ${dep})
+        endforeach()
+      endif()
+    endforeach()
+  endwhile()
+endfunction()
+foreach(stack_target nodsim_drivers nodsim_perception nodsim_nav)
+  nodsim_forbid_link(${stack_target} nodsim_sim)
+  nodsim_forbid_link(${stack_target} nodsim_bullet)
+endforeach()
+
+# --- CLI contract ---------------------------------------------------------
+function(nodsim_cli_test name exit regex)
+  cmake_parse_arguments(C "" "" "ARGS;ENV" ${ARGN})
+  add_test(NAME cli.${name}
+           COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:nodsim>;${C_ARGS}" -DEXPECT_EXIT=${exit}
+                   "-DEXPECT_OUTPUT=${regex}" "-DENV_VARS=${C_ENV}" -P ${expect}
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(cli.${name} PROPERTIES LABELS "cli")
+endfunction()
+
+nodsim_cli_test(inspect_robot 0 "links: 10.*meshes loaded: 3.*chassis.stl.*lms2xx.dae.*wheel.obj"
+                ARGS inspect robots/pioneer3dx/robot.yaml)
+nodsim_cli_test(inspect_urdf 0 "joints: 9.*laser_tilt_joint: revolute"
+                ARGS inspect robots/pioneer3dx/urdf/pioneer3dx.urdf)
+nodsim_cli_test(inspect_kitchen 0 "models: 3.*drawer_joint: prismatic.*simulated bodies: 15"
+                ARGS inspect worlds/kitchen.yaml)
+nodsim_cli_test(inspect_scenario 0 "scenario: demo.*robot: pioneer3dx.*world: living_room"
+                ARGS inspect scenarios/demo.yaml)
+nodsim_cli_test(inspect_mesh 0 "triangles: [0-9]+"
+                ARGS inspect robots/pioneer3dx/meshes/wheel.obj)
+nodsim_cli_test(inspect_bad_world 2 "bad_world.yaml:5: field 'bodies\\[0\\]\\.mass': expected a number in \\[0.0001, 100000\\] kg, got -0.35"
+                ARGS inspect ${fixtures}/bad_world.yaml)
+nodsim_cli_test(inspect_missing_file 2 "no_such.yaml: file does not exist"
+                ARGS inspect no_such.yaml)
+nodsim_cli_test(inspect_unknown_type 2 "unknown file type"
+                ARGS inspect README.md)
+nodsim_cli_test(bad_flag 2 "--no-such-flag"
+                ARGS run scenarios/demo.yaml --out ${CMAKE_BINARY_DIR}/cli_out --no-such-flag)
+nodsim_cli_test(package_missing 2 "package 'pioneer3dx' not found.*--package-path"
+                ARGS inspect ${fixtures}/ext/extpkg/urdf/uses_pioneer_mesh.urdf)
+nodsim_cli_test(package_path_flag 0 "meshes loaded: 1"
+                ARGS inspect ${fixtures}/ext/extpkg/urdf/uses_pioneer_mesh.urdf --package-path robots)
+nodsim_cli_test(package_path_env 0 "meshes loaded: 1"
+                ARGS inspect ${fixtures}/ext/extpkg/urdf/uses_pioneer_mesh.urdf
+                ENV "ROS_PACKAGE_PATH=/nonexistent:${PROJECT_SOURCE_DIR}/robots")
+
+add_test(NAME cli.demo_twice_same_hash
+         COMMAND ${CMAKE_COMMAND} -DNODSIM=$<TARGET_FILE:nodsim> -DSCENARIO=${PROJECT_SOURCE_DIR}/scenarios/demo.yaml
+                 -DOUT=${CMAKE_BINARY_DIR}/test_out/demo_twice -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/same_hash_twice.cmake)
+set_tests_properties(cli.demo_twice_same_hash PROPERTIES LABELS "cli;determinism")

@@ -1,0 +1,16 @@
+# The stack never sees the simulator: no file under the stack's folders may
+# include a sim/ header or Bullet. -DROOT=folder -DFOLDERS="perception;nav;drivers"
+set(violations "")
+foreach(folder IN LISTS FOLDERS)
+  file(GLOB_RECURSE sources "${ROOT}/${folder}/*.h" "${ROOT}/${folder}/*.hpp" "${ROOT}/${folder}/*.cpp" "${ROOT}/${folder}/*.cc")
+  foreach(source IN LISTS sources)
+    file(STRINGS "${source}" lines REGEX "^[ \t]*#[ \t]*include[ \t]*[<\"](sim/|btBullet|Bullet|BulletCollision|BulletDynamics|LinearMath)")
+    foreach(line IN LISTS lines)
+      string(APPEND violations "\n  ${source}: ${line}")
+    endforeach()
+  endforeach()
+endforeach()
+if(violations)
+  message(FATAL_ERROR "the stack includes the simulator:${violations}")
+endif()
+message(STATUS "layering ok in ${FOLDERS}")
