@@ -7,6 +7,7 @@
 #include "commands.h"
 #include "exit_codes.h"
 #include "package_roots.h"
+#include "plan_view.h"
 #include "sim/load_error.h"
 #include "sim/runner.h"
 #include "sim/state_hasher.h"
@@ -56,12 +57,14 @@ int run_command(const RunOptions& options) {
   sim::RunOptions run_options;
   run_options.record_step_hashes = options.step_hashes;
 
+  sim::ScenarioRunner runner(scenario, run_options);
   const auto wall_start = std::chrono::steady_clock::now();
-  const sim::RunResult result = sim::run_scenario(scenario, run_options);
+  const sim::RunResult& result = runner.run();
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   const double sim_s = drivers::ns_to_seconds(result.sim_time_ns);
 
   write_file(out_dir / "trajectory.csv", trajectory_csv(result));
+  write_plan_view_png(out_dir / "snapshot_plan.png", runner.world(), result.trajectory);
   std::ostringstream events;
   for (const auto& e : result.events) events << std::fixed << std::setprecision(6) << drivers::ns_to_seconds(e.stamp_ns) << " " << e.text << "\n";
   write_file(out_dir / "events.log", events.str());

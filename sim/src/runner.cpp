@@ -22,10 +22,21 @@ std::string describe(const ScenarioEvent& e) {
 
 }  // namespace
 
-RunResult run_scenario(const Scenario& scenario, const RunOptions& options) {
-  RunResult result;
-  World world(*scenario.world, scenario.robot.get(), {scenario.start, scenario.start_floor_z_m},
-              WorldOptions{scenario.step_ns});
+ScenarioRunner::ScenarioRunner(const Scenario& scenario, const RunOptions& options)
+    : scenario_(scenario),
+      options_(options),
+      world_(std::make_unique<World>(*scenario.world, scenario.robot.get(),
+                                     RobotPlacement{scenario.start, scenario.start_floor_z_m},
+                                     WorldOptions{scenario.step_ns})) {}
+
+ScenarioRunner::~ScenarioRunner() = default;
+
+const RunResult& ScenarioRunner::run() {
+  World& world = *world_;
+  RunResult& result = result_;
+  const RunOptions& options = options_;
+  const Scenario& scenario = scenario_;
+  result = RunResult{};
   Scheduler scheduler;
   // Physics first: any client ticking at t sees the world stepped to t.
   scheduler.add_periodic("physics", scenario.step_ns, scenario.step_ns, [&](const Tick&) {
@@ -64,6 +75,11 @@ RunResult run_scenario(const Scenario& scenario, const RunOptions& options) {
     }
   }
   return result;
+}
+
+RunResult run_scenario(const Scenario& scenario, const RunOptions& options) {
+  ScenarioRunner runner(scenario, options);
+  return runner.run();
 }
 
 }  // namespace sim

@@ -61,6 +61,7 @@ struct Body {
   std::vector<std::unique_ptr<btTriangleMesh>> triangles;
   std::unique_ptr<btCompoundShape> compound;
   std::unique_ptr<btRigidBody> rigid;
+  std::vector<PlacedShape> shapes;  // in the body frame, as built
   Eigen::Isometry3d com_in_body = Eigen::Isometry3d::Identity();  // principal frame in the body frame
 
   Eigen::Isometry3d body_pose() const { return eig(rigid->getWorldTransform()) * com_in_body.inverse(); }
@@ -102,6 +103,7 @@ std::unique_ptr<Body> make_body(std::string name, const std::vector<PlacedShape>
                                 const Eigen::Isometry3d& pose) {
   auto body = std::make_unique<Body>();
   body->name = std::move(name);
+  body->shapes = shapes;
   const bool dynamic = mass.mass_kg > 0.0;
   PrincipalFrame principal_frame;
   if (dynamic) {
@@ -256,8 +258,10 @@ struct World::Impl {
     return &world.materials.at("default");
   }
 
+  // Resting scene bodies may sleep (Bullet's deactivation is driven by
+  // velocity thresholds and sim time, so it is deterministic); contact with
+  // an active body, or a new joint target, wakes them.
   Body* add_body(std::unique_ptr<Body> body) {
-    if (body->rigid->getMass() > 0) body->rigid->setActivationState(DISABLE_DEACTIVATION);
     dynamics->addRigidBody(body->rigid.get());
     bodies.push_back(std::move(body));
     return bodies.back().get();
@@ -358,6 +362,7 @@ struct World::Impl {
     // Rest the lowest point of the robot 1 mm above the floor.
     pose.translation().z() = start.floor_z_m - lowest_point(content.shapes) + 0.001;
     robot_body = add_body(make_body(robot->name, content.shapes, content.mass, pose));
+    robot_body->rigid->setActivationState(DISABLE_DEACTIVATION);  // the drive acts every step
     // The drive sets the planar velocity every step, as the base's motor
     // controllers do; ground friction on top of that would only bleed speed.
     // Contacts still carry the weight and push what the robot meets.
@@ -487,6 +492,8 @@ void World::set_joint_target(const std::string& model, const std::string& joint,
   if (!std::isfinite(position)) throw std::invalid_argument("joint target must be finite");
   if (link.joint->type != JointType::kContinuous) position = std::clamp(position, link.joint->lower, link.joint->upper);
   link.constraint->setServoTarget(link.motor_index, static_cast<btScalar>(position));
+  link.constraint->getRigidBodyA().activate(true);
+  link.constraint->getRigidBodyB().activate(true);
 }
 
 double World::joint_position(const std::string& model, const std::string& joint) const {
@@ -523,6 +530,15 @@ BodyState World::body_state(const std::string& name) const {
     if (b->name == name) return impl_->state_of(*b);
   }
   throw std::invalid_argument("no body named '" + name + "'");
+}
+
+std::vector<PlacedGeometry> World::shapes() const {
+  std::vector<PlacedGeometry> out;
+  for (const auto& b : impl_->bodies) {
+    const Eigen::Isometry3d pose = b->body_pose();
+    for (const auto& s : b->shapes) out.push_back({b->name, pose * s.pose, s.geometry, s.material});
+  }
+  return out;
 }
 
 bool World::has_robot() const { return impl_->robot_body != nullptr; }

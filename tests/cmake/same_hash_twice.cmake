@@ -1,4 +1,5 @@
-# Runs a scenario twice and requires the same state_hash in both summaries.
+# Runs a scenario twice and requires the same state_hash in both summaries
+# and the same snapshot bytes.
 #   -DNODSIM=path -DSCENARIO=file -DOUT=folder
 foreach(run a b)
   execute_process(COMMAND ${NODSIM} run ${SCENARIO} --out ${OUT}/${run} RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
@@ -14,6 +15,11 @@ foreach(run a b)
     endif()
   endforeach()
 endforeach()
+file(SHA256 ${OUT}/a/snapshot_plan.png png_a)
+file(SHA256 ${OUT}/b/snapshot_plan.png png_b)
+if(NOT png_a STREQUAL png_b)
+  message(FATAL_ERROR "snapshot_plan.png differs between runs")
+endif()
 if(NOT hash_a STREQUAL hash_b)
   message(FATAL_ERROR "state_hash differs between runs: ${hash_a} vs ${hash_b}")
 endif()

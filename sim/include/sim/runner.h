@@ -1,5 +1,6 @@
 #pragma once
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -39,7 +40,28 @@ struct RunResult {
 
 // Runs a scenario in lockstep: physics, the velocity command, scripted events
 // and recorders as scheduler clients on the sim clock. Deterministic: the
-// same scenario gives the same result, bit for bit.
+// same scenario gives the same result, bit for bit. The world stays
+// readable after the run (for snapshots and reports).
+class ScenarioRunner {
+ public:
+  ScenarioRunner(const Scenario& scenario, const RunOptions& options = {});
+  ~ScenarioRunner();
+  ScenarioRunner(const ScenarioRunner&) = delete;
+  ScenarioRunner& operator=(const ScenarioRunner&) = delete;
+
+  // Runs to the scenario's end and returns what happened.
+  const RunResult& run();
+  const RunResult& result() const { return result_; }
+  const World& world() const { return *world_; }
+
+ private:
+  const Scenario& scenario_;
+  RunOptions options_;
+  std::unique_ptr<World> world_;
+  RunResult result_;
+};
+
+// ScenarioRunner(scenario, options).run(), for callers that need only the result.
 RunResult run_scenario(const Scenario& scenario, const RunOptions& options = {});
 
 }  // namespace sim

@@ -30,6 +30,14 @@ struct BodyState {
   Eigen::Vector3d angular_velocity = Eigen::Vector3d::Zero();  // world axes (rad/s)
 };
 
+// A collision shape where it is now; points into the models.
+struct PlacedGeometry {
+  std::string body;                                        // name of the body it belongs to
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  // shape frame in the world (m)
+  const Geometry* geometry = nullptr;
+  const Material* material = nullptr;
+};
+
 // The mutable simulation: a Bullet world built from immutable models, stepped
 // at a fixed period. Nothing here reads a clock; time is the step count.
 //
@@ -66,6 +74,7 @@ class World {
   std::uint64_t state_hash() const;
 
   std::vector<std::string> body_names() const;  // in creation order
+  std::vector<PlacedGeometry> shapes() const;    // every collision shape, in the world
   BodyState body_state(const std::string& name) const;  // throws std::invalid_argument
   bool has_robot() const;
   const std::string& robot_body_name() const;
