@@ -8,6 +8,8 @@ find_package(nlohmann_json 3 REQUIRED)             # nlohmann-json3-dev
 find_package(CLI11 REQUIRED)                       # libcli11-dev
 find_package(GTest REQUIRED)                       # libgtest-dev, libgmock-dev
 find_package(PNG REQUIRED)                         # libpng-dev
+find_package(embree 3 REQUIRED)                    # libembree-dev
+find_package(TBB REQUIRED)                         # libtbb-dev
 if(NODSIM_BUILD_BENCH)
   find_package(benchmark REQUIRED)                 # libbenchmark-dev
 endif()

@@ -14,11 +14,14 @@ add_library(nodsim_sim
   src/world.cpp
   src/scheduler.cpp
   src/scenario_loader.cpp
-  src/runner.cpp)
+  src/runner.cpp
+  src/ray_caster.cpp
+  src/tessellation.cpp
+  src/bullet_triangle_reference.cpp)
 target_include_directories(nodsim_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(nodsim_sim
   PUBLIC nodsim_drivers Eigen3::Eigen yaml-cpp
-  PRIVATE nodsim_bullet nodsim_urdfdom assimp::assimp)
+  PRIVATE nodsim_bullet nodsim_urdfdom assimp::assimp embree TBB::tbb)
 nodsim_target_settings(nodsim_sim)
 
 nodsim_gtest(sim_test
@@ -31,6 +34,8 @@ nodsim_gtest(sim_test
     test/scheduler_test.cpp
     test/world_test.cpp
     test/determinism_test.cpp
+    test/ray_caster_test.cpp
+    test/tessellation_test.cpp
     test/test_paths.cpp
   LIBS nodsim_sim
   LABELS unit)

@@ -17,7 +17,7 @@
 namespace sim {
 namespace {
 
-constexpr btScalar kMargin = 0.002f;  // m; Bullet's default 4 cm would swallow a can
+constexpr btScalar kMargin = 0.0002f;  // m; see make_child
 
 btVector3 bt(const Eigen::Vector3d& v) {
   return {static_cast<btScalar>(v.x()), static_cast<btScalar>(v.y()), static_cast<btScalar>(v.z())};
@@ -541,6 +541,49 @@ std::vector<PlacedGeometry> World::shapes() const {
   return out;
 }
 
+std::vector<BodyView> World::bodies() const {
+  std::vector<BodyView> out;
+  for (const auto& b : impl_->bodies) {
+    BodyView view{b->name, b->rigid->isStaticObject(), b->body_pose(), {}};
+    for (const auto& s : b->shapes) view.shapes.push_back({b->name, s.pose, s.geometry, s.material});
+    out.push_back(std::move(view));
+  }
+  return out;
+}
+
+std::vector<Eigen::Isometry3d> World::body_poses() const {
+  std::vector<Eigen::Isometry3d> out;
+  out.reserve(impl_->bodies.size());
+  for (const auto& b : impl_->bodies) out.push_back(b->body_pose());
+  return out;
+}
+
+BulletRayHit World::bullet_ray_test(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double max_range_m,
+                                    bool include_robot) const {
+  // Closest hit, optionally ignoring the robot that carries the sensor.
+  struct Callback : btCollisionWorld::ClosestRayResultCallback {
+    Callback(const btVector3& from, const btVector3& to, const btCollisionObject* skip)
+        : ClosestRayResultCallback(from, to), skip_(skip) {}
+    bool needsCollision(btBroadphaseProxy* proxy) const override {
+      return proxy->m_clientObject != skip_ && ClosestRayResultCallback::needsCollision(proxy);
+    }
+    const btCollisionObject* skip_;
+  };
+  const btVector3 from = bt(origin), to = bt(origin + direction * max_range_m);
+  const btCollisionObject* skip = include_robot || !impl_->robot_body ? nullptr : impl_->robot_body->rigid.get();
+  Callback cb(from, to, skip);
+  impl_->dynamics->rayTest(from, to, cb);
+  BulletRayHit out;
+  if (!cb.hasHit()) return out;
+  out.hit = true;
+  out.range_m = static_cast<double>(cb.m_closestHitFraction) * max_range_m;
+  out.normal = eig(cb.m_hitNormalWorld).normalized();
+  for (const auto& b : impl_->bodies) {
+    if (b->rigid.get() == cb.m_collisionObject) out.body = b->name;
+  }
+  return out;
+}
+
 bool World::has_robot() const { return impl_->robot_body != nullptr; }
 
 const std::string& World::robot_body_name() const {
@@ -574,6 +617,31 @@ double World::robot_joint_position(const std::string& joint) const {
   const int j = impl_->robot->articulation->joint_index(joint);
   if (j < 0) throw std::invalid_argument("robot has no joint '" + joint + "'");
   return impl_->robot_joints[static_cast<std::size_t>(j)];
+}
+
+void World::set_robot_joint_position(const std::string& joint, double position) {
+  if (!has_robot()) throw std::logic_error("World has no robot");
+  const RobotModel& r = *impl_->robot;
+  const int j = r.articulation->joint_index(joint);
+  if (j < 0) throw std::invalid_argument("robot has no joint '" + joint + "'");
+  if (j == r.left_wheel || j == r.right_wheel) throw std::invalid_argument("joint '" + joint + "' is a drive wheel");
+  if (!std::isfinite(position)) throw std::invalid_argument("joint position must be finite");
+  const Joint& spec = r.articulation->joints[static_cast<std::size_t>(j)];
+  if (spec.type == JointType::kRevolute || spec.type == JointType::kPrismatic) position = std::clamp(position, spec.lower, spec.upper);
+  impl_->robot_joints[static_cast<std::size_t>(j)] = position;
+}
+
+Eigen::Isometry3d World::robot_link_in_base(const std::string& link) const {
+  if (!has_robot()) throw std::logic_error("World has no robot");
+  const Articulation& a = *impl_->robot->articulation;
+  const int l = a.link_index(link);
+  if (l < 0) throw std::invalid_argument("robot has no link '" + link + "'");
+  return a.link_poses(impl_->robot_joints)[static_cast<std::size_t>(l)];
+}
+
+const RobotModel& World::robot_model() const {
+  if (!has_robot()) throw std::logic_error("World has no robot");
+  return *impl_->robot;
 }
 
 bool World::robot_supported() const { return has_robot() && impl_->supported(); }

@@ -38,6 +38,22 @@ struct PlacedGeometry {
   const Material* material = nullptr;
 };
 
+// A body as built: what a ray caster or renderer mirrors.
+struct BodyView {
+  std::string name;
+  bool is_static = true;
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  // body frame in the world (m)
+  std::vector<PlacedGeometry> shapes;                      // poses in the body frame
+};
+
+// What Bullet's own ray test found (the reference nodsim's caster is checked against).
+struct BulletRayHit {
+  bool hit = false;
+  double range_m = 0.0;                                // from the ray origin (m)
+  Eigen::Vector3d normal = Eigen::Vector3d::Zero();    // world, unit
+  std::string body;
+};
+
 // The mutable simulation: a Bullet world built from immutable models, stepped
 // at a fixed period. Nothing here reads a clock; time is the step count.
 //
@@ -75,12 +91,25 @@ class World {
 
   std::vector<std::string> body_names() const;  // in creation order
   std::vector<PlacedGeometry> shapes() const;    // every collision shape, in the world
+  std::vector<BodyView> bodies() const;          // in creation order
+  std::vector<Eigen::Isometry3d> body_poses() const;  // in creation order, cheap
+
+  // One plain Bullet rayTest from `origin` along unit `direction` up to
+  // `max_range_m`; the robot's own body is skipped unless `include_robot`.
+  BulletRayHit bullet_ray_test(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double max_range_m,
+                               bool include_robot = false) const;
   BodyState body_state(const std::string& name) const;  // throws std::invalid_argument
   bool has_robot() const;
   const std::string& robot_body_name() const;
   BodyState robot_state() const;  // base_link frame
   drivers::Odometry odometry() const;  // exact: the true base motion since the start
   double robot_joint_position(const std::string& joint) const;
+  // Sets a kinematic robot joint (the laser's pitch servo); throws
+  // std::invalid_argument for an unknown joint or one of the drive wheels.
+  void set_robot_joint_position(const std::string& joint, double position);
+  // Pose of a robot link in the base_link frame, for the current joint state.
+  Eigen::Isometry3d robot_link_in_base(const std::string& link) const;
+  const RobotModel& robot_model() const;
   bool robot_supported() const;  // some contact holds the robot from below
 
  private:
