@@ -17,7 +17,14 @@ add_library(nodsim_sim
   src/runner.cpp
   src/ray_caster.cpp
   src/tessellation.cpp
-  src/bullet_triangle_reference.cpp)
+  src/bullet_triangle_reference.cpp
+  src/random_stream.cpp
+  src/nodding_servo.cpp
+  src/lms_scanner.cpp
+  src/stereo_camera.cpp
+  src/wheel_odometry.cpp
+  src/sensors_config.cpp
+  src/sim_sensors.cpp)
 target_include_directories(nodsim_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(nodsim_sim
   PUBLIC nodsim_drivers Eigen3::Eigen yaml-cpp
@@ -36,6 +43,9 @@ nodsim_gtest(sim_test
     test/determinism_test.cpp
     test/ray_caster_test.cpp
     test/tessellation_test.cpp
+    test/lms_scanner_test.cpp
+    test/stereo_camera_test.cpp
+    test/sim_sensors_test.cpp
     test/test_paths.cpp
   LIBS nodsim_sim
   LABELS unit)

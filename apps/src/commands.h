@@ -15,6 +15,7 @@ struct RunOptions {
   std::string out_dir;
   std::vector<std::string> package_path;
   bool step_hashes = false;  // also write step_hashes.txt, one hash per physics step
+  int threads = 2;           // ray-casting threads; outputs do not depend on it
 };
 int run_command(const RunOptions& options);
 

@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--out", run.out_dir, "Output folder (created if missing)")->required();
   run_cmd->add_option("--package-path", run.package_path, "Folder searched for package:// URIs (repeatable)");
   run_cmd->add_flag("--step-hashes", run.step_hashes, "Also write the state hash after every physics step");
+  run_cmd->add_option("--threads", run.threads, "Ray-casting threads (outputs are identical for any count)")->check(CLI::Range(1, 64));
 
   try {
     app.parse(argc, argv);

@@ -56,6 +56,7 @@ int run_command(const RunOptions& options) {
   const sim::Scenario scenario = sim::load_scenario(scenario_file, make_resolver(options.package_path, scenario_file));
   sim::RunOptions run_options;
   run_options.record_step_hashes = options.step_hashes;
+  run_options.threads = options.threads;
 
   sim::ScenarioRunner runner(scenario, run_options);
   const auto wall_start = std::chrono::steady_clock::now();
@@ -81,6 +82,10 @@ int run_command(const RunOptions& options) {
   summary["failures"] = result.failures;
   summary["state_hash"] = sim::hash_hex(result.final_hash);
   summary["steps"] = result.steps;
+  summary["sensor_hash"] = sim::hash_hex(result.sensor_hash);
+  summary["laser_scans"] = result.laser_scans;
+  summary["stereo_frames"] = result.stereo_frames;
+  summary["threads"] = options.threads;
   summary["sim_time_s"] = sim_s;
   summary["wall_time_s"] = wall_s;
   summary["real_time_factor"] = wall_s > 0 ? sim_s / wall_s : 0.0;

@@ -27,7 +27,9 @@ ScenarioRunner::ScenarioRunner(const Scenario& scenario, const RunOptions& optio
       options_(options),
       world_(std::make_unique<World>(*scenario.world, scenario.robot.get(),
                                      RobotPlacement{scenario.start, scenario.start_floor_z_m},
-                                     WorldOptions{scenario.step_ns})) {}
+                                     WorldOptions{scenario.step_ns})) {
+  if (world_->has_robot()) sensors_ = std::make_unique<SimSensors>(world_.get(), scenario.sensors, scenario.seed, options.threads);
+}
 
 ScenarioRunner::~ScenarioRunner() = default;
 
@@ -43,6 +45,7 @@ const RunResult& ScenarioRunner::run() {
     world.step();
     if (options.record_step_hashes) result.step_hashes.push_back(world.state_hash());
   });
+  if (sensors_) sensors_->register_clients(&scheduler, scenario.step_ns);
   if (world.has_robot()) {
     drivers::VelocityCommand initial = scenario.command;
     initial.stamp_ns = 0;
@@ -66,6 +69,11 @@ const RunResult& ScenarioRunner::run() {
   result.sim_time_ns = world.time_ns();
   result.steps = world.steps();
   result.final_hash = world.state_hash();
+  if (sensors_) {
+    result.sensor_hash = sensors_->output_hash();
+    result.laser_scans = sensors_->scans_produced();
+    result.stereo_frames = sensors_->frames_produced();
+  }
   for (const auto& name : world.body_names()) {
     const BodyState s = world.body_state(name);
     if (!s.pose.matrix().allFinite() || !s.linear_velocity.allFinite() || !s.angular_velocity.allFinite()) {

@@ -51,7 +51,7 @@ ScenarioEvent load_event(const YamlNode& node, const Scenario& scenario) {
 Scenario load_scenario(const fs::path& file, const PackageResolver& base_resolver) {
   const YamlNode root = YamlNode::load_file(file);
   root.allow_only({"name", "world", "robot", "package_path", "seed", "duration", "physics_step", "start", "command",
-                   "events"});
+                   "events", "sensors"});
   Scenario s;
   s.source = file;
   s.name = root["name"].string();
@@ -82,6 +82,7 @@ Scenario load_scenario(const fs::path& file, const PackageResolver& base_resolve
     s.start_floor_z_m = start->number_or("z", 0.0, -100.0, 100.0, "m");
   }
   if (const auto c = root.optional("command")) s.command = load_command(*c);
+  if (const auto sensors = root.optional("sensors")) s.sensors = load_sensors(*sensors);
   if (const auto events = root.optional("events")) {
     for (std::size_t i = 0; i < events->size(); ++i) {
       const auto node = events->at(i);

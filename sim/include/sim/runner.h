@@ -7,12 +7,14 @@
 #include "drivers/odometry.h"
 #include "drivers/sim_time.h"
 #include "sim/scenario.h"
+#include "sim/sim_sensors.h"
 #include "sim/world.h"
 
 namespace sim {
 
 struct RunOptions {
   bool record_step_hashes = false;                                // keep the hash after every physics step
+  int threads = 1;                                                // for ray casting; results do not depend on it
   drivers::TimeNs trajectory_period_ns = 100 * drivers::kNsPerMillisecond;  // sampling of the trajectory (ns)
 };
 
@@ -36,6 +38,9 @@ struct RunResult {
   std::vector<std::uint64_t> step_hashes;  // one per step when recorded
   std::vector<TrajectorySample> trajectory;
   std::vector<EventRecord> events;
+  std::uint64_t sensor_hash = 0;         // over every sensor message produced
+  std::int64_t laser_scans = 0;          // produced
+  std::int64_t stereo_frames = 0;        // produced
 };
 
 // Runs a scenario in lockstep: physics, the velocity command, scripted events
@@ -53,11 +58,13 @@ class ScenarioRunner {
   const RunResult& run();
   const RunResult& result() const { return result_; }
   const World& world() const { return *world_; }
+  SimSensors* sensors() { return sensors_.get(); }  // null without a robot
 
  private:
   const Scenario& scenario_;
   RunOptions options_;
   std::unique_ptr<World> world_;
+  std::unique_ptr<SimSensors> sensors_;
   RunResult result_;
 };
 

@@ -11,6 +11,7 @@
 #include "drivers/velocity_command.h"
 #include "sim/package_resolver.h"
 #include "sim/robot_model.h"
+#include "sim/sensors_config.h"
 #include "sim/world_model.h"
 
 namespace sim {
@@ -42,6 +43,7 @@ struct Scenario {
   drivers::TimeNs step_ns = drivers::kNsPerMillisecond;  // physics step (ns)
   drivers::VelocityCommand command;     // constant command from t = 0
   std::vector<ScenarioEvent> events;    // in file order
+  SensorsConfig sensors;                // the robot's sensors (used when there is a robot)
 };
 
 // Loads a scenario and the world and robot it names. Package roots listed in

@@ -1,0 +1,54 @@
+#pragma once
+#include <Eigen/Geometry>
+#include <string>
+
+#include "drivers/stereo_frame.h"
+#include "sim/random_stream.h"
+#include "sim/ray_caster.h"
+#include "sim/world.h"
+
+namespace sim {
+
+// A rectified stereo pair with block matching (second paper, section 3:
+// two webcams 12 cm apart, a narrow field of view, sparse and noisy depth).
+struct StereoConfig {
+  std::string left_link = "stereo_left";    // URDF links of the two cameras (x forward)
+  std::string right_link = "stereo_right";  // the baseline is their distance
+  int width = 320;                          // pixels
+  int height = 240;                         // pixels
+  double hfov_deg = 20.0;                   // horizontal field of view (deg)
+  drivers::TimeNs period_ns = 200'000'000;  // 5 Hz
+  double disparity_sigma_px = 0.3;          // matching noise (pixels)
+  int subpixel_steps = 16;                  // disparities come in 1/16 px steps
+  double min_disparity_px = 2.0;            // matcher's search range (pixels)
+  double max_disparity_px = 128.0;
+  double speckle_rate = 0.005;              // fraction of pixels with a random wrong disparity
+  double occlusion_tolerance_m = 0.01;      // a right-camera hit this much short of the point occludes it
+};
+
+// Depth by ray casting each left pixel, with a visibility check from the right
+// camera (block matching fails where the right camera cannot see the point),
+// noise in the disparity domain so depth error grows as z^2 / (f b), no depth
+// on textureless materials or outside the disparity range, and speckles.
+class StereoCamera {
+ public:
+  StereoCamera(const StereoConfig& config, const World& world, RandomStream noise);
+
+  // Renders a frame of `world` as it is now; `caster` must be synced to it.
+  drivers::StereoFrame capture(const World& world, const RayCaster& caster, int threads);
+
+  double fx() const { return fx_; }
+  double baseline_m() const { return baseline_; }
+  const StereoConfig& config() const { return config_; }
+
+ private:
+  StereoConfig config_;
+  RandomStream noise_;
+  double fx_ = 0, cx_ = 0, cy_ = 0, baseline_ = 0;
+  Eigen::Isometry3d left_optical_in_base_;   // optical frame: z forward, x right, y down
+  Eigen::Isometry3d right_optical_in_base_;
+  std::vector<Ray> rays_;  // scratch, reused between frames
+  std::vector<RayHit> hits_;
+};
+
+}  // namespace sim
