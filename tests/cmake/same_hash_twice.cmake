@@ -1,13 +1,21 @@
-# Runs a scenario twice and requires the same state_hash in both summaries
-# and the same snapshot bytes.
+# Runs a scenario twice, with 1 and with 2 ray-casting threads, and requires
+# the same state_hash and sensor_hash in both summaries and the same
+# snapshot bytes.
 #   -DNODSIM=path -DSCENARIO=file -DOUT=folder
 foreach(run a b)
-  execute_process(COMMAND ${NODSIM} run ${SCENARIO} --out ${OUT}/${run} RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(run STREQUAL "a")
+    set(threads 1)
+  else()
+    set(threads 2)
+  endif()
+  execute_process(COMMAND ${NODSIM} run ${SCENARIO} --out ${OUT}/${run} --threads ${threads}
+                  RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
   if(NOT code EQUAL 0)
     message(FATAL_ERROR "run ${run} exited ${code}:\n${out}${err}")
   endif()
   file(READ ${OUT}/${run}/summary.json summary_${run})
   string(JSON hash_${run} GET "${summary_${run}}" state_hash)
+  string(JSON sensors_${run} GET "${summary_${run}}" sensor_hash)
   foreach(key passed sim_time_s wall_time_s real_time_factor)
     string(JSON value ERROR_VARIABLE missing GET "${summary_${run}}" ${key})
     if(missing)
@@ -19,6 +27,9 @@ file(SHA256 ${OUT}/a/snapshot_plan.png png_a)
 file(SHA256 ${OUT}/b/snapshot_plan.png png_b)
 if(NOT png_a STREQUAL png_b)
   message(FATAL_ERROR "snapshot_plan.png differs between runs")
+endif()
+if(NOT sensors_a STREQUAL sensors_b)
+  message(FATAL_ERROR "sensor_hash differs between 1 and 2 threads: ${sensors_a} vs ${sensors_b}")
 endif()
 if(NOT hash_a STREQUAL hash_b)
   message(FATAL_ERROR "state_hash differs between runs: ${hash_a} vs ${hash_b}")
