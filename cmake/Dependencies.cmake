@@ -12,6 +12,7 @@ find_package(embree 3 REQUIRED)                    # libembree-dev
 find_package(TBB REQUIRED)                         # libtbb-dev
 if(NODSIM_BUILD_BENCH)
   find_package(benchmark REQUIRED)                 # libbenchmark-dev
+  find_package(mujoco REQUIRED)                    # libmujoco-dev
 endif()
 include(GoogleTest)
 

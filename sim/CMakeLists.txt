@@ -47,5 +47,5 @@ nodsim_gtest(sim_test
     test/stereo_camera_test.cpp
     test/sim_sensors_test.cpp
     test/test_paths.cpp
-  LIBS nodsim_sim
+  LIBS nodsim_sim TBB::tbb
   LABELS unit)

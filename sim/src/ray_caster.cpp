@@ -78,8 +78,14 @@ struct RayCaster::Impl {
     return instances.back().get();
   }
 
+  // Embree builds on the calling TBB arena: one thread keeps builds identical.
+  static void commit(RTCScene scene) {
+    tbb::task_arena one(1);
+    one.execute([scene] { rtcCommitScene(scene); });
+  }
+
   void attach(Instance* inst, const Eigen::Isometry3d& pose) {
-    rtcCommitScene(inst->scene);
+    commit(inst->scene);
     inst->geometry = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_INSTANCE);
     rtcSetGeometryInstancedScene(inst->geometry, inst->scene);
     set_pose(inst, pose);
@@ -131,9 +137,11 @@ RTCRayHit make_rayhit(const Ray& r) {
 
 RayCaster::RayCaster(const World& world, const std::vector<std::string>& excluded) : impl_(std::make_unique<Impl>()) {
   Impl& s = *impl_;
-  // One build thread: the BVH, and so tie-breaking between coplanar
-  // surfaces, is the same on every run.
-  s.device = rtcNewDevice("threads=1");
+  // Not "threads=1": Embree would turn that into a process-wide TBB cap and
+  // the parallel casts below would run on one thread. Builds run in a
+  // one-thread arena instead (commit()), so the BVH, and tie-breaking between
+  // coincident surfaces, is the same on every run.
+  s.device = rtcNewDevice(nullptr);
   if (s.device == nullptr) throw std::runtime_error("RayCaster: Embree device creation failed");
   s.top = rtcNewScene(s.device);
   const auto bodies = world.bodies();
@@ -152,7 +160,7 @@ RayCaster::RayCaster(const World& world, const std::vector<std::string>& exclude
     s.attach(inst, body.pose);
     s.dynamic.push_back(s.instances.size() - 1);
   }
-  rtcCommitScene(s.top);
+  Impl::commit(s.top);
 }
 
 RayCaster::~RayCaster() = default;
@@ -163,7 +171,7 @@ void RayCaster::sync(const World& world) {
     Instance* inst = impl_->instances[i].get();
     Impl::set_pose(inst, poses.at(static_cast<std::size_t>(inst->body)));
   }
-  rtcCommitScene(impl_->top);
+  Impl::commit(impl_->top);
 }
 
 RayHit RayCaster::cast(const Ray& ray) const {

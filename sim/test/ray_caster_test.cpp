@@ -3,6 +3,8 @@
 #include "sim/bullet_triangle_reference.h"
 
 #include <gtest/gtest.h>
+#include <tbb/global_control.h>
+#include <tbb/task_arena.h>
 
 #include <cmath>
 #include <numbers>
@@ -120,6 +122,16 @@ TEST(RayCaster, SameHitsForOneAndTwoThreads) {
     ASSERT_EQ(std::memcmp(&one[i].range_m, &two[i].range_m, sizeof(float)), 0);
     ASSERT_EQ(one[i].normal, two[i].normal);
   }
+}
+
+TEST(RayCaster, LeavesEveryCoreToTheCasts) {
+  // An Embree device made with "threads=1" caps TBB for the whole process,
+  // which silently serialised the two-thread casts.
+  const Kitchen k;
+  const World world(k.world, nullptr, {});
+  const RayCaster caster(world, {});
+  EXPECT_EQ(tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism),
+            static_cast<std::size_t>(tbb::this_task_arena::max_concurrency()));
 }
 
 }  // namespace
