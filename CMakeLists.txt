@@ -20,10 +20,12 @@ include(cmake/Dependencies.cmake)
 enable_testing()
 
 # Dependency graph (no cycles; perception and nav never see sim):
-#   drivers  <- sim <- apps
-#   drivers  <- perception, nav   (later issues)
+#   drivers, config  <- sim <- apps
+#   drivers  <- perception <- nav  (nav from issue 5)
 add_subdirectory(drivers)
+add_subdirectory(config)
 add_subdirectory(sim)
+add_subdirectory(perception)
 add_subdirectory(apps)
 add_subdirectory(scenarios)
 add_subdirectory(tests)

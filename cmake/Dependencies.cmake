@@ -10,6 +10,20 @@ find_package(GTest REQUIRED)                       # libgtest-dev, libgmock-dev
 find_package(PNG REQUIRED)                         # libpng-dev
 find_package(embree 3 REQUIRED)                    # libembree-dev
 find_package(TBB REQUIRED)                         # libtbb-dev
+# PCL (libpcl-dev): Debian's PCLConfig.cmake drags in VTK, whose exported
+# targets need MPI and Qt even for PCL's non-visual modules and then fail to
+# configure. The modules used here are found directly instead.
+find_path(PCL_INCLUDE_DIR pcl/point_types.h PATH_SUFFIXES pcl-1.13 pcl-1.12 REQUIRED)
+set(PCL_LIBRARIES "")
+foreach(module common octree kdtree search filters sample_consensus features segmentation registration)
+  find_library(PCL_${module}_LIBRARY pcl_${module} REQUIRED)
+  list(APPEND PCL_LIBRARIES ${PCL_${module}_LIBRARY})
+endforeach()
+find_library(FLANN_LIBRARY flann_cpp REQUIRED)
+find_package(Boost REQUIRED)
+set(PCL_INCLUDE_DIRS ${PCL_INCLUDE_DIR} ${Boost_INCLUDE_DIRS})
+list(APPEND PCL_LIBRARIES ${FLANN_LIBRARY})
+set(PCL_DEFINITIONS "")
 if(NODSIM_BUILD_BENCH)
   find_package(benchmark REQUIRED)                 # libbenchmark-dev
   find_package(mujoco REQUIRED)                    # libmujoco-dev
@@ -21,6 +35,12 @@ add_library(nodsim_bullet INTERFACE)
 target_include_directories(nodsim_bullet SYSTEM INTERFACE /usr/include/bullet ${BULLET_INCLUDE_DIRS})
 target_link_libraries(nodsim_bullet INTERFACE BulletDynamics BulletCollision LinearMath)
 target_compile_definitions(nodsim_bullet INTERFACE ${BULLET_DEFINITIONS})
+
+# PCL as a SYSTEM include, so its headers never trip -Werror.
+add_library(nodsim_pcl INTERFACE)
+target_include_directories(nodsim_pcl SYSTEM INTERFACE ${PCL_INCLUDE_DIRS})
+target_link_libraries(nodsim_pcl INTERFACE ${PCL_LIBRARIES})
+target_compile_definitions(nodsim_pcl INTERFACE ${PCL_DEFINITIONS})
 
 add_library(nodsim_urdfdom INTERFACE)
 target_include_directories(nodsim_urdfdom SYSTEM INTERFACE ${urdfdom_INCLUDE_DIRS})

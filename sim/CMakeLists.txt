@@ -1,9 +1,6 @@
 # sim: the Bullet world, the model loaders (URDF, worlds, robots, scenarios),
 # the lockstep scheduler and the scenario runner.
 add_library(nodsim_sim
-  src/load_error.cpp
-  src/text_file.cpp
-  src/yaml_node.cpp
   src/package_resolver.cpp
   src/triangle_mesh.cpp
   src/geometry.cpp
@@ -27,13 +24,12 @@ add_library(nodsim_sim
   src/sim_sensors.cpp)
 target_include_directories(nodsim_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(nodsim_sim
-  PUBLIC nodsim_drivers Eigen3::Eigen yaml-cpp
+  PUBLIC nodsim_drivers nodsim_config Eigen3::Eigen yaml-cpp
   PRIVATE nodsim_bullet nodsim_urdfdom assimp::assimp embree TBB::tbb)
 nodsim_target_settings(nodsim_sim)
 
 nodsim_gtest(sim_test
   SOURCES
-    test/yaml_node_test.cpp
     test/package_resolver_test.cpp
     test/urdf_loader_test.cpp
     test/world_loader_test.cpp

@@ -6,12 +6,12 @@
 #include "exit_codes.h"
 #include "package_roots.h"
 #include "sim/articulation.h"
-#include "sim/load_error.h"
+#include "config/load_error.h"
 #include "sim/robot_model.h"
 #include "sim/scenario.h"
 #include "sim/world.h"
 #include "sim/world_model.h"
-#include "sim/yaml_node.h"
+#include "config/yaml_node.h"
 
 namespace fs = std::filesystem;
 
@@ -89,9 +89,9 @@ Kind classify(const fs::path& file) {
   if (ext == ".urdf" || ext == ".xml") return Kind::kUrdf;
   if (ext == ".stl" || ext == ".dae" || ext == ".obj") return Kind::kMesh;
   if (ext != ".yaml" && ext != ".yml") {
-    throw sim::LoadError(file.string(), 0, "", "unknown file type (expected .urdf, .yaml, .stl, .dae or .obj)");
+    throw config::LoadError(file.string(), 0, "", "unknown file type (expected .urdf, .yaml, .stl, .dae or .obj)");
   }
-  const sim::YamlNode root = sim::YamlNode::load_file(file);
+  const config::YamlNode root = config::YamlNode::load_file(file);
   if (root.has("world")) return Kind::kScenario;
   if (root.has("urdf")) return Kind::kRobot;
   return Kind::kWorld;

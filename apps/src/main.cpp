@@ -4,7 +4,7 @@
 
 #include "commands.h"
 #include "exit_codes.h"
-#include "sim/load_error.h"
+#include "config/load_error.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"nodsim: deterministic simulation testbed for a nodding-laser service robot"};
@@ -32,7 +32,7 @@ int main(int argc, char** argv) {
   try {
     if (*inspect_cmd) return apps::inspect_command(inspect);
     return apps::run_command(run);
-  } catch (const sim::LoadError& e) {
+  } catch (const config::LoadError& e) {
     std::cerr << "nodsim: error: " << e.what() << "\n";
     return apps::kBadInput;
   } catch (const std::exception& e) {

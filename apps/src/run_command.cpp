@@ -8,7 +8,7 @@
 #include "exit_codes.h"
 #include "package_roots.h"
 #include "plan_view.h"
-#include "sim/load_error.h"
+#include "config/load_error.h"
 #include "sim/runner.h"
 #include "sim/state_hasher.h"
 
@@ -51,7 +51,7 @@ int run_command(const RunOptions& options) {
   const fs::path out_dir(options.out_dir);
   std::error_code ec;
   fs::create_directories(out_dir, ec);
-  if (ec) throw sim::LoadError(out_dir.string(), 0, "--out", "cannot create the output folder: " + ec.message());
+  if (ec) throw config::LoadError(out_dir.string(), 0, "--out", "cannot create the output folder: " + ec.message());
 
   const sim::Scenario scenario = sim::load_scenario(scenario_file, make_resolver(options.package_path, scenario_file));
   sim::RunOptions run_options;

@@ -4,7 +4,7 @@
 
 #include <sstream>
 
-#include "sim/load_error.h"
+#include "config/load_error.h"
 
 namespace fs = std::filesystem;
 
@@ -36,10 +36,10 @@ fs::path enclosing_package(const fs::path& dir) {
   return {};
 }
 
-fs::path canonical_or_throw(const fs::path& path, const SourceRef& where, const std::string& uri) {
+fs::path canonical_or_throw(const fs::path& path, const config::SourceRef& where, const std::string& uri) {
   std::error_code ec;
   fs::path canonical = fs::weakly_canonical(path, ec);
-  if (ec) throw LoadError(where, "cannot resolve '" + uri + "': " + ec.message());
+  if (ec) throw config::LoadError(where, "cannot resolve '" + uri + "': " + ec.message());
   return canonical;
 }
 
@@ -84,9 +84,9 @@ fs::path PackageResolver::find_package(const std::string& name) const {
   return {};
 }
 
-fs::path PackageResolver::resolve(const std::string& uri, const SourceRef& where) const {
+fs::path PackageResolver::resolve(const std::string& uri, const config::SourceRef& where) const {
   const fs::path referring_file(where.file);
-  if (uri.empty()) throw LoadError(where, "empty URI (expected a path or package:// URI)");
+  if (uri.empty()) throw config::LoadError(where, "empty URI (expected a path or package:// URI)");
   constexpr std::string_view kPackage = "package://";
   constexpr std::string_view kFile = "file://";
 
@@ -94,21 +94,21 @@ fs::path PackageResolver::resolve(const std::string& uri, const SourceRef& where
     const std::string rest = uri.substr(kPackage.size());
     const auto slash = rest.find('/');
     if (slash == std::string::npos || slash == 0 || slash + 1 == rest.size()) {
-      throw LoadError(where, "malformed URI '" + uri + "' (expected package://NAME/path)");
+      throw config::LoadError(where, "malformed URI '" + uri + "' (expected package://NAME/path)");
     }
     const std::string name = rest.substr(0, slash);
     const fs::path package = find_package(name);
     if (package.empty()) {
       std::string roots;
       for (const auto& r : roots_) roots += (roots.empty() ? "" : ":") + r.string();
-      throw LoadError(where,
+      throw config::LoadError(where,
                       "package '" + name + "' not found on the package path [" + roots +
                           "] (expected a folder with a package.xml; add its parent with "
                           "--package-path or ROS_PACKAGE_PATH)");
     }
     const fs::path resolved = canonical_or_throw(package / rest.substr(slash + 1), where, uri);
     if (!is_inside(resolved, package)) {
-      throw LoadError(where, "'" + uri + "' escapes its package root " + package.string());
+      throw config::LoadError(where, "'" + uri + "' escapes its package root " + package.string());
     }
     return resolved;
   }
@@ -118,22 +118,22 @@ fs::path PackageResolver::resolve(const std::string& uri, const SourceRef& where
     for (const auto& root : roots_) {
       if (is_inside(resolved, root)) return resolved;
     }
-    throw LoadError(where, "'" + uri + "' lies outside every package root");
+    throw config::LoadError(where, "'" + uri + "' lies outside every package root");
   }
 
   if (uri.find("://") != std::string::npos) {
-    throw LoadError(where, "unsupported URI scheme in '" + uri + "' (expected package://, file:// or a relative path)");
+    throw config::LoadError(where, "unsupported URI scheme in '" + uri + "' (expected package://, file:// or a relative path)");
   }
   const fs::path base_dir = canonical_or_throw(referring_file.parent_path().empty() ? fs::path(".") : referring_file.parent_path(), where, uri);
   const fs::path target = fs::path(uri);
   if (target.is_absolute()) {
-    throw LoadError(where, "absolute path '" + uri + "' (expected a path relative to the file, or package://)");
+    throw config::LoadError(where, "absolute path '" + uri + "' (expected a path relative to the file, or package://)");
   }
   const fs::path resolved = canonical_or_throw(base_dir / target, where, uri);
   fs::path allowed = enclosing_package(base_dir);
   if (allowed.empty()) allowed = base_dir;
   if (!is_inside(resolved, allowed)) {
-    throw LoadError(where, "'" + uri + "' escapes its package root " + allowed.string());
+    throw config::LoadError(where, "'" + uri + "' escapes its package root " + allowed.string());
   }
   return resolved;
 }

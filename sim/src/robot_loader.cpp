@@ -1,12 +1,12 @@
-#include "sim/load_error.h"
+#include "config/load_error.h"
 #include "sim/robot_model.h"
 #include "sim/world_model.h"
-#include "sim/yaml_node.h"
+#include "config/yaml_node.h"
 
 namespace sim {
 
 RobotModel load_robot(const std::filesystem::path& file, const PackageResolver& resolver) {
-  const YamlNode root = YamlNode::load_file(file);
+  const config::YamlNode root = config::YamlNode::load_file(file);
   root.allow_only({"name", "urdf", "materials", "drive"});
   RobotModel robot;
   robot.source = file;

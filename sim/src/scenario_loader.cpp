@@ -1,6 +1,6 @@
-#include "sim/load_error.h"
+#include "config/load_error.h"
 #include "sim/scenario.h"
-#include "sim/yaml_node.h"
+#include "config/yaml_node.h"
 
 namespace fs = std::filesystem;
 
@@ -9,7 +9,7 @@ namespace {
 
 constexpr double kMaxDuration = 24.0 * 3600.0;  // s
 
-drivers::VelocityCommand load_command(const YamlNode& node) {
+drivers::VelocityCommand load_command(const config::YamlNode& node) {
   node.allow_only({"linear", "angular"});
   drivers::VelocityCommand c;
   c.linear_mps = node.number_or("linear", 0.0, -20.0, 20.0, "m/s");
@@ -17,7 +17,7 @@ drivers::VelocityCommand load_command(const YamlNode& node) {
   return c;
 }
 
-ScenarioEvent load_event(const YamlNode& node, const Scenario& scenario) {
+ScenarioEvent load_event(const config::YamlNode& node, const Scenario& scenario) {
   node.allow_only({"at", "set_joint", "command"});
   ScenarioEvent event;
   const auto at = node["at"];
@@ -49,7 +49,7 @@ ScenarioEvent load_event(const YamlNode& node, const Scenario& scenario) {
 }  // namespace
 
 Scenario load_scenario(const fs::path& file, const PackageResolver& base_resolver) {
-  const YamlNode root = YamlNode::load_file(file);
+  const config::YamlNode root = config::YamlNode::load_file(file);
   root.allow_only({"name", "world", "robot", "package_path", "seed", "duration", "physics_step", "start", "command",
                    "events", "sensors"});
   Scenario s;

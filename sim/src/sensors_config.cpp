@@ -8,12 +8,12 @@ namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-drivers::TimeNs period_from_rate(const YamlNode& node, const std::string& key, drivers::TimeNs fallback) {
+drivers::TimeNs period_from_rate(const config::YamlNode& node, const std::string& key, drivers::TimeNs fallback) {
   const auto rate = node.optional(key);
   return rate ? drivers::seconds_to_ns(1.0 / rate->number(0.1, 1000.0, "Hz")) : fallback;
 }
 
-void load_laser(const YamlNode& n, SensorsConfig* out) {
+void load_laser(const config::YamlNode& n, SensorsConfig* out) {
   n.allow_only({"enabled", "link", "tilt_joint", "angular_resolution_deg", "max_range", "range_resolution", "min_range",
                 "range_sigma", "range_bias", "dropout", "servo"});
   LmsConfig& c = out->laser;
@@ -59,7 +59,7 @@ void load_laser(const YamlNode& n, SensorsConfig* out) {
   }
 }
 
-void load_stereo(const YamlNode& n, SensorsConfig* out) {
+void load_stereo(const config::YamlNode& n, SensorsConfig* out) {
   n.allow_only({"enabled", "left_link", "right_link", "width", "height", "hfov_deg", "rate_hz", "disparity_sigma_px",
                 "subpixel_steps", "min_disparity_px", "max_disparity_px", "speckle_rate", "occlusion_tolerance"});
   StereoConfig& c = out->stereo;
@@ -79,7 +79,7 @@ void load_stereo(const YamlNode& n, SensorsConfig* out) {
   c.occlusion_tolerance_m = n.number_or("occlusion_tolerance", c.occlusion_tolerance_m, 0.0, 1.0, "m");
 }
 
-void load_odometry(const YamlNode& n, SensorsConfig* out) {
+void load_odometry(const config::YamlNode& n, SensorsConfig* out) {
   n.allow_only({"slip_sigma", "left_scale_error", "right_scale_error", "rate_hz"});
   OdometryConfig& c = out->odometry;
   c.slip_sigma = n.number_or("slip_sigma", c.slip_sigma, 0.0, 1.0, "");
@@ -90,7 +90,7 @@ void load_odometry(const YamlNode& n, SensorsConfig* out) {
 
 }  // namespace
 
-SensorsConfig load_sensors(const YamlNode& node) {
+SensorsConfig load_sensors(const config::YamlNode& node) {
   node.allow_only({"laser", "stereo", "odometry"});
   SensorsConfig out;
   if (const auto n = node.optional("laser")) load_laser(*n, &out);

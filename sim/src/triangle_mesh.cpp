@@ -6,7 +6,7 @@
 #include <assimp/Importer.hpp>
 #include <cmath>
 
-#include "sim/load_error.h"
+#include "config/load_error.h"
 
 namespace sim {
 namespace {
@@ -34,31 +34,31 @@ void append_node(const aiScene& scene, const aiNode& node, const aiMatrix4x4& pa
 
 }  // namespace
 
-std::shared_ptr<const TriangleMesh> load_mesh(const std::filesystem::path& file, const SourceRef& where) {
+std::shared_ptr<const TriangleMesh> load_mesh(const std::filesystem::path& file, const config::SourceRef& where) {
   std::error_code ec;
   const std::string name = file.string();
   if (!std::filesystem::is_regular_file(file, ec)) {
-    throw LoadError(where, "mesh file '" + name + "' does not exist (expected an STL, COLLADA or OBJ file)");
+    throw config::LoadError(where, "mesh file '" + name + "' does not exist (expected an STL, COLLADA or OBJ file)");
   }
   if (std::filesystem::file_size(file, ec) == 0) {
-    throw LoadError(where, "mesh file '" + name + "' is empty");
+    throw config::LoadError(where, "mesh file '" + name + "' is empty");
   }
   Assimp::Importer importer;
   const aiScene* scene = importer.ReadFile(name, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices);
   if (scene == nullptr || scene->mRootNode == nullptr || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE)) {
-    throw LoadError(where,
+    throw config::LoadError(where,
                     "'" + name + "' is not a readable mesh (assimp: " + importer.GetErrorString() + ")");
   }
   auto mesh = std::make_shared<TriangleMesh>();
   mesh->source = file;
   append_node(*scene, *scene->mRootNode, aiMatrix4x4(), mesh.get());
   if (mesh->triangles.empty()) {
-    throw LoadError(where, "mesh '" + name + "' holds no triangles");
+    throw config::LoadError(where, "mesh '" + name + "' holds no triangles");
   }
   mesh->min = mesh->max = mesh->vertices.front();
   for (const auto& v : mesh->vertices) {
     if (!v.allFinite() || v.cwiseAbs().maxCoeff() > kMaxCoordinate) {
-      throw LoadError(where,
+      throw config::LoadError(where,
                       "mesh '" + name + "' has a non-finite or absurd coordinate (expected metres within 1 km)");
     }
     mesh->min = mesh->min.cwiseMin(v);

@@ -10,8 +10,8 @@
 #include <set>
 
 #include "sim/articulation.h"
-#include "sim/load_error.h"
-#include "sim/text_file.h"
+#include "config/load_error.h"
+#include "config/text_file.h"
 
 namespace fs = std::filesystem;
 
@@ -21,7 +21,7 @@ namespace {
 constexpr double kMaxSize = 1000.0;   // m
 constexpr double kMaxMass = 1.0e5;    // kg
 
-// Collects urdfdom's console messages so they can go into the LoadError
+// Collects urdfdom's console messages so they can go into the config::LoadError
 // instead of to stderr. Installed only for the duration of one parse.
 class CapturedConsole : public console_bridge::OutputHandler {
  public:
@@ -50,19 +50,19 @@ ElementLines check_xml(const std::string& text, const std::string& file) {
   TiXmlDocument doc;
   doc.Parse(text.c_str(), nullptr, TIXML_ENCODING_UTF8);
   if (doc.Error()) {
-    throw LoadError(file, doc.ErrorRow(), "", std::string("malformed XML: ") + doc.ErrorDesc());
+    throw config::LoadError(file, doc.ErrorRow(), "", std::string("malformed XML: ") + doc.ErrorDesc());
   }
   const TiXmlElement* robot = doc.RootElement();
   if (robot == nullptr || std::string(robot->Value()) != "robot") {
-    throw LoadError(file, robot ? robot->Row() : 0, "", "expected a <robot> root element");
+    throw config::LoadError(file, robot ? robot->Row() : 0, "", "expected a <robot> root element");
   }
-  if (robot->Attribute("name") == nullptr) throw LoadError(file, robot->Row(), "robot", "missing attribute 'name'");
+  if (robot->Attribute("name") == nullptr) throw config::LoadError(file, robot->Row(), "robot", "missing attribute 'name'");
   ElementLines lines;
   for (const TiXmlElement* e = robot->FirstChildElement("link"); e; e = e->NextSiblingElement("link")) {
     const char* name = e->Attribute("name");
-    if (name == nullptr) throw LoadError(file, e->Row(), "link", "missing attribute 'name'");
+    if (name == nullptr) throw config::LoadError(file, e->Row(), "link", "missing attribute 'name'");
     if (!lines.links.emplace(name, e->Row()).second) {
-      throw LoadError(file, e->Row(), std::string("link '") + name + "'", "duplicate link name");
+      throw config::LoadError(file, e->Row(), std::string("link '") + name + "'", "duplicate link name");
     }
     for (const TiXmlElement* v = e->FirstChildElement("visual"); v; v = v->NextSiblingElement("visual")) {
       lines.visuals[name].push_back(v->Row());
@@ -71,20 +71,20 @@ ElementLines check_xml(const std::string& text, const std::string& file) {
       lines.collisions[name].push_back(c->Row());
     }
   }
-  if (lines.links.empty()) throw LoadError(file, robot->Row(), "robot", "expected at least one <link>");
+  if (lines.links.empty()) throw config::LoadError(file, robot->Row(), "robot", "expected at least one <link>");
   for (const TiXmlElement* e = robot->FirstChildElement("joint"); e; e = e->NextSiblingElement("joint")) {
     const char* name = e->Attribute("name");
-    if (name == nullptr) throw LoadError(file, e->Row(), "joint", "missing attribute 'name'");
+    if (name == nullptr) throw config::LoadError(file, e->Row(), "joint", "missing attribute 'name'");
     const std::string field = std::string("joint '") + name + "'";
-    if (!lines.joints.emplace(name, e->Row()).second) throw LoadError(file, e->Row(), field, "duplicate joint name");
+    if (!lines.joints.emplace(name, e->Row()).second) throw config::LoadError(file, e->Row(), field, "duplicate joint name");
     for (const char* role : {"parent", "child"}) {
       const TiXmlElement* ref = e->FirstChildElement(role);
       const char* link = ref ? ref->Attribute("link") : nullptr;
       if (link == nullptr) {
-        throw LoadError(file, e->Row(), field, std::string("missing <") + role + " link=\"...\"/>");
+        throw config::LoadError(file, e->Row(), field, std::string("missing <") + role + " link=\"...\"/>");
       }
       if (!lines.links.count(link)) {
-        throw LoadError(file, ref->Row(), field,
+        throw config::LoadError(file, ref->Row(), field,
                         std::string(role) + " link '" + link + "' does not exist (expected the name of a <link>)");
       }
     }
@@ -109,7 +109,7 @@ class Converter {
     out->name = model.getName();
     out->source = file_;
     const auto root = model.getRoot();
-    if (!root) throw LoadError(file_, 0, "robot", "no root link (expected a tree of links)");
+    if (!root) throw config::LoadError(file_, 0, "robot", "no root link (expected a tree of links)");
     // Breadth-first from the root, so links[0] is the root and parents come first.
     std::deque<urdf::LinkConstSharedPtr> queue{root};
     std::map<std::string, int> index;
@@ -124,7 +124,7 @@ class Converter {
       }
     }
     if (out->links.size() != model.links_.size()) {
-      throw LoadError(file_, 0, "robot", "links not connected to the root '" + root->name + "' (expected one tree)");
+      throw config::LoadError(file_, 0, "robot", "links not connected to the root '" + root->name + "' (expected one tree)");
     }
     for (auto& j : out->joints) {
       j.parent = index.at(parent_names_[j.name]);
@@ -135,7 +135,7 @@ class Converter {
   }
 
  private:
-  SourceRef at_link(const std::string& link, const std::string& what) const {
+  config::SourceRef at_link(const std::string& link, const std::string& what) const {
     return {file_, line_of(lines_.links, link), "link '" + link + "' " + what};
   }
   static int line_of(const std::map<std::string, int>& m, const std::string& key) {
@@ -143,17 +143,17 @@ class Converter {
     return it == m.end() ? 0 : it->second;
   }
 
-  static void check(bool ok, const SourceRef& where, const std::string& expected) {
-    if (!ok) throw LoadError(where, "expected " + expected);
+  static void check(bool ok, const config::SourceRef& where, const std::string& expected) {
+    if (!ok) throw config::LoadError(where, "expected " + expected);
   }
   static bool size_ok(double v) { return std::isfinite(v) && v > 0.0 && v <= kMaxSize; }
 
-  void check_pose(const urdf::Pose& p, const SourceRef& where) const {
+  void check_pose(const urdf::Pose& p, const config::SourceRef& where) const {
     const double values[] = {p.position.x, p.position.y, p.position.z, p.rotation.x, p.rotation.y, p.rotation.z, p.rotation.w};
     for (double v : values) check(std::isfinite(v) && std::fabs(v) <= 1e4, where, "a finite origin within 10 km");
   }
 
-  Geometry convert_geometry(const urdf::Geometry* g, const SourceRef& where) {
+  Geometry convert_geometry(const urdf::Geometry* g, const config::SourceRef& where) {
     check(g != nullptr, where, "a <geometry> element");
     switch (g->type) {
       case urdf::Geometry::BOX: {
@@ -181,7 +181,7 @@ class Converter {
         return Mesh{cached, scale};
       }
     }
-    throw LoadError(where, "expected box, cylinder, sphere or mesh geometry");
+    throw config::LoadError(where, "expected box, cylinder, sphere or mesh geometry");
   }
 
   // Fails when urdfdom parsed fewer elements than the XML holds.
@@ -191,7 +191,7 @@ class Converter {
     const std::size_t written = it == elements.end() ? 0 : it->second.size();
     if (parsed == written) return;
     const int line = parsed < written ? it->second[parsed] : line_of(lines_.links, link);
-    throw LoadError(file_, line, "link '" + link + "' " + kind + " " + std::to_string(parsed),
+    throw config::LoadError(file_, line, "link '" + link + "' " + kind + " " + std::to_string(parsed),
                     "urdfdom could not parse this element (" + (messages_.empty() ? "no reason given" : messages_) +
                         "); expected valid geometry with finite, positive sizes");
   }
@@ -204,7 +204,7 @@ class Converter {
     out.line = line_of(lines_.links, link.name);
     if (link.inertial) {
       const auto& in = *link.inertial;
-      const SourceRef where = at_link(link.name, "inertial");
+      const config::SourceRef where = at_link(link.name, "inertial");
       check(std::isfinite(in.mass) && in.mass >= 0.0 && in.mass <= kMaxMass, where, "mass in [0, 100000] kg");
       check_pose(in.origin, where);
       Eigen::Matrix3d inertia;
@@ -219,7 +219,7 @@ class Converter {
     std::string link_material;
     for (std::size_t i = 0; i < link.visual_array.size(); ++i) {
       const auto& v = *link.visual_array[i];
-      const SourceRef where = at_link(link.name, "visual " + std::to_string(i));
+      const config::SourceRef where = at_link(link.name, "visual " + std::to_string(i));
       check_pose(v.origin, where);
       Visual visual;
       visual.pose = to_eigen(v.origin);
@@ -235,7 +235,7 @@ class Converter {
     }
     for (std::size_t i = 0; i < link.collision_array.size(); ++i) {
       const auto& c = *link.collision_array[i];
-      const SourceRef where = at_link(link.name, "collision " + std::to_string(i));
+      const config::SourceRef where = at_link(link.name, "collision " + std::to_string(i));
       check_pose(c.origin, where);
       out.collisions.push_back(Shape{to_eigen(c.origin), convert_geometry(c.geometry.get(), where), link_material});
     }
@@ -246,14 +246,14 @@ class Converter {
     Joint out;
     out.name = joint.name;
     out.line = line_of(lines_.joints, joint.name);
-    const SourceRef where{file_, out.line, "joint '" + joint.name + "'"};
+    const config::SourceRef where{file_, out.line, "joint '" + joint.name + "'"};
     switch (joint.type) {
       case urdf::Joint::FIXED: out.type = JointType::kFixed; break;
       case urdf::Joint::REVOLUTE: out.type = JointType::kRevolute; break;
       case urdf::Joint::CONTINUOUS: out.type = JointType::kContinuous; break;
       case urdf::Joint::PRISMATIC: out.type = JointType::kPrismatic; break;
       default:
-        throw LoadError(where, "unsupported joint type (expected fixed, revolute, continuous or prismatic)");
+        throw config::LoadError(where, "unsupported joint type (expected fixed, revolute, continuous or prismatic)");
     }
     check_pose(joint.parent_to_joint_origin_transform, where);
     out.origin = to_eigen(joint.parent_to_joint_origin_transform);
@@ -336,7 +336,7 @@ std::vector<Eigen::Isometry3d> Articulation::link_poses(const std::vector<double
 
 std::shared_ptr<const Articulation> load_urdf(const fs::path& file, const PackageResolver& resolver) {
   const std::string name = file.string();
-  const std::string text = read_text_file(file, "URDF XML");
+  const std::string text = config::read_text_file(file, "URDF XML");
   const ElementLines lines = check_xml(text, name);
   urdf::ModelInterfaceSharedPtr model;
   std::string messages;
@@ -349,7 +349,7 @@ std::shared_ptr<const Articulation> load_urdf(const fs::path& file, const Packag
     }
     messages = console.messages;
   }
-  if (!model) throw LoadError(name, 0, "", "urdfdom rejected the model: " + (messages.empty() ? "no reason given" : messages));
+  if (!model) throw config::LoadError(name, 0, "", "urdfdom rejected the model: " + (messages.empty() ? "no reason given" : messages));
   return Converter(name, resolver, lines, messages).convert(*model);
 }
 

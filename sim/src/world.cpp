@@ -11,7 +11,7 @@
 #include <numbers>
 #include <stdexcept>
 
-#include "sim/load_error.h"
+#include "config/load_error.h"
 #include "sim/state_hasher.h"
 
 namespace sim {
@@ -291,7 +291,7 @@ struct World::Impl {
       const int root_link = groups.root_link_of_group[g];
       const bool is_static = g == 0 && m.fixed;
       if (!is_static && content.mass.mass_kg <= 0.0) {
-        throw LoadError(a.source.string(), a.links[static_cast<std::size_t>(root_link)].line,
+        throw config::LoadError(a.source.string(), a.links[static_cast<std::size_t>(root_link)].line,
                         "link '" + a.links[static_cast<std::size_t>(root_link)].name + "'",
                         "a moving part needs an <inertial> with mass > 0");
       }
@@ -346,7 +346,7 @@ struct World::Impl {
     GroupContent content =
         gather_group(a, groups, 0, poses, [this](const std::string& n) { return material_for(n); });
     if (content.mass.mass_kg <= 0.0) {
-      throw LoadError(a.source.string(), a.links[0].line, "robot", "the robot needs links with mass > 0");
+      throw config::LoadError(a.source.string(), a.links[0].line, "robot", "the robot needs links with mass > 0");
     }
     Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
     pose.linear() = Eigen::AngleAxisd(start.pose.yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
@@ -357,7 +357,7 @@ struct World::Impl {
       if (content.shapes[i].link == left_link || content.shapes[i].link == right_link) wheel_children.push_back(static_cast<int>(i));
     }
     if (wheel_children.empty()) {
-      throw LoadError(a.source.string(), 0, "drive", "the drive wheels need collision shapes (they carry the robot)");
+      throw config::LoadError(a.source.string(), 0, "drive", "the drive wheels need collision shapes (they carry the robot)");
     }
     // Rest the lowest point of the robot 1 mm above the floor.
     pose.translation().z() = start.floor_z_m - lowest_point(content.shapes) + 0.001;

@@ -1,7 +1,7 @@
 #include <cmath>
 #include <set>
 
-#include "sim/load_error.h"
+#include "config/load_error.h"
 #include "sim/world_model.h"
 
 namespace fs = std::filesystem;
@@ -13,7 +13,7 @@ constexpr double kMaxSize = 1000.0;  // m
 constexpr double kMinSize = 1e-4;    // m; thinner than this is an authoring mistake
 constexpr double kMaxMass = 1.0e5;   // kg
 
-Geometry load_geometry(const YamlNode& node, const std::string& kind, const PackageResolver& resolver) {
+Geometry load_geometry(const config::YamlNode& node, const std::string& kind, const PackageResolver& resolver) {
   if (kind == "box") {
     const auto v = node.numbers(3, kMinSize, kMaxSize, "m");
     return Box{{v[0], v[1], v[2]}};
@@ -25,14 +25,14 @@ Geometry load_geometry(const YamlNode& node, const std::string& kind, const Pack
   if (kind == "sphere") return Sphere{node.number(kMinSize, kMaxSize, "m")};
   node.allow_only({"uri", "scale"});
   const auto uri = node["uri"];
-  const SourceRef where{node.file(), uri.line(), uri.path()};
+  const config::SourceRef where{node.file(), uri.line(), uri.path()};
   Mesh mesh;
   mesh.mesh = load_mesh(resolver.resolve(uri.string(), where), where);
   if (const auto scale = node.optional("scale")) mesh.scale = scale->vector3(1e-6, kMaxSize, "");
   return mesh;
 }
 
-std::string material_ref(const YamlNode& node, const std::map<std::string, Material>& materials) {
+std::string material_ref(const config::YamlNode& node, const std::map<std::string, Material>& materials) {
   const auto ref = node.optional("material");
   if (!ref) return "default";
   const std::string name = ref->string();
@@ -53,7 +53,7 @@ Shape box_shape(const Eigen::Vector3d& size, const Eigen::Vector3d& centre, doub
   return s;
 }
 
-BodyModel load_floor(const YamlNode& node, const std::map<std::string, Material>& materials) {
+BodyModel load_floor(const config::YamlNode& node, const std::map<std::string, Material>& materials) {
   node.allow_only({"size", "center", "z", "thickness", "material"});
   const auto size = node["size"].numbers(2, kMinSize, kMaxSize, "m");
   std::vector<double> centre{0.0, 0.0};
@@ -67,7 +67,7 @@ BodyModel load_floor(const YamlNode& node, const std::map<std::string, Material>
   return floor;
 }
 
-BodyModel load_wall(const YamlNode& node, std::size_t index, const std::map<std::string, Material>& materials) {
+BodyModel load_wall(const config::YamlNode& node, std::size_t index, const std::map<std::string, Material>& materials) {
   node.allow_only({"name", "from", "to", "height", "thickness", "base", "material"});
   const auto a = node["from"].numbers(2, -kMaxSize, kMaxSize, "m");
   const auto b = node["to"].numbers(2, -kMaxSize, kMaxSize, "m");
@@ -84,7 +84,7 @@ BodyModel load_wall(const YamlNode& node, std::size_t index, const std::map<std:
   return wall;
 }
 
-BodyModel load_body(const YamlNode& node, const PackageResolver& resolver,
+BodyModel load_body(const config::YamlNode& node, const PackageResolver& resolver,
                     const std::map<std::string, Material>& materials) {
   node.allow_only({"name", "static", "mass", "pose", "shapes"});
   BodyModel body;
@@ -99,7 +99,7 @@ BodyModel load_body(const YamlNode& node, const PackageResolver& resolver,
   return body;
 }
 
-ModelInstance load_model(const YamlNode& node, const PackageResolver& resolver) {
+ModelInstance load_model(const config::YamlNode& node, const PackageResolver& resolver) {
   node.allow_only({"name", "urdf", "pose", "fixed", "joints"});
   ModelInstance model;
   model.name = node["name"].string();
@@ -123,7 +123,7 @@ ModelInstance load_model(const YamlNode& node, const PackageResolver& resolver) 
 
 }  // namespace
 
-void load_materials(const YamlNode& node, std::map<std::string, Material>* out) {
+void load_materials(const config::YamlNode& node, std::map<std::string, Material>* out) {
   for (const auto& name : node.keys()) {
     const auto m = node[name];
     m.allow_only({"rgba", "reflectivity", "round_metal", "textureless", "friction", "restitution"});
@@ -142,7 +142,7 @@ void load_materials(const YamlNode& node, std::map<std::string, Material>* out) 
   }
 }
 
-Shape load_shape(const YamlNode& node, const PackageResolver& resolver,
+Shape load_shape(const config::YamlNode& node, const PackageResolver& resolver,
                  const std::map<std::string, Material>& materials) {
   node.allow_only({"box", "cylinder", "sphere", "mesh", "pose", "material"});
   std::string kind;
@@ -160,7 +160,7 @@ Shape load_shape(const YamlNode& node, const PackageResolver& resolver,
 }
 
 WorldModel load_world(const fs::path& file, const PackageResolver& resolver) {
-  const YamlNode root = YamlNode::load_file(file);
+  const config::YamlNode root = config::YamlNode::load_file(file);
   root.allow_only({"name", "gravity", "materials", "floor", "walls", "bodies", "models"});
   WorldModel world;
   world.source = file;
@@ -181,10 +181,10 @@ WorldModel load_world(const fs::path& file, const PackageResolver& resolver) {
   if (world.bodies.empty() && world.models.empty()) root.fail("at least one of floor, walls, bodies, models (the world is empty)");
   std::set<std::string> names;
   for (const auto& b : world.bodies) {
-    if (!names.insert(b.name).second) throw LoadError(file.string(), 0, "bodies", "duplicate body name '" + b.name + "'");
+    if (!names.insert(b.name).second) throw config::LoadError(file.string(), 0, "bodies", "duplicate body name '" + b.name + "'");
   }
   for (const auto& m : world.models) {
-    if (!names.insert(m.name).second) throw LoadError(file.string(), 0, "models", "duplicate name '" + m.name + "'");
+    if (!names.insert(m.name).second) throw config::LoadError(file.string(), 0, "models", "duplicate name '" + m.name + "'");
   }
   return world;
 }

@@ -1,10 +1,10 @@
-// Every class of bad input gets a LoadError naming the file, the line or
+// Every class of bad input gets a config::LoadError naming the file, the line or
 // field, and what was expected; never a crash or a silently empty model.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "sim/articulation.h"
-#include "sim/load_error.h"
+#include "config/load_error.h"
 #include "sim/robot_model.h"
 #include "sim/scenario.h"
 #include "sim/world.h"
@@ -17,16 +17,16 @@ namespace {
 using ::testing::AllOf;
 using ::testing::HasSubstr;
 
-// Runs `load` and returns the LoadError it must throw.
+// Runs `load` and returns the config::LoadError it must throw.
 template <class F>
-LoadError expect_load_error(F&& load) {
+config::LoadError expect_load_error(F&& load) {
   try {
     load();
-  } catch (const LoadError& e) {
+  } catch (const config::LoadError& e) {
     return e;
   }
-  ADD_FAILURE() << "expected a LoadError";
-  return LoadError("", 0, "", "none");
+  ADD_FAILURE() << "expected a config::LoadError";
+  return config::LoadError("", 0, "", "none");
 }
 
 const char* kGoodLink = R"(<link name="base"><inertial><mass value="1"/><inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial></link>)";
@@ -41,11 +41,11 @@ class BadInput : public ::testing::Test {
     resolver_ = PackageResolver({dir_.parent_path()});
   }
   std::filesystem::path file(const std::string& name, const std::string& text) { return test::write_file(dir_, name, text); }
-  LoadError urdf_error(const std::string& text) {
+  config::LoadError urdf_error(const std::string& text) {
     const auto path = file("r.urdf", text);
     return expect_load_error([&] { load_urdf(path, resolver_); });
   }
-  LoadError world_error(const std::string& text) {
+  config::LoadError world_error(const std::string& text) {
     const auto path = file("w.yaml", text);
     return expect_load_error([&] { load_world(path, resolver_); });
   }
@@ -54,40 +54,40 @@ class BadInput : public ::testing::Test {
 };
 
 TEST_F(BadInput, MalformedXmlNamesTheLine) {
-  const LoadError e = urdf_error("<?xml version=\"1.0\"?>\n<robot name=\"r\">\n  <link name=\"a\">\n</robot>\n");
+  const config::LoadError e = urdf_error("<?xml version=\"1.0\"?>\n<robot name=\"r\">\n  <link name=\"a\">\n</robot>\n");
   EXPECT_THAT(e.what(), AllOf(HasSubstr("r.urdf:"), HasSubstr("malformed XML")));
   EXPECT_GT(e.line(), 0);
 }
 
 TEST_F(BadInput, MalformedYamlNamesTheLine) {
-  const LoadError e = world_error("name: w\nbodies:\n  - name: [unclosed\n");
+  const config::LoadError e = world_error("name: w\nbodies:\n  - name: [unclosed\n");
   EXPECT_THAT(e.what(), AllOf(HasSubstr("w.yaml:"), HasSubstr("malformed YAML")));
   EXPECT_GT(e.line(), 0);
 }
 
 TEST_F(BadInput, UnknownFieldIsNamedWithTheAllowedOnes) {
-  const LoadError e = world_error("name: w\nfloor: {size: [2, 2], colour: red}\n");
+  const config::LoadError e = world_error("name: w\nfloor: {size: [2, 2], colour: red}\n");
   EXPECT_EQ(e.field(), "floor.colour");
   EXPECT_EQ(e.line(), 2);
   EXPECT_THAT(e.what(), AllOf(HasSubstr("unknown field"), HasSubstr("material")));
 }
 
 TEST_F(BadInput, JointNamingAMissingLink) {
-  const LoadError e = urdf_error(robot_xml(std::string(kGoodLink) +
+  const config::LoadError e = urdf_error(robot_xml(std::string(kGoodLink) +
                                            "\n<joint name=\"j\" type=\"fixed\">\n  <parent link=\"base\"/>\n  <child link=\"ghost\"/>\n</joint>"));
   EXPECT_THAT(e.what(), AllOf(HasSubstr("joint 'j'"), HasSubstr("child link 'ghost' does not exist")));
   EXPECT_EQ(e.line(), 6);
 }
 
 TEST_F(BadInput, MissingMesh) {
-  const LoadError e = urdf_error(robot_xml(R"(<link name="base"><visual><geometry><mesh filename="meshes/none.stl"/></geometry></visual></link>)"));
+  const config::LoadError e = urdf_error(robot_xml(R"(<link name="base"><visual><geometry><mesh filename="meshes/none.stl"/></geometry></visual></link>)"));
   EXPECT_THAT(e.what(), AllOf(HasSubstr("link 'base' visual 0"), HasSubstr("none.stl"), HasSubstr("does not exist")));
   EXPECT_EQ(e.line(), 3);
 }
 
 TEST_F(BadInput, FileThatIsNotAMesh) {
   file("meshes/fake.stl", "this is a shopping list, not a mesh\n");
-  const LoadError e = urdf_error(robot_xml(R"(<link name="base"><collision><geometry><mesh filename="meshes/fake.stl"/></geometry></collision></link>)"));
+  const config::LoadError e = urdf_error(robot_xml(R"(<link name="base"><collision><geometry><mesh filename="meshes/fake.stl"/></geometry></collision></link>)"));
   EXPECT_THAT(e.what(), AllOf(HasSubstr("link 'base' collision 0"), HasSubstr("fake.stl")));
 }
 
@@ -95,13 +95,13 @@ TEST_F(BadInput, BinaryGarbageAsAMesh) {
   std::string bytes(4096, '\0');
   for (std::size_t i = 0; i < bytes.size(); ++i) bytes[i] = static_cast<char>((i * 7919u) % 251u);
   file("meshes/noise.dae", bytes);
-  const LoadError e = urdf_error(robot_xml(R"(<link name="base"><visual><geometry><mesh filename="meshes/noise.dae"/></geometry></visual></link>)"));
+  const config::LoadError e = urdf_error(robot_xml(R"(<link name="base"><visual><geometry><mesh filename="meshes/noise.dae"/></geometry></visual></link>)"));
   EXPECT_THAT(e.what(), HasSubstr("noise.dae"));
 }
 
 TEST_F(BadInput, EmptyMesh) {
   file("meshes/empty.obj", "");
-  const LoadError e = urdf_error(robot_xml(R"(<link name="base"><visual><geometry><mesh filename="meshes/empty.obj"/></geometry></visual></link>)"));
+  const config::LoadError e = urdf_error(robot_xml(R"(<link name="base"><visual><geometry><mesh filename="meshes/empty.obj"/></geometry></visual></link>)"));
   EXPECT_THAT(e.what(), AllOf(HasSubstr("empty.obj"), HasSubstr("empty")));
 }
 
@@ -163,7 +163,7 @@ TEST_F(BadInput, AMovingFurniturePartWithoutMass) {
                               "<joint name=\"hinge\" type=\"revolute\"><parent link=\"frame\"/><child link=\"door\"/><axis xyz=\"0 0 1\"/>"
                               "<limit lower=\"0\" upper=\"1.5\" effort=\"10\" velocity=\"1\"/></joint>"));
   const WorldModel w = load_world(file("w.yaml", "name: w\nmodels:\n  - {name: door, urdf: door.urdf}\n"), resolver_);
-  const LoadError e = expect_load_error([&] { World world(w, nullptr, {}); });
+  const config::LoadError e = expect_load_error([&] { World world(w, nullptr, {}); });
   EXPECT_THAT(e.what(), AllOf(HasSubstr("door.urdf"), HasSubstr("link 'door'"), HasSubstr("mass > 0")));
 }
 

@@ -24,8 +24,8 @@ TEST(PackageResolver, ResolvesPackageFileAndRelativeUris) {
   EXPECT_EQ(r.resolve("package://pioneer3dx/meshes/wheel.obj", {urdf.string(), 1, "f"}), mesh);
   EXPECT_EQ(r.resolve("../meshes/wheel.obj", {urdf.string(), 1, "f"}), mesh);
   EXPECT_EQ(r.resolve("file://" + mesh.string(), {urdf.string(), 1, "f"}), mesh);
-  EXPECT_THROW(r.resolve("http://example.invalid/x.stl", {urdf.string(), 1, "f"}), LoadError);
-  EXPECT_THROW(r.resolve("package://pioneer3dx", {urdf.string(), 1, "f"}), LoadError);
+  EXPECT_THROW(r.resolve("http://example.invalid/x.stl", {urdf.string(), 1, "f"}), config::LoadError);
+  EXPECT_THROW(r.resolve("package://pioneer3dx", {urdf.string(), 1, "f"}), config::LoadError);
 }
 
 TEST(PackageResolver, ReadsRosPackagePathTheRosWay) {

@@ -63,7 +63,7 @@ struct Articulation {
 Eigen::Isometry3d joint_motion(const Joint& joint, double q);
 
 // Loads a URDF through urdfdom. Malformed XML, dangling joint links, bad
-// numbers, unsupported joints and unloadable meshes throw LoadError naming the
+// numbers, unsupported joints and unloadable meshes throw config::LoadError naming the
 // file and line.
 std::shared_ptr<const Articulation> load_urdf(const std::filesystem::path& file,
                                               const PackageResolver& resolver);

@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/load_error.h"
+#include "config/load_error.h"
 
 namespace sim {
 
@@ -27,7 +27,7 @@ class PackageResolver {
 
   // Relative URIs resolve against the folder of `where.file`; `where` also
   // goes into the error when resolution fails.
-  std::filesystem::path resolve(const std::string& uri, const SourceRef& where) const;
+  std::filesystem::path resolve(const std::string& uri, const config::SourceRef& where) const;
 
   // The folder of package NAME, or empty when none of the roots holds it.
   std::filesystem::path find_package(const std::string& name) const;

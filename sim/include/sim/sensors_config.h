@@ -2,7 +2,7 @@
 #include "sim/lms_scanner.h"
 #include "sim/stereo_camera.h"
 #include "sim/wheel_odometry.h"
-#include "sim/yaml_node.h"
+#include "config/yaml_node.h"
 
 namespace sim {
 
@@ -16,6 +16,6 @@ struct SensorsConfig {
 };
 
 // Reads a scenario's `sensors:` mapping; every field optional, validated.
-SensorsConfig load_sensors(const YamlNode& node);
+SensorsConfig load_sensors(const config::YamlNode& node);
 
 }  // namespace sim

@@ -6,7 +6,7 @@
 #include <memory>
 #include <vector>
 
-#include "sim/load_error.h"
+#include "config/load_error.h"
 
 namespace sim {
 
@@ -20,9 +20,9 @@ struct TriangleMesh {
   Eigen::Vector3f max = Eigen::Vector3f::Zero();       // bounding box corner (m)
 };
 
-// Loads STL, COLLADA, OBJ (any format assimp reads). Throws LoadError when the
+// Loads STL, COLLADA, OBJ (any format assimp reads). Throws config::LoadError when the
 // file is missing, unreadable, not a mesh, empty, or has non-finite or absurd
 // coordinates; `where` names the referring file and field in that error.
-std::shared_ptr<const TriangleMesh> load_mesh(const std::filesystem::path& file, const SourceRef& where);
+std::shared_ptr<const TriangleMesh> load_mesh(const std::filesystem::path& file, const config::SourceRef& where);
 
 }  // namespace sim

@@ -10,7 +10,7 @@
 #include "sim/geometry.h"
 #include "sim/material.h"
 #include "sim/package_resolver.h"
-#include "sim/yaml_node.h"
+#include "config/yaml_node.h"
 
 namespace sim {
 
@@ -44,9 +44,9 @@ struct WorldModel {
 };
 
 // Reads a `materials:` mapping (name -> properties) into `out`.
-void load_materials(const YamlNode& node, std::map<std::string, Material>* out);
+void load_materials(const config::YamlNode& node, std::map<std::string, Material>* out);
 // Reads one shape entry ({box|cylinder|sphere|mesh: ..., pose, material}).
-Shape load_shape(const YamlNode& node, const PackageResolver& resolver,
+Shape load_shape(const config::YamlNode& node, const PackageResolver& resolver,
                  const std::map<std::string, Material>& materials);
 
 // Loads a world YAML file (format in docs/worlds.md).

@@ -1,11 +1,11 @@
-#include "sim/text_file.h"
+#include "config/text_file.h"
 
 #include <fstream>
 #include <sstream>
 
-#include "sim/load_error.h"
+#include "config/load_error.h"
 
-namespace sim {
+namespace config {
 
 std::string read_text_file(const std::filesystem::path& file, const std::string& what) {
   std::error_code ec;
@@ -29,4 +29,4 @@ std::string read_text_file(const std::filesystem::path& file, const std::string&
   return text;
 }
 
-}  // namespace sim
+}  // namespace config

@@ -1,18 +1,18 @@
-#include "sim/yaml_node.h"
+#include "config/yaml_node.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "sim/load_error.h"
-#include "test_paths.h"
+#include "config/load_error.h"
+#include "scratch_file.h"
 
-namespace sim {
+namespace config {
 namespace {
 
 using ::testing::HasSubstr;
 
 YamlNode parse(const std::string& text) {
-  return YamlNode::load_file(test::write_file(test::scratch_dir("yaml"), "f.yaml", text));
+  return YamlNode::load_file(test::scratch_file("f.yaml", text));
 }
 
 TEST(YamlNode, ReadsTypedValuesWithinRanges) {
@@ -49,4 +49,4 @@ TEST(YamlNode, RejectsTrailingGarbageAndIntegersThatAreNot) {
 }
 
 }  // namespace
-}  // namespace sim
+}  // namespace config

@@ -11,7 +11,7 @@
 #include <string_view>
 #include <vector>
 
-namespace sim {
+namespace config {
 
 // A YAML node that knows where it came from, so that every read can fail
 // with file:line, the dotted field path and what was expected. All numeric
@@ -63,4 +63,4 @@ class YamlNode {
   std::string path_;
 };
 
-}  // namespace sim
+}  // namespace config

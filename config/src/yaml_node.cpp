@@ -1,14 +1,14 @@
-#include "sim/yaml_node.h"
+#include "config/yaml_node.h"
 
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
 
-#include "sim/load_error.h"
-#include "sim/text_file.h"
+#include "config/load_error.h"
+#include "config/text_file.h"
 
-namespace sim {
+namespace config {
 namespace {
 
 std::string join_path(const std::string& path, const std::string& key) {
@@ -211,4 +211,4 @@ Eigen::Isometry3d YamlNode::pose() const {
   return pose;
 }
 
-}  // namespace sim
+}  // namespace config

@@ -1,6 +1,6 @@
-#include "sim/load_error.h"
+#include "config/load_error.h"
 
-namespace sim {
+namespace config {
 namespace {
 
 std::string format(const std::string& file, int line, const std::string& field,
@@ -20,4 +20,4 @@ LoadError::LoadError(std::string file, int line, std::string field, const std::s
       line_(line),
       field_(std::move(field)) {}
 
-}  // namespace sim
+}  // namespace config

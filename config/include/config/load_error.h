@@ -2,7 +2,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace sim {
+namespace config {
 
 // Where a value was read: the error names it when the value is bad.
 struct SourceRef {
@@ -29,4 +29,4 @@ class LoadError : public std::runtime_error {
   std::string field_;
 };
 
-}  // namespace sim
+}  // namespace config

@@ -1,0 +1,24 @@
+# perception: the robot's 3D perception (first paper, sections 3.3-4; second
+# paper, section 3). Robot code: it sees the world only through drivers/
+# messages and never includes or links sim (tests/ checks both).
+add_library(nodsim_perception
+  src/laser_projection.cpp
+  src/floor_classifier.cpp
+  src/virtual_map.cpp
+  src/virtual_maps.cpp
+  src/perception_config.cpp
+  src/cloud_fusion.cpp
+  src/object_detector.cpp)
+target_include_directories(nodsim_perception PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(nodsim_perception PUBLIC nodsim_drivers nodsim_config Eigen3::Eigen nodsim_pcl)
+nodsim_target_settings(nodsim_perception)
+
+nodsim_gtest(perception_test
+  SOURCES
+    test/laser_projection_test.cpp
+    test/floor_classifier_test.cpp
+    test/virtual_map_test.cpp
+    test/cloud_fusion_test.cpp
+    test/object_detector_test.cpp
+  LIBS nodsim_perception
+  LABELS unit)
