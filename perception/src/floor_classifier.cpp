@@ -1,0 +1,58 @@
+#include "perception/floor_classifier.h"
+
+#include <cmath>
+
+namespace perception {
+namespace {
+
+// Slope between two points, or a negative value when they are too close or
+// too far apart to tell, or differ in height by less than a step.
+double slope(const ScanPoint& a, const ScanPoint& b, const FloorConfig& c) {
+  if (b.max_range) return -1.0;
+  const double horizontal = std::hypot(a.p.x() - b.p.x(), a.p.y() - b.p.y());
+  const double vertical = std::fabs(a.p.z() - b.p.z());
+  const double distance = std::hypot(horizontal, vertical);
+  if (distance < c.min_baseline_m || distance > c.max_baseline_m || vertical < c.min_step_m) return -1.0;
+  return std::atan2(vertical, horizontal);
+}
+
+// The nearest neighbour along the scan in direction `step` that is at least
+// the minimum baseline away.
+double slope_along_scan(const std::vector<ScanPoint>& scan, std::size_t i, int step, const FloorConfig& c) {
+  for (long j = static_cast<long>(i) + step; j >= 0 && j < static_cast<long>(scan.size()); j += step) {
+    const ScanPoint& q = scan[static_cast<std::size_t>(j)];
+    if (q.max_range) return -1.0;
+    const double d = (q.p - scan[i].p).norm();
+    if (d > c.max_baseline_m) return -1.0;
+    if (d >= c.min_baseline_m) return slope(scan[i], q, c);
+  }
+  return -1.0;
+}
+
+}  // namespace
+
+std::vector<PointClass> classify_floor(const std::vector<ScanPoint>& scan, const std::vector<ScanPoint>& previous,
+                                       const FloorConfig& c) {
+  std::vector<PointClass> out(scan.size(), PointClass::kObstacle);
+  for (std::size_t i = 0; i < scan.size(); ++i) {
+    const ScanPoint& p = scan[i];
+    if (p.max_range) {
+      out[i] = PointClass::kMaxRange;
+      continue;
+    }
+    if (p.p.z() < -c.below_floor_m) {
+      out[i] = PointClass::kBelowFloor;
+      continue;
+    }
+    if (std::fabs(p.p.z()) > c.height_tolerance_m) continue;  // above the floor: an obstacle
+    // Near floor height: floor unless a neighbour shows a steep surface.
+    double steepest = -1.0;
+    steepest = std::max(steepest, slope_along_scan(scan, i, -1, c));
+    steepest = std::max(steepest, slope_along_scan(scan, i, +1, c));
+    if (i < previous.size()) steepest = std::max(steepest, slope(p, previous[i], c));
+    if (steepest <= c.max_slope_rad) out[i] = PointClass::kFloor;
+  }
+  return out;
+}
+
+}  // namespace perception

@@ -1,0 +1,407 @@
+#include "perception/object_detector.h"
+
+#include <pcl/common/centroid.h>
+#include <pcl/common/common.h>
+#include <pcl/filters/passthrough.h>
+#include <pcl/sample_consensus/method_types.h>
+#include <pcl/sample_consensus/model_types.h>
+#include <pcl/sample_consensus/ransac.h>
+#include <pcl/sample_consensus/sac_model_circle.h>
+
+#include <Eigen/LU>
+#include <pcl/segmentation/extract_clusters.h>
+#include <pcl/segmentation/sac_segmentation.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <memory>
+#include <optional>
+
+#include "neighbour_search.h"
+
+namespace perception {
+namespace {
+
+using Point = pcl::PointXYZRGB;
+using PointCloud = pcl::PointCloud<Point>;
+
+PointCloud::ConstPtr borrow(const PointCloud& cloud) { return PointCloud::ConstPtr(&cloud, [](const PointCloud*) {}); }
+
+struct Floor {
+  bool known = false;
+  Eigen::Vector4d plane = Eigen::Vector4d(0, 0, 1, 0);  // a x + b y + c z + d = 0, c > 0
+  double height_at(double x, double y) const { return -(plane[0] * x + plane[1] * y + plane[3]) / plane[2]; }
+};
+
+// Step 1 (Algorithm 2, lines 2-4). Returns the cloud without its floor.
+PointCloud::Ptr remove_floor(const PointCloud::ConstPtr& cloud, const DetectorConfig& c, Floor* floor) {
+  PointCloud::Ptr out(new PointCloud);
+  if (c.use_known_floor) {
+    // "a plane removal that relies on an a-priori knowledge of plane
+    // equation": cheaper than SAC, and it cannot mistake a wall for the floor.
+    const double limit = c.floor_height_m + c.floor_tolerance_m;
+    pcl::PassThrough<Point> pass;
+    pass.setInputCloud(cloud);
+    pass.setFilterFieldName("z");
+    // PassThrough keeps its limits; "at or below" the limit is floor.
+    pass.setFilterLimits(std::nextafter(static_cast<float>(limit), std::numeric_limits<float>::infinity()),
+                         std::numeric_limits<float>::max());
+    pass.filter(*out);
+    floor->known = true;
+    floor->plane = Eigen::Vector4d(0, 0, 1, -c.floor_height_m);
+    return out;
+  }
+  // "the dominant plane is removed using the SAC Segmentation method": the
+  // floor, so the search is restricted to near-horizontal planes (a kitchen's
+  // largest plane may be a wall). RANSAC scores every hypothesis on every
+  // point, so it runs on the voxel means when there are voxels.
+  PointCloud::ConstPtr sample = cloud;
+  std::optional<detail::SparseVoxels> voxels;
+  if (c.voxel_leaf_m > 0.0) {
+    voxels.emplace(*cloud, c.voxel_leaf_m);
+    sample = borrow(voxels->means());
+  }
+  pcl::SACSegmentation<Point> seg;
+  seg.setOptimizeCoefficients(true);
+  seg.setModelType(pcl::SACMODEL_PERPENDICULAR_PLANE);
+  seg.setAxis(Eigen::Vector3f::UnitZ());
+  seg.setEpsAngle(c.sac_max_tilt_deg * std::numbers::pi / 180.0);
+  seg.setMethodType(pcl::SAC_RANSAC);
+  seg.setDistanceThreshold(c.sac_distance_m);
+  seg.setMaxIterations(c.sac_max_iterations);
+  seg.setInputCloud(sample);
+  pcl::PointIndices inliers;
+  pcl::ModelCoefficients coefficients;
+  seg.segment(inliers, coefficients);
+  if (inliers.indices.empty() || coefficients.values.size() != 4) {
+    *out = *cloud;  // no floor in view (section 3.3: the cloud may be too sparse)
+    return out;
+  }
+  Eigen::Vector4d plane(coefficients.values[0], coefficients.values[1], coefficients.values[2], coefficients.values[3]);
+  plane /= plane.head<3>().norm();
+  if (plane[2] < 0) plane = -plane;
+  floor->known = plane[2] > 1e-6;
+  floor->plane = plane;
+  // The floor and what is below it (noise, or a hole's far side) go.
+  for (const auto& p : *cloud) {
+    if (plane.head<3>().dot(p.getVector3fMap().cast<double>()) + plane[3] > c.sac_distance_m) out->push_back(p);
+  }
+  return out;
+}
+
+struct Circle {
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+  double radius = 0.0;
+  bool from_silhouette = false;
+};
+
+// A point's residual along the line of sight u (where a range sensor's
+// noise is) from the near side of `circle`; v is across the line of sight.
+// The geometric distance to the circle would not do: near the silhouette's
+// edge it hardly changes with depth, so small circles would explain any
+// depth there.
+double depth_residual(const Point& p, const Circle& circle, const Eigen::Vector2d& u, const Eigen::Vector2d& v) {
+  const Eigen::Vector2d d = Eigen::Vector2d(p.x, p.y) - circle.centre;
+  const double db = d.dot(v);
+  return d.dot(u) + std::sqrt(std::max(0.0, circle.radius * circle.radius - db * db));
+}
+
+double depth_residual_sum_of_squares(const pcl::PointCloud<Point>& points, const Circle& circle, const Eigen::Vector2d& u,
+                                     const Eigen::Vector2d& v) {
+  double rss = 0.0;
+  for (const auto& p : points) {
+    const double e = depth_residual(p, circle, u, v);
+    rss += e * e;
+  }
+  return rss;
+}
+
+// The free circle of the header: RANSAC (PCL's SACMODEL_CIRCLE2D), least
+// squares on its inliers, and "most points within circle_inlier of it".
+std::optional<Circle> fit_free_circle(const PointCloud::Ptr& mantle, const DetectorConfig& c) {
+  pcl::SampleConsensusModelCircle2D<Point>::Ptr model(new pcl::SampleConsensusModelCircle2D<Point>(mantle, false));
+  model->setRadiusLimits(c.circle_min_radius_m, c.circle_max_radius_m);
+  pcl::RandomSampleConsensus<Point> ransac(model, c.circle_inlier_m);
+  ransac.setMaxIterations(c.circle_max_iterations);
+  if (!ransac.computeModel()) return std::nullopt;
+  pcl::Indices inliers;
+  ransac.getInliers(inliers);
+  Eigen::VectorXf coefficients;
+  ransac.getModelCoefficients(coefficients);
+  if (inliers.size() >= 3) {
+    Eigen::VectorXf refined;
+    model->optimizeModelCoefficients(inliers, coefficients, refined);
+    if (refined.size() == 3 && refined.allFinite()) coefficients = refined;
+  }
+  if (coefficients.size() != 3) return std::nullopt;
+  Circle circle;
+  circle.centre = Eigen::Vector2d(coefficients[0], coefficients[1]);
+  circle.radius = static_cast<double>(coefficients[2]);
+  if (!(circle.radius >= c.circle_min_radius_m && circle.radius <= c.circle_max_radius_m)) return std::nullopt;
+  const std::size_t fitting = model->countWithinDistance(coefficients, c.circle_inlier_m);
+  if (static_cast<double>(fitting) < c.circle_min_inlier_fraction * static_cast<double>(mantle->size())) {
+    return std::nullopt;
+  }
+  return circle;
+}
+
+// The upright-cylinder completion of the header.
+std::optional<Circle> fit_upright_cylinder(const PointCloud& cluster, double top_z, double closest_distance,
+                                           const DetectorConfig& c) {
+  PointCloud::Ptr mantle(new PointCloud);
+  for (const auto& p : cluster) {
+    if (static_cast<double>(p.z) < top_z - c.circle_top_band_m) mantle->push_back(p);
+  }
+  if (mantle->size() < 5) return std::nullopt;  // too few to tell a circle from noise
+
+  // The silhouette: the mantle across the line of sight, b, and along it, a.
+  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+  for (const auto& p : *mantle) mean += Eigen::Vector2d(p.x, p.y);
+  mean /= static_cast<double>(mantle->size());
+  if (mean.norm() < 1e-6) return std::nullopt;
+  const Eigen::Vector2d u = mean.normalized(), v(-u.y(), u.x());
+  std::vector<double> b;
+  b.reserve(mantle->size());
+  for (const auto& p : *mantle) b.push_back(Eigen::Vector2d(p.x, p.y).dot(v));
+  std::sort(b.begin(), b.end());
+  // Lateral sampling step g: the gap between the columns the sensor's beams
+  // or pixels put on the object (points closer than circle_inlier are one
+  // column: repeated scans of one beam, or a densely sampled surface).
+  std::vector<double> column_centres;
+  for (std::size_t i = 0; i < b.size();) {
+    std::size_t j = i + 1;
+    double sum = b[i];
+    while (j < b.size() && b[j] - b[j - 1] <= c.circle_inlier_m) sum += b[j++];
+    column_centres.push_back(sum / static_cast<double>(j - i));
+    i = j;
+  }
+  std::vector<double> gaps;
+  for (std::size_t i = 1; i < column_centres.size(); ++i) gaps.push_back(column_centres[i] - column_centres[i - 1]);
+  double g = 0.0;
+  if (!gaps.empty()) {
+    std::nth_element(gaps.begin(), gaps.begin() + static_cast<std::ptrdiff_t>(gaps.size() / 2), gaps.end());
+    g = gaps[gaps.size() / 2];
+  }
+  const bool coarse = g > c.circle_inlier_m;
+
+  // A convex object is seen from outside: its axis is farther away than its
+  // nearest visible point. A circle bulging toward the robot is a concave
+  // surface (a corner, the inside of a bowl), not a cylinder.
+  const auto behind = [&](const Circle& circle) { return circle.centre.norm() > closest_distance; };
+
+  // Fine lateral sampling: the free circle decides.
+  if (!coarse) {
+    std::optional<Circle> free = fit_free_circle(mantle, c);
+    if (free && !behind(*free)) free.reset();
+    return free;
+  }
+
+  // Coarse sampling (a laser's beams, centimetres apart): between
+  // neighbouring beams the mantle's sagitta is about the range noise, so the
+  // points alone do not determine the radius (the free fit's comes out
+  // anywhere from 2 to 7 cm for a 3.3 cm can). The silhouette bounds it: the
+  // true edges lie up to one step g beyond the outermost columns, e_l and e_r
+  // in [0, g], so r = (extent + e_l + e_r) / 2 and the lateral centre
+  // b_c = (b_min - e_l + b_max + e_r) / 2. Over that uniform prior the depth
+  // profile weighs each (e_l, e_r) by its Gaussian likelihood (the axis's
+  // depth given r, b_c in closed form: each point puts it
+  // sqrt(r^2 - (b - b_c)^2) behind itself), with the noise estimated from
+  // the best hypothesis; the circle is the posterior mean. With an
+  // uninformative profile that is the silhouette's middle, with a clear one
+  // the profile's fit.
+  constexpr int kSteps = 16;
+  struct Hypothesis {
+    Circle circle;
+    double rss;
+  };
+  std::vector<Hypothesis> hypotheses;
+  hypotheses.reserve((kSteps + 1) * (kSteps + 1));
+  const double extent = b.back() - b.front();
+  for (int i = 0; i <= kSteps; ++i) {
+    for (int j = 0; j <= kSteps; ++j) {
+      const double e_l = g * i / kSteps, e_r = g * j / kSteps;
+      Hypothesis h;
+      h.circle.from_silhouette = true;
+      h.circle.radius = 0.5 * (extent + e_l + e_r);
+      if (h.circle.radius < c.circle_min_radius_m || h.circle.radius > c.circle_max_radius_m) continue;
+      const double b_c = 0.5 * (b.front() - e_l + b.back() + e_r);
+      double a_c = 0.0;
+      for (const auto& p : *mantle) {
+        const Eigen::Vector2d q(p.x, p.y);
+        const double db = q.dot(v) - b_c;
+        a_c += q.dot(u) + std::sqrt(std::max(0.0, h.circle.radius * h.circle.radius - db * db));
+      }
+      a_c /= static_cast<double>(mantle->size());
+      h.circle.centre = a_c * u + b_c * v;
+      h.rss = depth_residual_sum_of_squares(*mantle, h.circle, u, v);
+      hypotheses.push_back(h);
+    }
+  }
+  if (hypotheses.empty()) return std::nullopt;
+  double best = std::numeric_limits<double>::infinity();
+  for (const auto& h : hypotheses) best = std::min(best, h.rss);
+  // Noise from the best hypothesis (2 fitted parameters and the axis's
+  // depth), at least 1 mm so that exact data do not make the weights a spike
+  // on the grid.
+  const double variance = std::max(best / static_cast<double>(mantle->size() - 3), 1e-6);
+  Circle circle;
+  circle.from_silhouette = true;
+  double weight_sum = 0.0;
+  for (const auto& h : hypotheses) {
+    const double w = std::exp(-(h.rss - best) / (2.0 * variance));
+    circle.centre += w * h.circle.centre;
+    circle.radius += w * h.circle.radius;
+    weight_sum += w;
+  }
+  circle.centre /= weight_sum;
+  circle.radius /= weight_sum;
+  std::size_t fitting = 0;
+  for (const auto& p : *mantle) {
+    if (std::fabs(depth_residual(p, circle, u, v)) <= c.circle_silhouette_tolerance_m) ++fitting;
+  }
+  // Not a compact round-ish object otherwise: an edge, a corner, two objects.
+  if (static_cast<double>(fitting) < c.circle_min_inlier_fraction * static_cast<double>(mantle->size())) {
+    return std::nullopt;
+  }
+  if (!behind(circle)) return std::nullopt;
+  return circle;
+}
+
+bool size_fits(const Eigen::Vector3d& size, const DetectorConfig& c) {
+  return (size.array() >= c.min_size_m.array()).all() && (size.array() <= c.max_size_m.array()).all();
+}
+
+}  // namespace
+
+DetectorConfig load_detector_config(const config::YamlNode& n) {
+  n.allow_only({"use_known_floor", "floor_height", "floor_tolerance", "sac_distance", "sac_max_iterations",
+                "sac_max_tilt_deg", "voxel_leaf", "cluster_tolerance", "min_cluster_points", "max_cluster_points",
+                "min_size", "max_size", "extend_to_floor", "complete_upright_cylinders", "circle_inlier",
+                "circle_min_inlier_fraction", "circle_min_radius", "circle_max_radius", "circle_top_band",
+                "circle_max_iterations", "circle_silhouette_tolerance"});
+  DetectorConfig c;
+  c.use_known_floor = n.boolean_or("use_known_floor", c.use_known_floor);
+  c.floor_height_m = n.number_or("floor_height", c.floor_height_m, -10.0, 10.0, "m");
+  c.floor_tolerance_m = n.number_or("floor_tolerance", c.floor_tolerance_m, 0.0, 1.0, "m");
+  c.sac_distance_m = n.number_or("sac_distance", c.sac_distance_m, 0.001, 1.0, "m");
+  if (const auto v = n.optional("sac_max_iterations")) c.sac_max_iterations = static_cast<int>(v->integer(1, 100000));
+  c.sac_max_tilt_deg = n.number_or("sac_max_tilt_deg", c.sac_max_tilt_deg, 0.0, 90.0, "deg");
+  c.voxel_leaf_m = n.number_or("voxel_leaf", c.voxel_leaf_m, 0.0, 1.0, "m");
+  if (c.voxel_leaf_m > 0.0 && c.voxel_leaf_m < 0.002) n["voxel_leaf"].fail("0 (off) or at least 0.002 m");
+  c.cluster_tolerance_m = n.number_or("cluster_tolerance", c.cluster_tolerance_m, 0.001, 10.0, "m");
+  if (const auto v = n.optional("min_cluster_points")) c.min_cluster_points = static_cast<int>(v->integer(1, 100000000));
+  if (const auto v = n.optional("max_cluster_points")) c.max_cluster_points = static_cast<int>(v->integer(1, 100000000));
+  if (c.max_cluster_points < c.min_cluster_points) n["max_cluster_points"].fail("a value no smaller than min_cluster_points");
+  if (const auto v = n.optional("min_size")) c.min_size_m = v->vector3(0.0, 100.0, "m");
+  if (const auto v = n.optional("max_size")) c.max_size_m = v->vector3(0.0, 100.0, "m");
+  if ((c.max_size_m.array() < c.min_size_m.array()).any()) n["max_size"].fail("each side no smaller than min_size's");
+  c.extend_to_floor = n.boolean_or("extend_to_floor", c.extend_to_floor);
+  c.complete_upright_cylinders = n.boolean_or("complete_upright_cylinders", c.complete_upright_cylinders);
+  c.circle_inlier_m = n.number_or("circle_inlier", c.circle_inlier_m, 0.0001, 1.0, "m");
+  c.circle_min_inlier_fraction = n.number_or("circle_min_inlier_fraction", c.circle_min_inlier_fraction, 0.0, 1.0, "");
+  c.circle_min_radius_m = n.number_or("circle_min_radius", c.circle_min_radius_m, 0.001, 10.0, "m");
+  c.circle_max_radius_m = n.number_or("circle_max_radius", c.circle_max_radius_m, 0.001, 10.0, "m");
+  if (c.circle_max_radius_m < c.circle_min_radius_m) n["circle_max_radius"].fail("a value no smaller than circle_min_radius");
+  c.circle_top_band_m = n.number_or("circle_top_band", c.circle_top_band_m, 0.0, 1.0, "m");
+  c.circle_silhouette_tolerance_m =
+      n.number_or("circle_silhouette_tolerance", c.circle_silhouette_tolerance_m, 0.0001, 1.0, "m");
+  if (const auto v = n.optional("circle_max_iterations")) c.circle_max_iterations = static_cast<int>(v->integer(1, 100000));
+  return c;
+}
+
+std::vector<DetectedObject> detect_objects(const pcl::PointCloud<pcl::PointXYZRGB>& input, const DetectorConfig& c) {
+  std::vector<DetectedObject> objects;
+  Floor floor;
+  const PointCloud::Ptr above = remove_floor(borrow(input), c, &floor);
+  if (above->empty()) return objects;
+
+  // Step 2: "clusters of unconnected points are extracted ... using the
+  // euclidean cluster extraction method". k accumulated clouds repeat the
+  // same surfaces k times and a stereo surface has a point every few
+  // millimetres, so the extraction runs on one mean point per voxel (its
+  // radius queries, not the points, are the cost); each cluster is then
+  // measured on all of its points, the point-count range included.
+  std::optional<detail::SparseVoxels> voxels;
+  PointCloud::ConstPtr nodes = above;
+  if (c.voxel_leaf_m > 0.0) {
+    voxels.emplace(*above, c.voxel_leaf_m);
+    nodes = borrow(voxels->means());
+  }
+  // Radius queries from a grid, not FLANN's kd-tree (neighbour_search.h).
+  const auto tree = std::make_shared<detail::GridSearch>(c.cluster_tolerance_m, 1.0);
+  tree->setInputCloud(nodes);
+  std::vector<pcl::PointIndices> clusters;
+  pcl::EuclideanClusterExtraction<Point> extraction;
+  extraction.setClusterTolerance(c.cluster_tolerance_m);
+  extraction.setMinClusterSize(voxels ? 1 : static_cast<pcl::uindex_t>(c.min_cluster_points));
+  extraction.setMaxClusterSize(voxels ? std::numeric_limits<pcl::uindex_t>::max()
+                                      : static_cast<pcl::uindex_t>(c.max_cluster_points));
+  extraction.setSearchMethod(tree);
+  extraction.setInputCloud(nodes);
+  extraction.extract(clusters);
+
+  std::vector<int> label(nodes->size(), -1);
+  for (std::size_t k = 0; k < clusters.size(); ++k) {
+    for (const auto i : clusters[k].indices) label[static_cast<std::size_t>(i)] = static_cast<int>(k);
+  }
+  std::vector<pcl::Indices> members(clusters.size());
+  for (std::size_t i = 0; i < above->size(); ++i) {
+    const int l = label[voxels ? voxels->voxel_of()[i] : i];
+    if (l >= 0) members[static_cast<std::size_t>(l)].push_back(static_cast<pcl::index_t>(i));
+  }
+
+  PointCloud cluster;
+  for (const pcl::Indices& indices : members) {
+    if (indices.size() < static_cast<std::size_t>(c.min_cluster_points) ||
+        indices.size() > static_cast<std::size_t>(c.max_cluster_points)) {
+      continue;  // noise, or more than any object
+    }
+    // Step 3 (lines 6-20): the cluster's points, its closest point, its box.
+    cluster.clear();
+    for (const auto i : indices) cluster.push_back((*above)[static_cast<std::size_t>(i)]);
+    Point lo, hi;
+    pcl::getMinMax3D(cluster, lo, hi);
+    DetectedObject o;
+    o.min = lo.getVector3fMap().cast<double>();
+    o.max = hi.getVector3fMap().cast<double>();
+    if (((o.max - o.min).array() > c.max_size_m.array()).any()) {
+      continue;  // larger than any object already (walls, furniture): skip the fit
+    }
+    Eigen::Vector4f centroid = Eigen::Vector4f::Zero();
+    pcl::compute3DCentroid(cluster, centroid);
+    o.centroid = centroid.head<3>().cast<double>();
+    o.points = cluster.size();
+    o.closest_distance_m = std::numeric_limits<double>::infinity();
+    for (const auto& p : cluster) {
+      o.closest_distance_m = std::min(o.closest_distance_m, std::hypot(static_cast<double>(p.x), static_cast<double>(p.y)));
+    }
+
+    // Completions (header comment).
+    if (c.extend_to_floor && floor.known) {
+      const double floor_z = floor.height_at(o.centroid.x(), o.centroid.y());
+      if (o.min.z() <= floor_z + c.floor_tolerance_m + c.cluster_tolerance_m) o.min.z() = floor_z;
+    }
+    if (c.complete_upright_cylinders) {
+      if (const auto circle = fit_upright_cylinder(cluster, o.max.z(), o.closest_distance_m, c)) {
+        o.cylinder_fit = true;
+        o.radius_from_silhouette = circle->from_silhouette;
+        o.radius_m = circle->radius;
+        o.min.head<2>() = circle->centre.array() - circle->radius;
+        o.max.head<2>() = circle->centre.array() + circle->radius;
+        o.centroid.head<2>() = circle->centre;
+        o.centroid.z() = 0.5 * (o.min.z() + o.max.z());
+      }
+    }
+    // Step 4 (line 21): the object's size within the user's range.
+    if (!size_fits(o.max - o.min, c)) continue;
+    objects.push_back(o);
+  }
+  std::stable_sort(objects.begin(), objects.end(), [](const DetectedObject& a, const DetectedObject& b) {
+    return a.closest_distance_m < b.closest_distance_m;
+  });
+  return objects;
+}
+
+}  // namespace perception

@@ -1,0 +1,115 @@
+#include "perception/virtual_map.h"
+
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+namespace perception {
+
+PoseShift pose_shift(const drivers::Pose2D& previous, const drivers::Pose2D& current) {
+  // The transform from the previous base frame into the current one.
+  const double c = std::cos(current.yaw_rad), s = std::sin(current.yaw_rad);
+  const double tx = previous.x_m - current.x_m, ty = previous.y_m - current.y_m;
+  PoseShift out;
+  out.dtheta_rad = std::remainder(previous.yaw_rad - current.yaw_rad, 2 * std::numbers::pi);
+  out.dx_m = c * tx + s * ty;
+  out.dy_m = -s * tx + c * ty;
+  return out;
+}
+
+VirtualMap::VirtualMap(MapType type, const MapConfig& config) : type_(type), config_(config) {
+  const double n = config.aperture_rad / config.resolution_rad;
+  if (!(config.resolution_rad > 0) || !(config.aperture_rad > 0) || config.aperture_rad > 2 * std::numbers::pi + 1e-9 ||
+      n > 100000) {
+    throw std::invalid_argument("VirtualMap: aperture must be in (0, 360] deg with a positive resolution");
+  }
+  points_.resize(static_cast<std::size_t>(std::lround(n)));
+  clear();
+}
+
+MapPoint VirtualMap::dummy(int bin) const {
+  MapPoint p;
+  p.theta_rad = bin_angle(bin);
+  p.d_m = type_ == MapType::kObstacle ? config_.max_range_m : 0.0;
+  p.x_m = p.d_m * std::cos(p.theta_rad);
+  p.y_m = p.d_m * std::sin(p.theta_rad);
+  return p;
+}
+
+void VirtualMap::clear() {
+  for (int b = 0; b < size(); ++b) points_[static_cast<std::size_t>(b)] = dummy(b);
+}
+
+int VirtualMap::bin_of(double theta_rad) const {
+  const double half = config_.aperture_rad / 2;
+  const double t = std::remainder(theta_rad, 2 * std::numbers::pi);
+  if (t < -half || t >= half) {
+    // A full circle wraps; a narrower aperture ends.
+    if (config_.aperture_rad < 2 * std::numbers::pi - 1e-9) return -1;
+  }
+  int b = static_cast<int>(std::floor((t + half) / config_.resolution_rad));
+  const int n = size();
+  if (config_.aperture_rad >= 2 * std::numbers::pi - 1e-9) b = ((b % n) + n) % n;
+  return b >= 0 && b < n ? b : -1;
+}
+
+double VirtualMap::bin_angle(int bin) const {
+  return -config_.aperture_rad / 2 + (bin + 0.5) * config_.resolution_rad;
+}
+
+bool VirtualMap::better(double d_new, double d_old) const {
+  return type_ == MapType::kObstacle ? d_new <= d_old : d_new >= d_old;
+}
+
+void VirtualMap::insert(const Eigen::Vector3d& p) {
+  const double d = std::hypot(p.x(), p.y());
+  const double theta = std::atan2(p.y(), p.x());
+  const int b = bin_of(theta);
+  if (b < 0) return;
+  MapPoint& slot = points_[static_cast<std::size_t>(b)];
+  if (!slot.dummy && !better(d, slot.d_m)) return;
+  if (slot.dummy && type_ == MapType::kObstacle && d > config_.max_range_m) return;
+  slot = MapPoint{p.x(), p.y(), p.z(), d, theta, 0, false};
+}
+
+void VirtualMap::transform(const PoseShift& shift) {
+  if (shift.is_zero()) return;  // standing still: steps 1 and 2 are skipped (section 4.4)
+  scratch_.resize(points_.size());
+  for (int b = 0; b < size(); ++b) scratch_[static_cast<std::size_t>(b)] = dummy(b);
+  const double c = std::cos(shift.dtheta_rad), s = std::sin(shift.dtheta_rad);
+  for (const MapPoint& p : points_) {
+    if (p.dummy || p.transformations + 1 > config_.max_transformations) continue;
+    MapPoint q = p;
+    q.x_m = c * p.x_m - s * p.y_m + shift.dx_m;  // equation (4)
+    q.y_m = s * p.x_m + c * p.y_m + shift.dy_m;
+    q.d_m = std::hypot(q.x_m, q.y_m);
+    q.theta_rad = std::atan2(q.y_m, q.x_m);
+    ++q.transformations;
+    const int b = bin_of(q.theta_rad);
+    if (b < 0) continue;
+    MapPoint& slot = scratch_[static_cast<std::size_t>(b)];
+    if (slot.dummy || better(q.d_m, slot.d_m)) slot = q;
+  }
+  points_.swap(scratch_);
+}
+
+int VirtualMap::measured() const {
+  int n = 0;
+  for (const auto& p : points_) n += !p.dummy;
+  return n;
+}
+
+drivers::LaserScan VirtualMap::as_scan(drivers::TimeNs stamp_ns) const {
+  drivers::LaserScan scan;
+  scan.stamp_ns = stamp_ns;
+  scan.frame = "base_link";
+  scan.angle_min_rad = bin_angle(0);
+  scan.angle_increment_rad = config_.resolution_rad;
+  scan.range_min_m = 0.01;  // a structure map's 0 m dummies read as invalid
+  scan.range_max_m = config_.max_range_m;
+  scan.ranges_m.reserve(points_.size());
+  for (const auto& p : points_) scan.ranges_m.push_back(static_cast<float>(p.d_m));
+  return scan;
+}
+
+}  // namespace perception

@@ -1,0 +1,46 @@
+#include "perception/virtual_maps.h"
+
+#include <cmath>
+
+namespace perception {
+
+VirtualMaps::VirtualMaps(const VirtualMapsConfig& config)
+    : config_(config), obstacles_(MapType::kObstacle, config.obstacle_map), structure_(MapType::kStructure, config.structure_map) {}
+
+void VirtualMaps::update(const drivers::LaserScan& scan, const drivers::Pose2D& odom) {
+  if (has_previous_) {
+    const PoseShift shift = pose_shift(previous_odom_, odom);
+    obstacles_.transform(shift);
+    structure_.transform(shift);
+    // The previous scan serves the floor neighbourhood, so it moves too.
+    const double c = std::cos(shift.dtheta_rad), s = std::sin(shift.dtheta_rad);
+    for (auto& q : previous_) q.p = Eigen::Vector3d(c * q.p.x() - s * q.p.y() + shift.dx_m, s * q.p.x() + c * q.p.y() + shift.dy_m, q.p.z());
+  }
+  current_ = project_scan(scan, config_.mount);
+  classes_ = classify_floor(current_, previous_, config_.floor);
+  const Eigen::Vector3d& origin = config_.mount.translation;  // the mirror centre: eq. (3)'s t_s
+  for (std::size_t i = 0; i < current_.size(); ++i) {
+    const Eigen::Vector3d& p = current_[i].p;
+    switch (classes_[i]) {
+      case PointClass::kMaxRange:
+      case PointClass::kFloor:
+        break;
+      case PointClass::kObstacle:
+        if (p.z() <= config_.corridor.max_height_m) obstacles_.insert(p);
+        break;
+      case PointClass::kBelowFloor: {
+        // Where the beam crossed the floor plane: the stair's edge (section 4.2, Fig. 4's red cross).
+        const double t = origin.z() / (origin.z() - p.z());
+        obstacles_.insert(origin + t * (p - origin));
+        break;
+      }
+    }
+    if (classes_[i] != PointClass::kMaxRange) structure_.insert(p);
+  }
+  previous_.swap(current_);
+  current_ = previous_;  // keep the last scan readable
+  previous_odom_ = odom;
+  has_previous_ = true;
+}
+
+}  // namespace perception

@@ -19,7 +19,7 @@ struct LmsConfig {
   double max_range_m = 8.0;             // 8, 32 or 80 (m); also the no-return reading
   double range_resolution_m = 0.001;    // 0.001 (mm mode) or 0.01 (cm mode)
   double min_range_m = 0.05;            // closer returns read as the minimum (m)
-  double range_sigma_m = 0.01;          // Gaussian range noise (m)
+  double range_sigma_m = 0.005;         // Gaussian range noise (m): the LMS 200's 1-sigma statistical error in mm mode
   double range_bias_m = 0.0;            // systematic range offset (m)
   // Dropouts (section 2): the return signal is reflectivity * cos(incidence)^k,
   // k = 1 for diffuse surfaces and round_metal_exponent for polished round

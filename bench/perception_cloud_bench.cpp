@@ -1,0 +1,251 @@
+// The fused-cloud cycle (second paper, section 3.2, Algorithm 1) and the
+// object detection on it (section 3.3, Algorithm 2), stage by stage and
+// whole, on what the simulator produced in the kitchen: the Pioneer at
+// (0.5, 0) facing +x, the default sensors (a 320 x 240 stereo frame and
+// ~15 laser scans per 5 Hz cycle). One core: no threads anywhere.
+// Target (the issue): one cycle (laser + stereo, k = 5, ICP, clustering)
+// within 50 ms.
+#include <benchmark/benchmark.h>
+
+#include <filesystem>
+#include <memory>
+#include <vector>
+
+#include "perception/cloud_fusion.h"
+#include "perception/object_detector.h"
+#include "sim/package_resolver.h"
+#include "sim/robot_model.h"
+#include "sim/scheduler.h"
+#include "sim/sim_sensors.h"
+#include "sim/world.h"
+#include "sim/world_model.h"
+
+namespace {
+
+using perception::Cloud;
+using perception::CloudFusion;
+using perception::TimedScan;
+
+// Six consecutive cycles' inputs: enough for a full FIFO (k = 5) plus one.
+struct Inputs {
+  std::vector<drivers::StereoFrame> frames;
+  std::vector<std::vector<TimedScan>> scans;  // since the previous frame
+  std::vector<drivers::Pose2D> odometry;      // at each frame
+};
+
+// view 0: at (0.5, 0) facing +x, toward the cabinets. Their white fronts
+// are textureless: the block matcher finds no depth there and the camera
+// contributes (almost) nothing. view 1: the same spot facing -x, toward the
+// painted west wall and the table, where the stereo cloud is dense.
+Inputs record(int view) {
+  const std::filesystem::path src = NODSIM_SOURCE_DIR;
+  const sim::PackageResolver resolver({src / "robots", src / "worlds"});
+  const sim::WorldModel world = sim::load_world(src / "worlds/kitchen.yaml", resolver);
+  const sim::RobotModel robot = sim::load_robot(src / "robots/pioneer3dx/robot.yaml", resolver);
+  sim::World w(world, &robot, {{0.5, 0.0, view == 0 ? 0.0 : 3.14159265358979}, 0.0});
+  sim::SimSensors sensors(&w, sim::SensorsConfig{}, 1, 1);
+  sim::Scheduler scheduler;
+  scheduler.add_periodic("physics", w.step_ns(), w.step_ns(), [&](const sim::Tick&) { w.step(); });
+  sensors.register_clients(&scheduler, w.step_ns());
+  Inputs out;
+  std::vector<TimedScan> pending;
+  scheduler.add_periodic("record", w.step_ns(), w.step_ns(), [&](const sim::Tick&) {
+    drivers::LaserScan s;
+    while (sensors.laser().next_scan(&s)) pending.push_back({s, sensors.base().odometry().pose});
+    drivers::StereoFrame f;
+    while (sensors.stereo().next_frame(&f)) {
+      out.frames.push_back(std::move(f));
+      out.scans.push_back(std::move(pending));
+      out.odometry.push_back(sensors.base().odometry().pose);
+      pending.clear();
+    }
+  });
+  // The first frame comes at t = 0 without scans; skip it and keep six.
+  scheduler.run_until(1300 * drivers::kNsPerMillisecond);
+  out.frames.erase(out.frames.begin());
+  out.scans.erase(out.scans.begin());
+  out.odometry.erase(out.odometry.begin());
+  out.frames.resize(6);
+  out.scans.resize(6);
+  out.odometry.resize(6);
+  return out;
+}
+
+const Inputs& inputs(int view) {
+  static const Inputs views[2] = {record(0), record(1)};
+  return views[view];
+}
+
+CloudFusion make_fusion() {
+  return CloudFusion(perception::FusionConfig{}, perception::CameraMount{}, perception::LaserMount{});
+}
+
+// A fusion whose FIFO holds the first k - 1 cycles; the next is inputs()[k - 1].
+std::unique_ptr<CloudFusion> primed_fusion(const Inputs& in) {
+  auto fusion = std::make_unique<CloudFusion>(perception::FusionConfig{}, perception::CameraMount{}, perception::LaserMount{});
+  const auto k = static_cast<std::size_t>(fusion->config().k);
+  for (std::size_t i = 0; i + 1 < k; ++i) fusion->cycle(in.frames[i], in.scans[i], in.odometry[i]);
+  return fusion;
+}
+
+// Algorithm 1, lines 3-8 for the camera: NaN removal, near/far cut, SOR, base_link.
+void BM_Cloud_StereoToBase(benchmark::State& state) {
+  const Inputs& in = inputs(static_cast<int>(state.range(0)));
+  const CloudFusion fusion = make_fusion();
+  perception::FusionStats stats;
+  for (auto _ : state) benchmark::DoNotOptimize(fusion.stereo_to_base(in.frames[0], &stats));
+  state.counters["pixels"] = static_cast<double>(stats.stereo_pixels);
+  state.counters["valid"] = static_cast<double>(stats.stereo_valid);
+  state.counters["in_range"] = static_cast<double>(stats.stereo_in_range);
+  state.counters["after_sor"] = static_cast<double>(stats.stereo_filtered);
+}
+
+// The same without SOR (the paper: "the execution time almost halves by
+// avoiding statistical outlier removal").
+void BM_Cloud_StereoToBaseWithoutSor(benchmark::State& state) {
+  const Inputs& in = inputs(static_cast<int>(state.range(0)));
+  perception::FusionConfig config;
+  config.sor_enabled = false;
+  const CloudFusion fusion(config, perception::CameraMount{}, perception::LaserMount{});
+  for (auto _ : state) benchmark::DoNotOptimize(fusion.stereo_to_base(in.frames[0], nullptr));
+}
+
+// Lines 2-3 and 9 for the laser: equation (3) per scan, odometry shift,
+// fusion with priority to the laser.
+void BM_Cloud_LaserProjectionAndFusion(benchmark::State& state) {
+  const Inputs& in = inputs(static_cast<int>(state.range(0)));
+  const CloudFusion fusion = make_fusion();
+  const Cloud::Ptr stereo = fusion.stereo_to_base(in.frames[0], nullptr);
+  perception::FusionStats stats;
+  for (auto _ : state) {
+    const Cloud::Ptr laser = fusion.laser_to_base(in.scans[0], in.odometry[0], &stats);
+    benchmark::DoNotOptimize(fusion.fuse(*laser, *stereo, &stats));
+  }
+  state.counters["scans"] = static_cast<double>(in.scans[0].size());
+  state.counters["laser"] = static_cast<double>(stats.laser_points);
+  state.counters["stereo_kept"] = static_cast<double>(stats.stereo_fused);
+}
+
+// Lines 16-19 for one past cloud: the current cloud's voxel grid and
+// kd-trees, ICP of the previous cycle's voxels and the correspondence check.
+void BM_Cloud_VoxelAndIcpOnePast(benchmark::State& state) {
+  const Inputs& in = inputs(static_cast<int>(state.range(0)));
+  const CloudFusion fusion = make_fusion();
+  const auto fused = [&](std::size_t i) {
+    return fusion.fuse(*fusion.laser_to_base(in.scans[i], in.odometry[i], nullptr),
+                       *fusion.stereo_to_base(in.frames[i], nullptr), nullptr);
+  };
+  const Cloud::Ptr past_voxels = fusion.downsample(*fused(0));
+  const Cloud::Ptr current = fused(1);
+  const Eigen::Isometry3d guess =
+      perception::pose_to_isometry(in.odometry[1]).inverse() * perception::pose_to_isometry(in.odometry[0]);
+  perception::Registration r;
+  std::size_t voxels = 0;
+  for (auto _ : state) {
+    const Cloud::Ptr current_voxels = fusion.downsample(*current);
+    const perception::RegistrationTarget target = fusion.prepare_target(current_voxels);
+    r = fusion.register_past(*past_voxels, guess, target);
+    voxels = current_voxels->size();
+    benchmark::DoNotOptimize(r);
+  }
+  state.counters["voxels"] = static_cast<double>(voxels);
+  state.counters["past_voxels"] = static_cast<double>(past_voxels->size());
+  state.counters["fraction"] = r.correspondence_fraction;
+  state.counters["accepted"] = r.accepted ? 1.0 : 0.0;
+}
+
+// The whole of Algorithm 1 with a full FIFO: each iteration is the cycle
+// after k - 1 others (the inputs rotate, so ICP always meets other clouds).
+void BM_Cloud_FullCycleK5(benchmark::State& state) {
+  const Inputs& in = inputs(static_cast<int>(state.range(0)));
+  const auto fusion = primed_fusion(in);
+  std::size_t i = static_cast<std::size_t>(fusion->config().k) - 1;
+  for (auto _ : state) {
+    const std::size_t j = i++ % in.frames.size();
+    benchmark::DoNotOptimize(fusion->cycle(in.frames[j], in.scans[j], in.odometry[j]).size());
+  }
+  const perception::FusionStats& s = fusion->stats();
+  state.counters["fused"] = static_cast<double>(s.fused);
+  state.counters["output"] = static_cast<double>(s.output);
+  state.counters["accepted"] = static_cast<double>(s.past_accepted);
+  state.counters["rejected"] = static_cast<double>(s.past_rejected);
+}
+
+// Algorithm 2 on the accumulated cloud of a k = 5 cycle.
+void BM_Cloud_Detect(benchmark::State& state) {
+  const Inputs& in = inputs(static_cast<int>(state.range(0)));
+  const auto fusion = primed_fusion(in);
+  const std::size_t k = static_cast<std::size_t>(fusion->config().k) - 1;
+  const Cloud cloud = fusion->cycle(in.frames[k], in.scans[k], in.odometry[k]);
+  const perception::DetectorConfig config;
+  std::size_t objects = 0;
+  for (auto _ : state) {
+    const auto found = perception::detect_objects(cloud, config);
+    objects = found.size();
+    benchmark::DoNotOptimize(found.data());
+  }
+  state.counters["points"] = static_cast<double>(cloud.size());
+  state.counters["objects"] = static_cast<double>(objects);
+}
+
+// The issue's target: one fused-cloud cycle with k = 5 and the detection.
+void BM_Cloud_CycleAndDetect(benchmark::State& state) {
+  const Inputs& in = inputs(static_cast<int>(state.range(0)));
+  const auto fusion = primed_fusion(in);
+  const perception::DetectorConfig config;
+  std::size_t i = static_cast<std::size_t>(fusion->config().k) - 1;
+  for (auto _ : state) {
+    const std::size_t j = i++ % in.frames.size();
+    const auto found = perception::detect_objects(fusion->cycle(in.frames[j], in.scans[j], in.odometry[j]), config);
+    benchmark::DoNotOptimize(found.data());
+  }
+}
+
+BENCHMARK(BM_Cloud_StereoToBase)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Cloud_StereoToBaseWithoutSor)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Cloud_LaserProjectionAndFusion)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Cloud_VoxelAndIcpOnePast)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Cloud_FullCycleK5)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Cloud_Detect)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Cloud_CycleAndDetect)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+namespace {
+void BM_Tmp_Windows(benchmark::State& state) {
+  const Inputs& in = inputs(1);
+  const auto& f = in.frames[0];
+  const int w = static_cast<int>(f.width), h = static_cast<int>(f.height);
+  std::size_t hist[30] = {};
+  for (auto _ : state) {
+    for (int v = 0; v < h; ++v) for (int u = 0; u < w; ++u) {
+      if (!std::isfinite(f.cloud.points[static_cast<std::size_t>(v * w + u)].z)) continue;
+      int n = 0;
+      for (int y = std::max(0, v - 2); y <= std::min(h - 1, v + 2); ++y) for (int x = std::max(0, u - 2); x <= std::min(w - 1, u + 2); ++x) n += std::isfinite(f.cloud.points[static_cast<std::size_t>(y * w + x)].z);
+      ++hist[n];
+    }
+  }
+  for (int i = 0; i < 26; ++i) state.counters["n" + std::to_string(i)] = static_cast<double>(hist[i]);
+}
+BENCHMARK(BM_Tmp_Windows)->Iterations(1);
+void BM_Tmp_CycleDetect(benchmark::State& state) {
+  const Inputs& in = inputs(static_cast<int>(state.range(0)));
+  perception::FusionConfig fc;
+  fc.sor_enabled = state.range(1) != 0;
+  auto fusion = std::make_unique<CloudFusion>(fc, perception::CameraMount{}, perception::LaserMount{});
+  for (std::size_t i = 0; i < 4; ++i) fusion->cycle(in.frames[i], in.scans[i], in.odometry[i]);
+  perception::DetectorConfig config;
+  config.voxel_leaf_m = static_cast<double>(state.range(2)) / 1000.0;
+  std::size_t i = 4;
+  double points = 0, objects = 0;
+  for (auto _ : state) {
+    const std::size_t j = i++ % in.frames.size();
+    const auto& cloud = fusion->cycle(in.frames[j], in.scans[j], in.odometry[j]);
+    const auto found = perception::detect_objects(cloud, config);
+    points = static_cast<double>(cloud.size());
+    objects = static_cast<double>(found.size());
+  }
+  state.counters["points"] = points;
+  state.counters["objects"] = objects;
+}
+BENCHMARK(BM_Tmp_CycleDetect)->Args({1, 1, 10})->Args({1, 0, 10})->Args({1, 1, 20})->Args({1, 0, 20})->Args({0, 1, 10})->Unit(benchmark::kMillisecond);
+}  // namespace

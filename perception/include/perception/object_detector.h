@@ -1,0 +1,119 @@
+#pragma once
+// Object detection on the fused cloud: Algorithm 2 of the second paper
+// ("A Viewpoint Planning and Navigation Algorithm for Mobile Robots using
+// Depth Images", section 3.3). Objects are clusters of points standing on
+// the floor whose bounding box fits the configured size range.
+//
+// Steps: (1) remove the floor, either the known plane z = floor_height
+// (points at or below floor_height + floor_tolerance go) or the dominant
+// horizontal plane found by SAC segmentation; (2) Euclidean cluster
+// extraction (PCL's), linking the mean points of voxel_leaf voxels rather
+// than the points themselves: k accumulated clouds repeat each surface k
+// times, a stereo surface has a point every few millimetres, and the
+// extraction's cost is its radius queries; (3) per cluster, on all of its
+// points: the point count (within [min_cluster_points, max_cluster_points]),
+// the centroid, the axis-aligned bounding box (pcl::getMinMax3D) and the
+// closest point's horizontal distance to the base origin; (4) keep the
+// clusters whose box fits [min_size, max_size].
+//
+// Completions, for the parts of an object the sensors cannot see:
+// - A cluster whose lowest point is within floor_tolerance + cluster_tolerance
+//   of the floor stands on it (section 3.3: "point clusters lying on the
+//   ground plane"); its box is extended down to the floor that step (1) cut
+//   away (extend_to_floor).
+// - Upright cylinders (cans, bottles, table legs) are seen from one side
+//   only, so their points cover the near half of the mantle: the centroid of
+//   those points lies about 2r/pi in front of the axis and the box is half
+//   as deep as the object. With complete_upright_cylinders, a circle is
+//   fitted to the cluster's x, y, leaving out the points of a flat top
+//   (within circle_top_band of the highest point: they lie inside the
+//   circle, not on it). When a circle explains the cluster (see below), with
+//   a radius in [circle_min_radius, circle_max_radius] and its centre behind
+//   the visible points as seen from the robot, the object becomes that
+//   cylinder: centroid x, y = the circle's centre, centroid z = the box's
+//   middle, box x, y = centre -+ radius, cylinder_fit = true.
+//   Which circle: the free fit is PCL's SACMODEL_CIRCLE2D with RANSAC, then
+//   least squares on its inliers, and it explains the cluster when at least
+//   circle_min_inlier_fraction of the points lie within circle_inlier of it.
+//   That needs the mantle's curvature to stand out of the noise across the
+//   points' lateral spacing. It does for stereo points (pixels a millimetre
+//   apart), not for a laser's: at 1.3 m the LMS's 1 degree beams are 2.1 cm
+//   apart, so a 6.6 cm can gets three columns of points, and between
+//   neighbouring columns its mantle bends by 7.5 mm, about the range noise:
+//   in the simulated runs a free radius came out anywhere from 2 to 7 cm.
+//   So when the cluster's
+//   lateral sampling step g (the median gap between its columns of points
+//   across the line of sight; points closer than circle_inlier are one
+//   column) exceeds circle_inlier, the silhouette bounds the circle instead:
+//   the true edges lie within one step beyond the outermost columns, so the
+//   radius is in [extent / 2, extent / 2 + g]. Over that uniform prior, each
+//   hypothesis of edges (radius, lateral centre; the axis's depth then in
+//   closed form) is weighed by the Gaussian likelihood of the points' depth
+//   residuals along the line of sight, where a range sensor's noise is; the
+//   circle is the posterior mean: the silhouette's middle when the depths say
+//   nothing, their fit when they do. It must have circle_min_inlier_fraction
+//   of the points within circle_silhouette_tolerance in depth (the range
+//   noise, not the fit's precision); radius_from_silhouette marks it. Its
+//   limit: a small box seen face-on through coarse samples looks much the
+//   same, and is completed as a cylinder about as deep as it is wide.
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+
+#include <Eigen/Core>
+#include <cstddef>
+#include <vector>
+
+#include "config/yaml_node.h"
+
+namespace perception {
+
+struct DetectorConfig {
+  // Step 1 (Algorithm 2, lines 2-4).
+  bool use_known_floor = true;     // a-priori plane (fast) instead of SAC segmentation
+  double floor_height_m = 0.0;     // the known floor in base_link (m)
+  double floor_tolerance_m = 0.02; // points at or below floor_height + this are floor (m)
+  double sac_distance_m = 0.02;    // SAC plane inlier distance (m)
+  int sac_max_iterations = 200;    // SAC iterations (iterations)
+  double sac_max_tilt_deg = 10.0;  // the SAC plane is the floor: at most this far from horizontal (deg)
+  double voxel_leaf_m = 0.02;      // the clustering links voxel means, not points; 0 = points (m)
+  // Step 2 (line 5).
+  double cluster_tolerance_m = 0.05;  // neighbours closer than this join a cluster (m)
+  int min_cluster_points = 15;        // smaller clusters are noise (points)
+  int max_cluster_points = 200000;    // larger ones are not objects (points)
+  // Step 4 (line 21: "cluster satisfies user settings").
+  Eigen::Vector3d min_size_m{0.02, 0.02, 0.03};  // bounding box, x y z (m)
+  Eigen::Vector3d max_size_m{1.0, 1.0, 1.2};     // (m)
+  // Completions (see above).
+  bool extend_to_floor = true;
+  bool complete_upright_cylinders = true;
+  double circle_inlier_m = 0.005;            // a point within this of the circle fits it (m)
+  double circle_min_inlier_fraction = 0.7;   // "most points" (1)
+  double circle_min_radius_m = 0.01;         // (m)
+  double circle_max_radius_m = 0.3;          // (m)
+  double circle_top_band_m = 0.01;           // points this close below the top are its flat face (m)
+  int circle_max_iterations = 200;           // RANSAC iterations (iterations)
+  double circle_silhouette_tolerance_m = 0.02;  // a point within this of a silhouette circle fits it: 2 sigma of a laser's range noise (m)
+};
+
+// Reads a `detector:` mapping; every field optional, unknown keys and values
+// out of range rejected with file:line. Keys are the field names without the
+// unit suffix (floor_height, min_size: [x, y, z], ...).
+DetectorConfig load_detector_config(const config::YamlNode& node);
+
+// One object, in the cloud's frame (base_link).
+struct DetectedObject {
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();  // (m)
+  Eigen::Vector3d min = Eigen::Vector3d::Zero();       // bounding box corner (m)
+  Eigen::Vector3d max = Eigen::Vector3d::Zero();       // (m)
+  double closest_distance_m = 0.0;  // nearest point's horizontal distance to the origin (m)
+  std::size_t points = 0;           // cluster size (points)
+  bool cylinder_fit = false;        // completed as an upright cylinder
+  double radius_m = 0.0;            // the cylinder's radius when cylinder_fit (m)
+  bool radius_from_silhouette = false;  // the radius is the silhouette's, not a free circle's
+};
+
+// Algorithm 2 on `cloud`; the objects sorted by closest_distance_m, nearest
+// first. Deterministic (PCL's RANSAC runs with its fixed seed).
+std::vector<DetectedObject> detect_objects(const pcl::PointCloud<pcl::PointXYZRGB>& cloud, const DetectorConfig& config);
+
+}  // namespace perception

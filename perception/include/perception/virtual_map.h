@@ -1,0 +1,78 @@
+#pragma once
+#include <Eigen/Core>
+#include <vector>
+
+#include "drivers/laser_scan.h"
+#include "drivers/pose2d.h"
+
+namespace perception {
+
+// The two kinds of virtual 2D map (first paper, sections 4.2 and 4.3).
+enum class MapType {
+  kObstacle,   // per direction the nearest point: what the robot may hit
+  kStructure,  // per direction the farthest point: walls and large static structure
+};
+
+struct MapConfig {
+  double aperture_rad = 6.283185307179586;   // Theta, up to 360 deg (rad)
+  double resolution_rad = 0.017453292519943; // Delta theta_yaw, 1 deg (rad)
+  double max_range_m = 8.0;                  // the obstacle map's dummy distance (m)
+  int max_transformations = 500;             // section 4.4.2: forget a point after this many (about 5 s at 75 Hz)
+};
+
+// One entry of a virtual map, kept in Cartesian and polar form (section 4.1).
+struct MapPoint {
+  double x_m = 0, y_m = 0, z_m = 0;  // in base_link; z keeps the height (2.5D)
+  double d_m = 0;                    // horizontal distance from the base origin (m)
+  double theta_rad = 0;              // direction (rad)
+  int transformations = 0;           // pose shifts applied since it was measured
+  bool dummy = true;                 // no measurement in this direction
+};
+
+// The pose shift between two map updates as equation (4) applies it: old
+// base-frame coordinates map to new ones as x' = R(dtheta) x + (dx, dy).
+struct PoseShift {
+  double dx_m = 0, dy_m = 0, dtheta_rad = 0;
+  bool is_zero() const { return dx_m == 0 && dy_m == 0 && dtheta_rad == 0; }
+};
+PoseShift pose_shift(const drivers::Pose2D& previous, const drivers::Pose2D& current);
+
+// An egocentric virtual map laid out like a laser scan: N = Theta / Delta
+// theta directions, bin 0 at -Theta/2, each holding one point (section 4.1).
+class VirtualMap {
+ public:
+  VirtualMap(MapType type, const MapConfig& config);
+
+  // Section 4.4.1 and 4.4.2: moves every point by the pose shift (equation 4),
+  // re-bins it (the more relevant point wins a shared bin: nearer in an
+  // obstacle map, farther in a structure map), and drops points transformed
+  // more than max_transformations times. Emptied bins become dummies.
+  void transform(const PoseShift& shift);
+  // Section 4.4.3: the point (base_link) replaces its bin's point when it is
+  // at most as far (obstacle map) or at least as far (structure map).
+  void insert(const Eigen::Vector3d& p);
+  void clear();  // every bin a dummy
+
+  int bin_of(double theta_rad) const;  // -1 outside the aperture
+  double bin_angle(int bin) const;     // centre direction of a bin (rad)
+  const MapPoint& at(int bin) const { return points_[static_cast<std::size_t>(bin)]; }
+  int size() const { return static_cast<int>(points_.size()); }
+  int measured() const;  // bins holding a real point
+  MapType type() const { return type_; }
+  const MapConfig& config() const { return config_; }
+
+  // The map as a laser scan (dummies read as max range or 0 as the paper's
+  // dummies do), so that any 2D scan algorithm can consume it.
+  drivers::LaserScan as_scan(drivers::TimeNs stamp_ns) const;
+
+ private:
+  MapPoint dummy(int bin) const;
+  bool better(double d_new, double d_old) const;
+
+  MapType type_;
+  MapConfig config_;
+  std::vector<MapPoint> points_;
+  std::vector<MapPoint> scratch_;  // transform() re-bins into this, then swaps
+};
+
+}  // namespace perception

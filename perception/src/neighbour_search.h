@@ -1,0 +1,391 @@
+#pragma once
+// Neighbour queries for the fused-cloud cycle and the detector (internal to
+// perception/src; PCL templates stay out of the public headers).
+//
+// Why not PCL's kd-tree everywhere: Debian's PCL 1.13 runs each FLANN query
+// inside `#pragma omp parallel num_threads(1)`, and that region costs about
+// 2.7 us per query on the 2-core machine the benches run on, eight times
+// the 0.35 us of the search itself (measured on 2000 points; the same
+// FLANN code compiled without OpenMP). Algorithm 1 and 2 make 10^5 to 10^6
+// queries per cycle (SOR's k-NN per stereo point, the laser's priority and
+// the correspondence check per point, ICP's and the clustering's per voxel),
+// so the kd-tree alone would take seconds. The queries they make are of two
+// simple kinds, answered here exactly and without threads:
+// - fixed radius (within r, or the nearest within r): RadiusGrid, a hash of
+//   cubic cells of edge 2r, where a query looks at the 2 x 2 x 2 cells on
+//   its side of its own cell. GridSearch puts it behind PCL's
+//   pcl::search::KdTree interface, so that PCL's IterativeClosestPoint and
+//   EuclideanClusterExtraction use it.
+// - k nearest in an organized stereo cloud: WindowKnn, the k nearest among
+//   the pixels of a window around the query (what SOR needs to tell an
+//   isolated speckle from a surface), for a StatisticalOutlierRemoval with
+//   PCL's statistics (PCL 1.13's does not take another searcher).
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+#include <pcl/search/kdtree.h>
+#include <pcl/search/search.h>
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <array>
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <stdexcept>
+#include <utility>
+#include <vector>
+
+namespace perception::detail {
+
+using Point = pcl::PointXYZRGB;
+using PointCloud = pcl::PointCloud<Point>;
+
+// Exact fixed-radius neighbour queries (distance <= radius) over a cloud or
+// a subset of it. Deterministic: candidates are visited in a fixed order.
+class RadiusGrid {
+ public:
+  RadiusGrid() = default;
+  // Cells of edge cell_per_radius * radius: 2 suits sparse clouds (a query
+  // looks at 1 to 8 cells), 1 dense ones where a query returns many points
+  // (8 to 27 smaller cells, less than half the volume to scan).
+  RadiusGrid(const PointCloud& cloud, double radius, const pcl::Indices* subset = nullptr, double cell_per_radius = 2.0) {
+    build(cloud, radius, subset, cell_per_radius);
+  }
+
+  void build(const PointCloud& cloud, double radius, const pcl::Indices* subset = nullptr, double cell_per_radius = 2.0) {
+    radius_ = static_cast<float>(radius);
+    inv_cell_ = 1.0 / (cell_per_radius * radius);
+    const std::size_t n = subset ? subset->size() : cloud.size();
+    std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed;
+    keyed.reserve(n);
+    for (std::size_t k = 0; k < n; ++k) {
+      const auto i = static_cast<std::uint32_t>(subset ? (*subset)[k] : static_cast<pcl::index_t>(k));
+      const Point& p = cloud[i];
+      if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) continue;
+      const auto c = cell(p.x, p.y, p.z);
+      keyed.emplace_back(key(c[0], c[1], c[2]), i);
+    }
+    std::sort(keyed.begin(), keyed.end());
+    points_.clear();
+    points_.reserve(keyed.size());
+    for (const auto& [k, i] : keyed) points_.push_back({cloud[i].x, cloud[i].y, cloud[i].z, i});
+    // Open addressing, at most half full.
+    std::size_t cells = 0;
+    for (std::size_t a = 0; a < keyed.size(); ++a) cells += (a == 0 || keyed[a].first != keyed[a - 1].first);
+    const std::size_t capacity = std::bit_ceil(std::max<std::size_t>(16, 2 * cells));
+    shift_ = 64 - std::countr_zero(capacity);
+    slots_.assign(capacity, Slot{kEmpty, 0, 0});
+    for (std::size_t a = 0; a < keyed.size();) {
+      std::size_t b = a;
+      while (b < keyed.size() && keyed[b].first == keyed[a].first) ++b;
+      std::size_t s = slot_of(keyed[a].first);
+      while (slots_[s].key != kEmpty) s = (s + 1) & (capacity - 1);
+      slots_[s] = Slot{keyed[a].first, static_cast<std::uint32_t>(a), static_cast<std::uint32_t>(b)};
+      a = b;
+    }
+  }
+
+  double radius() const { return radius_; }
+  std::size_t size() const { return points_.size(); }
+
+  // Calls f(cloud index, squared distance) for every point within r of q
+  // (any r; the cells looked at are those the sphere's bounding box meets).
+  template <class F>
+  void for_each_within(float qx, float qy, float qz, float r, F&& f) const {
+    if (points_.empty()) return;
+    const float r2 = r * r;
+    const double rr = static_cast<double>(r);
+    const auto lo = [&](float q) { return static_cast<std::int64_t>(std::floor((static_cast<double>(q) - rr) * inv_cell_)); };
+    const auto hi = [&](float q) { return static_cast<std::int64_t>(std::floor((static_cast<double>(q) + rr) * inv_cell_)); };
+    const std::int64_t x0 = lo(qx), x1 = hi(qx), y0 = lo(qy), y1 = hi(qy), z0 = lo(qz), z1 = hi(qz);
+    for (std::int64_t cx = x0; cx <= x1; ++cx) {
+      for (std::int64_t cy = y0; cy <= y1; ++cy) {
+        for (std::int64_t cz = z0; cz <= z1; ++cz) {
+          const Slot* slot = find(key(cx, cy, cz));
+          if (!slot) continue;
+          for (std::uint32_t k = slot->begin; k < slot->end; ++k) {
+            const Entry& e = points_[k];
+            const float dx = e.x - qx, dy = e.y - qy, dz = e.z - qz;
+            const float d2 = dx * dx + dy * dy + dz * dz;
+            if (d2 <= r2) f(e.index, d2);
+          }
+        }
+      }
+    }
+  }
+
+  bool any_within(float qx, float qy, float qz, float r) const {
+    bool found = false;
+    for_each_within(qx, qy, qz, r, [&](std::uint32_t, float) { found = true; });
+    return found;
+  }
+
+  // The nearest point within `radius`, or -1. Ties go to the lower index.
+  std::int64_t nearest(float qx, float qy, float qz, float* d2_out) const {
+    std::int64_t best = -1;
+    float best_d2 = std::numeric_limits<float>::infinity();
+    for_each_within(qx, qy, qz, radius_, [&](std::uint32_t i, float d2) {
+      if (d2 < best_d2 || (d2 == best_d2 && static_cast<std::int64_t>(i) < best)) best = i, best_d2 = d2;
+    });
+    if (d2_out) *d2_out = best_d2;
+    return best;
+  }
+
+ private:
+  struct Entry {
+    float x, y, z;
+    std::uint32_t index;
+  };
+  struct Slot {
+    std::uint64_t key;
+    std::uint32_t begin, end;  // slice of points_
+  };
+  static constexpr std::uint64_t kEmpty = ~std::uint64_t{0};
+
+  std::array<std::int64_t, 3> cell(float x, float y, float z) const {
+    return {static_cast<std::int64_t>(std::floor(x * inv_cell_)), static_cast<std::int64_t>(std::floor(y * inv_cell_)),
+            static_cast<std::int64_t>(std::floor(z * inv_cell_))};
+  }
+  // 21 bits per axis: +-10^6 cells, +-100 km at r = 5 cm. Never kEmpty.
+  static std::uint64_t key(std::int64_t x, std::int64_t y, std::int64_t z) {
+    constexpr std::int64_t kOffset = 1 << 20;
+    constexpr std::uint64_t kMask = (std::uint64_t{1} << 21) - 1;
+    return ((static_cast<std::uint64_t>(x + kOffset) & kMask) << 42) |
+           ((static_cast<std::uint64_t>(y + kOffset) & kMask) << 21) | (static_cast<std::uint64_t>(z + kOffset) & kMask);
+  }
+  std::size_t slot_of(std::uint64_t k) const { return static_cast<std::size_t>((k * 0x9E3779B97F4A7C15ULL) >> shift_); }
+  const Slot* find(std::uint64_t k) const {
+    const std::size_t mask = slots_.size() - 1;
+    for (std::size_t s = slot_of(k);; s = (s + 1) & mask) {
+      if (slots_[s].key == k) return &slots_[s];
+      if (slots_[s].key == kEmpty) return nullptr;
+    }
+  }
+
+  float radius_ = 0.0f;
+  double inv_cell_ = 1.0;
+  int shift_ = 60;
+  std::vector<Entry> points_;  // sorted by cell
+  std::vector<Slot> slots_;
+};
+
+// A RadiusGrid behind PCL's kd-tree interface, for PCL's ICP (1-nearest
+// queries) and Euclidean clustering (radius queries) with a known largest
+// radius. nearestKSearch answers k = 1 only, and when nothing is within
+// the radius reports one neighbour at infinite distance, which ICP's
+// max-correspondence check then drops.
+class GridSearch : public pcl::search::KdTree<Point> {
+ public:
+  explicit GridSearch(double max_radius, double cell_per_radius = 2.0)
+      : pcl::search::KdTree<Point>(false), max_radius_(max_radius), cell_per_radius_(cell_per_radius) {}
+  using pcl::search::KdTree<Point>::nearestKSearch;
+  using pcl::search::KdTree<Point>::radiusSearch;
+
+  void setInputCloud(const PointCloudConstPtr& cloud, const IndicesConstPtr& indices = IndicesConstPtr()) override {
+    input_ = cloud;
+    indices_ = indices;
+    grid_.build(*cloud, max_radius_, indices.get(), cell_per_radius_);
+  }
+
+  int nearestKSearch(const Point& p, int k, pcl::Indices& k_indices, std::vector<float>& k_sqr_distances) const override {
+    if (k != 1) throw std::logic_error("GridSearch: only 1-nearest queries");
+    float d2 = 0.0f;
+    const std::int64_t i = grid_.nearest(p.x, p.y, p.z, &d2);
+    k_indices.assign(1, i < 0 ? 0 : static_cast<pcl::index_t>(i));
+    k_sqr_distances.assign(1, i < 0 ? std::numeric_limits<float>::infinity() : d2);
+    return 1;
+  }
+
+  int radiusSearch(const Point& p, double radius, pcl::Indices& k_indices, std::vector<float>& k_sqr_distances,
+                   unsigned int max_nn = 0) const override {
+    k_indices.clear();
+    k_sqr_distances.clear();
+    grid_.for_each_within(p.x, p.y, p.z, static_cast<float>(radius), [&](std::uint32_t i, float d2) {
+      k_indices.push_back(static_cast<pcl::index_t>(i));
+      k_sqr_distances.push_back(d2);
+    });
+    if (sorted_results_ || (max_nn > 0 && k_indices.size() > max_nn)) {
+      std::vector<std::size_t> order(k_indices.size());
+      for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+      std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+        return k_sqr_distances[a] < k_sqr_distances[b] || (k_sqr_distances[a] == k_sqr_distances[b] && k_indices[a] < k_indices[b]);
+      });
+      if (max_nn > 0 && order.size() > max_nn) order.resize(max_nn);
+      pcl::Indices indices;
+      std::vector<float> d2;
+      for (std::size_t o : order) indices.push_back(k_indices[o]), d2.push_back(k_sqr_distances[o]);
+      k_indices = std::move(indices);
+      k_sqr_distances = std::move(d2);
+    }
+    return static_cast<int>(k_indices.size());
+  }
+
+  const RadiusGrid& grid() const { return grid_; }
+
+ private:
+  double max_radius_;
+  double cell_per_radius_;
+  RadiusGrid grid_;
+};
+
+// The mean distance of an organized cloud's point to its k nearest
+// neighbours (3D distance) among the finite points of a window of pixels
+// around it: a surface's neighbours are its neighbouring pixels, a speckle's
+// pixel neighbours are far from it in depth. The window grows (5, 7, 11, 17
+// pixels wide) until it holds k points besides the query; neighbours still
+// missing then count as 1 m away (the point is isolated).
+class WindowKnn {
+ public:
+  explicit WindowKnn(const PointCloud& organized)
+      : width_(static_cast<std::int64_t>(organized.width)), height_(static_cast<std::int64_t>(organized.height)) {
+    // Packed x, y, z (12 bytes, not PCL's 32 per point): the windows overlap,
+    // so the image stays in cache.
+    xyz_.resize(organized.size());
+    for (std::size_t i = 0; i < organized.size(); ++i) xyz_[i] = {organized[i].x, organized[i].y, organized[i].z};
+  }
+
+  double mean_distance(std::size_t index, int k) {
+    const auto i = static_cast<std::int64_t>(index);
+    const std::int64_t u0 = i % width_, v0 = i / width_;
+    const auto q = xyz_[index];
+    const auto want = static_cast<std::size_t>(k) + 1;  // the query itself comes first, at 0
+    std::size_t n = 0;
+    for (const std::int64_t half : {2, 3, 5, 8}) {
+      n = 0;
+      const std::int64_t u_lo = std::max<std::int64_t>(0, u0 - half), u_hi = std::min(width_ - 1, u0 + half);
+      for (std::int64_t v = std::max<std::int64_t>(0, v0 - half); v <= std::min(height_ - 1, v0 + half); ++v) {
+        const auto* row = &xyz_[static_cast<std::size_t>(v * width_)];
+        for (std::int64_t u = u_lo; u <= u_hi; ++u) {
+          const float dx = row[u][0] - q[0], dy = row[u][1] - q[1], dz = row[u][2] - q[2];
+          const float d2 = dx * dx + dy * dy + dz * dz;
+          d_[n] = d2;
+          n += std::isfinite(d2);  // missing depth is NaN
+        }
+      }
+      if (n >= want) break;
+    }
+    // The sum of the `want` smallest distances: with a full window that is
+    // nearly all of them, so subtract the few largest instead of selecting
+    // (kept branch-free: a sorted top four through min/max).
+    const std::size_t found = std::min(want, n);
+    const std::size_t extra = n - found;
+    float total = 0.0f;
+    if (extra <= 4) {
+      float s0 = 0.0f, s1 = 0.0f;  // two sums: half the dependency chain
+      float l0 = 0.0f, l1 = 0.0f, l2 = 0.0f, l3 = 0.0f;  // the largest, descending
+      for (std::size_t j = 0; j < n; ++j) {
+        const float d = std::sqrt(d_[j]);
+        (j & 1 ? s1 : s0) += d;
+        float t = d, a = std::max(l0, t);
+        t = std::min(l0, t), l0 = a;
+        a = std::max(l1, t), t = std::min(l1, t), l1 = a;
+        a = std::max(l2, t), t = std::min(l2, t), l2 = a;
+        l3 = std::max(l3, t);
+      }
+      const std::array<float, 4> largest{l0, l1, l2, l3};
+      total = s0 + s1;
+      for (std::size_t j = 0; j < extra; ++j) total -= largest[j];
+    } else {
+      std::nth_element(d_.begin(), d_.begin() + static_cast<std::ptrdiff_t>(found - 1), d_.begin() + static_cast<std::ptrdiff_t>(n));
+      for (std::size_t j = 0; j < found; ++j) total += std::sqrt(d_[j]);  // the query adds 0
+    }
+    return (static_cast<double>(total) + static_cast<double>(want - found)) / k;  // missing neighbours at 1 m
+  }
+
+ private:
+  std::int64_t width_, height_;
+  std::vector<std::array<float, 3>> xyz_;
+  std::array<float, 17 * 17> d_{};  // the largest window
+};
+
+// PCL's StatisticalOutlierRemoval (the same statistics: each point's mean
+// distance to its mean_k nearest neighbours; points above the mean of those
+// plus stddev_mul sample standard deviations go) on an organized cloud, the
+// neighbours from WindowKnn. PCL's own (kd-tree or OrganizedNeighbor
+// searcher, not replaceable in 1.13) takes about 300 ms on a 320 x 240
+// frame here. Evaluates and returns `indices`; every finite point of the
+// cloud may be a neighbour.
+inline pcl::Indices organized_statistical_outlier_removal(const PointCloud& organized, const pcl::Indices& indices, int mean_k,
+                                                          double stddev_mul) {
+  WindowKnn knn(organized);
+  std::vector<double> distances(indices.size());
+  double sum = 0.0, sq_sum = 0.0;
+  for (std::size_t i = 0; i < indices.size(); ++i) {
+    distances[i] = knn.mean_distance(static_cast<std::size_t>(indices[i]), mean_k);
+    sum += distances[i];
+    sq_sum += distances[i] * distances[i];
+  }
+  const auto n = static_cast<double>(indices.size());
+  const double mean = sum / n;
+  const double variance = n > 1 ? (sq_sum - sum * sum / n) / (n - 1) : 0.0;
+  const double threshold = mean + stddev_mul * std::sqrt(std::max(0.0, variance));
+  pcl::Indices kept;
+  kept.reserve(indices.size());
+  for (std::size_t i = 0; i < indices.size(); ++i) {
+    if (distances[i] <= threshold) kept.push_back(indices[i]);
+  }
+  return kept;
+}
+
+// A voxel grid that remembers which voxel each point fell in (mean point
+// per occupied voxel, in order of first occupation). PCL's VoxelGrid keeps
+// that only as a dense array over the bounding box (setSaveLeafLayout:
+// 384 MB for a kitchen at 2 cm); the detector needs it to cluster the voxels
+// and measure the clusters on their points.
+class SparseVoxels {
+ public:
+  SparseVoxels(const PointCloud& cloud, double leaf) {
+    const double inv = 1.0 / leaf;
+    const std::size_t capacity = std::bit_ceil(std::max<std::size_t>(16, 2 * cloud.size()));
+    const int shift = 64 - std::countr_zero(capacity);
+    std::vector<std::uint64_t> keys(capacity, kEmpty);
+    std::vector<std::uint32_t> ids(capacity, 0);
+    struct Sum {
+      double x = 0, y = 0, z = 0, r = 0, g = 0, b = 0;
+      std::uint32_t n = 0;
+    };
+    std::vector<Sum> sums;
+    voxel_of_.resize(cloud.size());
+    for (std::size_t i = 0; i < cloud.size(); ++i) {
+      const Point& p = cloud[i];
+      constexpr std::int64_t kOffset = 1 << 20;
+      constexpr std::uint64_t kMask = (std::uint64_t{1} << 21) - 1;
+      const auto axis = [&](float c) {
+        return static_cast<std::uint64_t>(static_cast<std::int64_t>(std::floor(static_cast<double>(c) * inv)) + kOffset) & kMask;
+      };
+      const std::uint64_t key = (axis(p.x) << 42) | (axis(p.y) << 21) | axis(p.z);
+      std::size_t s = static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ULL) >> shift);
+      while (keys[s] != kEmpty && keys[s] != key) s = (s + 1) & (capacity - 1);
+      if (keys[s] == kEmpty) {
+        keys[s] = key;
+        ids[s] = static_cast<std::uint32_t>(sums.size());
+        sums.emplace_back();
+      }
+      Sum& sum = sums[ids[s]];
+      sum.x += p.x, sum.y += p.y, sum.z += p.z, sum.r += p.r, sum.g += p.g, sum.b += p.b;
+      ++sum.n;
+      voxel_of_[i] = ids[s];
+    }
+    means_.reserve(sums.size());
+    for (const Sum& sum : sums) {
+      const double n = sum.n;
+      Point m;
+      m.x = static_cast<float>(sum.x / n), m.y = static_cast<float>(sum.y / n), m.z = static_cast<float>(sum.z / n);
+      m.r = static_cast<std::uint8_t>(std::lround(sum.r / n));
+      m.g = static_cast<std::uint8_t>(std::lround(sum.g / n));
+      m.b = static_cast<std::uint8_t>(std::lround(sum.b / n));
+      means_.push_back(m);
+    }
+  }
+
+  const PointCloud& means() const { return means_; }
+  const std::vector<std::uint32_t>& voxel_of() const { return voxel_of_; }  // per input point
+
+ private:
+  static constexpr std::uint64_t kEmpty = ~std::uint64_t{0};
+  PointCloud means_;
+  std::vector<std::uint32_t> voxel_of_;
+};
+
+}  // namespace perception::detail

@@ -1,0 +1,153 @@
+// The virtual obstacle and structure maps (first paper, section 4) on scenes
+// built in the simulator.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "sim/world_model.h"
+#include "stack_loop.h"
+#include "test_paths.h"
+
+namespace nodsim_test {
+namespace {
+
+using perception::MapPoint;
+using perception::VirtualMapsConfig;
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+sim::WorldModel load(const std::string& name) {
+  return sim::load_world(sim::test::source_dir() / "worlds" / name, sim::test::repo_resolver());
+}
+
+TEST(VirtualMapsInSim, CansAreInTheObstacleMapButNotInTheStructureMap) {
+  // The first paper's Figure 6: cans on the floor in front of a wall.
+  sim::WorldModel w = sim::test::empty_room();
+  sim::test::add_box(&w, "wall", {3.05, 0, 1}, {0.1, 8, 2}, "grey");
+  sim::test::add_cylinder(&w, "red_can", {1.5, 0.0, 0.0605}, 0.033, 0.12, "grey", true);
+  sim::test::add_cylinder(&w, "blue_can", {1.2, -0.6, 0.0605}, 0.033, 0.12, "grey", true);
+  MapsLoop loop(w, {}, sim::SensorsConfig{}, VirtualMapsConfig{});
+  loop.run_for(1.5);
+  for (const char* can : {"red_can", "blue_can"}) {
+    const Eigen::Vector3d c = loop.in_base(loop.world->body_state(can).pose.translation());
+    const MapPoint& obstacle = loop.toward(loop.maps.obstacles(), c);
+    ASSERT_FALSE(obstacle.dummy) << can;
+    EXPECT_NEAR(obstacle.d_m, std::hypot(c.x(), c.y()) - 0.033, 0.03) << can;
+    EXPECT_LT(obstacle.z_m, 0.13) << can;  // 2.5D: it is a low obstacle
+    const MapPoint& structure = loop.toward(loop.maps.structure(), c);
+    ASSERT_FALSE(structure.dummy) << can;
+    EXPECT_NEAR(structure.x_m, 3.0, 0.03) << can;  // the wall behind it
+  }
+}
+
+TEST(VirtualMapsInSim, FlatFloorStaysOutOfTheObstacleMap) {
+  sim::WorldModel w = sim::test::empty_room();
+  MapsLoop loop(w, {}, sim::SensorsConfig{}, VirtualMapsConfig{});
+  loop.run_for(1.5);
+  EXPECT_GT(loop.scans, 100);
+  EXPECT_EQ(loop.maps.obstacles().measured(), 0);
+  EXPECT_GT(loop.maps.structure().measured(), 150);  // the floor is structure until something farther replaces it
+}
+
+TEST(VirtualMapsInSim, AnOpenDrawerAboveTheScanPlaneIsAnObstacle) {
+  sim::WorldModel w = load("kitchen.yaml");
+  for (auto& m : w.models) {
+    if (m.name == "cabinet") m.initial_positions.at(0) = 0.40;
+  }
+  const double drawer_front = 2.72 - 0.275 - 0.40;  // world x of the open drawer's face
+  const double cabinet_front = 2.72 - 0.275;
+  const sim::RobotPlacement start{{1.2, 0.0, 0.0}, 0.0};
+  // 3D: nodding.
+  MapsLoop nodding(w, start, sim::SensorsConfig{}, VirtualMapsConfig{});
+  nodding.run_for(1.5);
+  const MapPoint& seen = nodding.maps.obstacles().at(nodding.maps.obstacles().bin_of(0.0));
+  ASSERT_FALSE(seen.dummy);
+  EXPECT_NEAR(seen.x_m, drawer_front - 1.2, 0.03);
+  EXPECT_GT(seen.z_m, 0.44);  // measured on the drawer, above the scan plane
+  // 2D: the scanner held horizontal sees only the cabinet front below it.
+  sim::SensorsConfig fixed;
+  fixed.laser.servo.pitch_min_rad = fixed.laser.servo.pitch_max_rad = 0.0;
+  MapsLoop flat(w, start, fixed, VirtualMapsConfig{});
+  flat.run_for(0.5);
+  const MapPoint& missed = flat.maps.obstacles().at(flat.maps.obstacles().bin_of(0.0));
+  ASSERT_FALSE(missed.dummy);
+  EXPECT_NEAR(missed.x_m, cabinet_front - 1.2, 0.03);
+}
+
+TEST(VirtualMapsInSim, AHighTableTopDoesNotBlockButItsLegsDo) {
+  sim::WorldModel w = load("living_room.yaml");
+  // Look up far enough to see the top (0.72 m) as well.
+  sim::SensorsConfig tall;
+  tall.laser.servo.pitch_min_rad = -25 * kDeg;
+  const sim::RobotPlacement start{{-1.3, -1.2, 0.0}, 0.0};
+  MapsLoop loop(w, start, tall, VirtualMapsConfig{});
+  loop.run_for(2.0);
+  EXPECT_GT(loop.seen_above_corridor, 20);  // the top was measured, and left out
+  // Straight ahead, between the legs, nothing within the table's length.
+  const MapPoint& ahead = loop.maps.obstacles().at(loop.maps.obstacles().bin_of(0.0));
+  EXPECT_TRUE(ahead.dummy || ahead.d_m > 2.6) << ahead.d_m;
+  // The front legs are there.
+  for (const double dy : {0.45, -0.45}) {
+    const Eigen::Vector3d leg = loop.in_base({0.5 - 0.75, -1.2 + dy, 0.36});
+    const MapPoint& p = loop.toward(loop.maps.obstacles(), leg);
+    ASSERT_FALSE(p.dummy) << dy;
+    EXPECT_NEAR(p.d_m, std::hypot(leg.x(), leg.y()) - 0.02, 0.03) << dy;
+  }
+}
+
+TEST(VirtualMapsInSim, ADescendingStairIsAnArtificialObstacleAtItsEdge) {
+  sim::WorldModel w = load("hall.yaml");
+  MapsLoop loop(w, {{1.4, 0.0, 0.0}, 0.0}, sim::SensorsConfig{}, VirtualMapsConfig{});
+  loop.drive(0.1, 0.0);  // approaching slowly samples the edge at many distances
+  loop.run_for(4.0);
+  loop.drive(0.0, 0.0);
+  loop.run_for(0.5);
+  const double edge = 3.0 - loop.world->robot_state().pose.translation().x();
+  const MapPoint& p = loop.maps.obstacles().at(loop.maps.obstacles().bin_of(0.0));
+  ASSERT_FALSE(p.dummy);
+  EXPECT_NEAR(p.x_m, edge, 0.05);
+  EXPECT_NEAR(p.z_m, 0.0, 1e-9);  // on the floor plane: where the beam crossed it
+}
+
+TEST(VirtualMapsInSim, WallsAppearInTheStructureMap) {
+  sim::WorldModel w = load("living_room.yaml");
+  MapsLoop loop(w, {{-1.0, 0.0, 0.0}, 0.0}, sim::SensorsConfig{}, VirtualMapsConfig{});
+  loop.run_for(1.5);
+  int on_wall = 0, bins = 0;
+  for (int deg = -60; deg <= 25; ++deg) {  // the couch hides the wall beyond 30 deg left
+    const MapPoint& p = loop.maps.structure().at(loop.maps.structure().bin_of(deg * kDeg));
+    ++bins;
+    if (p.dummy) continue;
+    const Eigen::Vector3d q = loop.world->robot_state().pose * Eigen::Vector3d(p.x_m, p.y_m, p.z_m);
+    on_wall += std::fabs(q.x() - 4.0) < 0.05 || std::fabs(q.y() + 2.5) < 0.05;
+  }
+  EXPECT_GE(on_wall, bins * 9 / 10);
+}
+
+TEST(VirtualMapsInSim, TheObstacleMapFollowsA120DegreeTurnWithNoisyOdometryAndForgets) {
+  sim::WorldModel w = sim::test::empty_room();
+  sim::test::add_box(&w, "crate", {1.2, 0.0, 0.15}, {0.3, 0.3, 0.3}, "grey");
+  VirtualMapsConfig maps;
+  maps.obstacle_map.max_transformations = 300;  // 4 s at 75 Hz
+  sim::SensorsConfig sensors;  // default odometry slip and drift
+  MapsLoop loop(w, {}, sensors, maps);
+  loop.run_for(1.0);
+  loop.drive(0.0, 0.6);
+  loop.run_for(3.49);  // about 120 deg with the ramps
+  loop.drive(0.0, 0.0);
+  loop.run_for(0.3);
+  const Eigen::Vector3d crate = loop.in_base({1.05, 0.0, 0.15});  // the crate's near face centre
+  ASSERT_LT(std::atan2(crate.y(), crate.x()), -100 * kDeg);  // behind the scanner's 180 deg now
+  EXPECT_LT(MapsLoop::nearest(loop.maps.obstacles(), crate), 0.10);  // the stated tolerance
+  // Turning on slowly keeps transforming: after max_transformations the
+  // unseen crate is forgotten. Odometry comes at 50 Hz, so about two in three
+  // scans bring a pose shift: 300 transformations take 6 s.
+  loop.drive(0.0, 0.05);
+  loop.run_for(4.0);
+  EXPECT_LT(MapsLoop::nearest(loop.maps.obstacles(), loop.in_base({1.05, 0.0, 0.15})), 0.10);  // not yet
+  loop.run_for(4.0);
+  EXPECT_GT(MapsLoop::nearest(loop.maps.obstacles(), loop.in_base({1.05, 0.0, 0.15})), 0.5);
+}
+
+}  // namespace
+}  // namespace nodsim_test
