@@ -21,11 +21,14 @@ enable_testing()
 
 # Dependency graph (no cycles; perception and nav never see sim):
 #   drivers, config  <- sim <- apps
-#   drivers  <- perception <- nav  (nav from issue 5)
+#   drivers, config  <- perception <- nav <- stack
+#   sim + stack <- apps, tests (the only places they meet)
 add_subdirectory(drivers)
 add_subdirectory(config)
 add_subdirectory(sim)
 add_subdirectory(perception)
+add_subdirectory(nav)
+add_subdirectory(stack)
 add_subdirectory(apps)
 add_subdirectory(scenarios)
 add_subdirectory(tests)

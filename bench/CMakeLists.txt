@@ -8,3 +8,15 @@ add_executable(bench_raycast bench_raycast.cpp)
 target_link_libraries(bench_raycast PRIVATE nodsim_sim benchmark::benchmark embree mujoco::mujoco TBB::tbb)
 target_compile_definitions(bench_raycast PRIVATE NODSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 nodsim_target_settings(bench_raycast)
+
+# Perception stages, one program: the virtual maps and the fused-cloud cycle
+# on data the simulator produced.
+add_executable(bench_perception perception_main.cpp perception_maps_bench.cpp perception_cloud_bench.cpp)
+target_link_libraries(bench_perception PRIVATE nodsim_perception nodsim_sim benchmark::benchmark)
+target_compile_definitions(bench_perception PRIVATE NODSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+nodsim_target_settings(bench_perception)
+
+# Navigation: one costmap update and one DWA cycle.
+add_executable(bench_nav nav_bench.cpp)
+target_link_libraries(bench_nav PRIVATE nodsim_nav benchmark::benchmark)
+nodsim_target_settings(bench_nav)

@@ -1,5 +1,6 @@
-# The demo: the Pioneer drives straight through the living room and under
-# the high table at 0.3 m/s (format: docs/scenarios.md).
+# The demo: the Pioneer with the first paper's reactive stack and the nodding
+# laser is told to go straight at 0.3 m/s through the living room, under the
+# high table (format: docs/scenarios.md).
 name: demo
 world: package://nodsim_worlds/living_room.yaml
 robot: package://pioneer3dx/robot.yaml
@@ -8,3 +9,5 @@ seed: 1
 duration: 12.0
 start: {x: -2.0, y: -1.2, yaw: 0.0}
 command: {linear: 0.3, angular: 0.0}
+stack:
+  reactive: {perception: 3d}

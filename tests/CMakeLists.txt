@@ -5,7 +5,7 @@ set(fixtures ${CMAKE_CURRENT_SOURCE_DIR}/fixtures)
 
 # --- Layering: source level (includes) and link level (targets) ----------
 add_test(NAME layering.stack_never_includes_sim
-         COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} "-DFOLDERS=perception;nav;drivers"
+         COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} "-DFOLDERS=perception;nav;stack;drivers;config"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/check_layering.cmake)
 add_test(NAME layering.check_catches_a_violation
          COMMAND ${CMAKE_COMMAND} -DROOT=${fixtures}/arch_violation -DFOLDERS=perception
@@ -44,7 +44,7 @@ function(nodsim_forbid_link target forbidden)
     endforeach()
   endwhile()
 endfunction()
-foreach(stack_target nodsim_drivers nodsim_perception nodsim_nav)
+foreach(stack_target nodsim_drivers nodsim_config nodsim_perception nodsim_nav nodsim_stack)
   nodsim_forbid_link(${stack_target} nodsim_sim)
   nodsim_forbid_link(${stack_target} nodsim_bullet)
 endforeach()
@@ -89,3 +89,19 @@ add_test(NAME cli.demo_twice_same_hash
          COMMAND ${CMAKE_COMMAND} -DNODSIM=$<TARGET_FILE:nodsim> -DSCENARIO=${PROJECT_SOURCE_DIR}/scenarios/demo.yaml
                  -DOUT=${CMAKE_BINARY_DIR}/test_out/demo_twice -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/same_hash_twice.cmake)
 set_tests_properties(cli.demo_twice_same_hash PROPERTIES LABELS "cli;determinism")
+
+# --- The stack on data from the simulator ---------------------------------
+# The only place perception and sim meet: the tests that feed simulated
+# sensors to the real stack through the driver interfaces.
+nodsim_gtest(perception_in_sim_test
+  SOURCES perception_in_sim/maps_test.cpp perception_in_sim/objects_test.cpp ${PROJECT_SOURCE_DIR}/sim/test/test_paths.cpp
+  LIBS nodsim_sim nodsim_perception
+  LABELS integration)
+target_include_directories(perception_in_sim_test PRIVATE ${PROJECT_SOURCE_DIR}/sim/test)
+
+# --- The stack in closed loop with the simulator ---------------------------
+nodsim_gtest(closed_loop_test
+  SOURCES closed_loop/reactive_test.cpp closed_loop/viewpoint_test.cpp ${PROJECT_SOURCE_DIR}/sim/test/test_paths.cpp
+  LIBS nodsim_sim nodsim_stack
+  LABELS "integration;closed_loop")
+target_include_directories(closed_loop_test PRIVATE ${PROJECT_SOURCE_DIR}/sim/test)

@@ -8,6 +8,7 @@
 #include "exit_codes.h"
 #include "package_roots.h"
 #include "plan_view.h"
+#include "stack_attachment.h"
 #include "config/load_error.h"
 #include "sim/runner.h"
 #include "sim/state_hasher.h"
@@ -57,6 +58,8 @@ int run_command(const RunOptions& options) {
   sim::RunOptions run_options;
   run_options.record_step_hashes = options.step_hashes;
   run_options.threads = options.threads;
+  std::unique_ptr<stack::ReactiveStack> stack;
+  if (scenario.stack) run_options.attach_stack = attach_stack(*scenario.stack, &stack);
 
   sim::ScenarioRunner runner(scenario, run_options);
   const auto wall_start = std::chrono::steady_clock::now();
@@ -86,6 +89,7 @@ int run_command(const RunOptions& options) {
   summary["laser_scans"] = result.laser_scans;
   summary["stereo_frames"] = result.stereo_frames;
   summary["threads"] = options.threads;
+  summary["touched"] = result.touched;
   summary["sim_time_s"] = sim_s;
   summary["wall_time_s"] = wall_s;
   summary["real_time_factor"] = wall_s > 0 ? sim_s / wall_s : 0.0;

@@ -1,5 +1,6 @@
 #include "sim/runner.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -44,22 +45,28 @@ const RunResult& ScenarioRunner::run() {
   scheduler.add_periodic("physics", scenario.step_ns, scenario.step_ns, [&](const Tick&) {
     world.step();
     if (options.record_step_hashes) result.step_hashes.push_back(world.state_hash());
+    for (auto& b : world.robot_contacts()) {
+      if (std::find(result.touched.begin(), result.touched.end(), b) == result.touched.end()) result.touched.push_back(std::move(b));
+    }
   });
   if (sensors_) sensors_->register_clients(&scheduler, scenario.step_ns);
+  DesiredCommandSink desired;
+  if (sensors_ && options.attach_stack) desired = options.attach_stack(&scheduler, sensors_.get(), world);
+  if (!desired) desired = [&world](const drivers::VelocityCommand& c) { world.set_velocity_command(c); };
   if (world.has_robot()) {
     drivers::VelocityCommand initial = scenario.command;
     initial.stamp_ns = 0;
-    world.set_velocity_command(initial);
+    desired(initial);
     scheduler.add_periodic("trajectory", options.trajectory_period_ns, 0, [&](const Tick& tick) {
       result.trajectory.push_back({tick.now_ns, world.robot_state(), world.odometry()});
     });
   }
   for (const auto& event : scenario.events) {
-    scheduler.add_once("event", event.at_ns, [&world, &result, &event](const Tick& tick) {
+    scheduler.add_once("event", event.at_ns, [&world, &result, &event, &desired](const Tick& tick) {
       if (const auto* j = std::get_if<SetJointEvent>(&event.action)) {
         world.set_joint_target(j->model, j->joint, j->position);
       } else if (world.has_robot()) {
-        world.set_velocity_command(std::get<CommandEvent>(event.action).command);
+        desired(std::get<CommandEvent>(event.action).command);
       }
       result.events.push_back({tick.now_ns, describe(event)});
     });

@@ -51,7 +51,7 @@ ScenarioEvent load_event(const config::YamlNode& node, const Scenario& scenario)
 Scenario load_scenario(const fs::path& file, const PackageResolver& base_resolver) {
   const config::YamlNode root = config::YamlNode::load_file(file);
   root.allow_only({"name", "world", "robot", "package_path", "seed", "duration", "physics_step", "start", "command",
-                   "events", "sensors"});
+                   "events", "sensors", "stack"});
   Scenario s;
   s.source = file;
   s.name = root["name"].string();
@@ -83,6 +83,8 @@ Scenario load_scenario(const fs::path& file, const PackageResolver& base_resolve
   }
   if (const auto c = root.optional("command")) s.command = load_command(*c);
   if (const auto sensors = root.optional("sensors")) s.sensors = load_sensors(*sensors);
+  s.stack = root.optional("stack");
+  if (s.stack && !s.robot) s.stack->fail("no stack without a robot (add 'robot')");
   if (const auto events = root.optional("events")) {
     for (std::size_t i = 0; i < events->size(); ++i) {
       const auto node = events->at(i);

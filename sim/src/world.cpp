@@ -17,7 +17,12 @@
 namespace sim {
 namespace {
 
-constexpr btScalar kMargin = 0.0002f;  // m; see make_child
+// Collision margins. Bullet keeps a box's, cylinder's or sphere's margin
+// inside its true surface, so a few millimetres cost no accuracy and make
+// GJK contacts steady (0.2 mm made the wheels jolt the base by a degree); a
+// convex hull's margin grows it outward, so hulls keep theirs small.
+constexpr btScalar kPrimitiveMargin = 0.004f;  // m
+constexpr btScalar kHullMargin = 0.0005f;      // m
 
 btVector3 bt(const Eigen::Vector3d& v) {
   return {static_cast<btScalar>(v.x()), static_cast<btScalar>(v.y()), static_cast<btScalar>(v.z())};
@@ -94,7 +99,7 @@ std::unique_ptr<btCollisionShape> make_child(const Geometry& geometry, bool dyna
       body->triangles.push_back(std::move(tri));
     }
   }
-  shape->setMargin(kMargin);
+  shape->setMargin(std::holds_alternative<Mesh>(geometry) ? kHullMargin : kPrimitiveMargin);
   return shape;
 }
 
@@ -642,6 +647,29 @@ Eigen::Isometry3d World::robot_link_in_base(const std::string& link) const {
 const RobotModel& World::robot_model() const {
   if (!has_robot()) throw std::logic_error("World has no robot");
   return *impl_->robot;
+}
+
+std::vector<std::string> World::robot_contacts() const {
+  if (!has_robot()) return {};
+  const btRigidBody* robot = impl_->robot_body->rigid.get();
+  std::vector<const btCollisionObject*> touching;
+  const int n = impl_->dispatcher->getNumManifolds();
+  for (int i = 0; i < n; ++i) {
+    const btPersistentManifold* m = impl_->dispatcher->getManifoldByIndexInternal(i);
+    const btCollisionObject* other = m->getBody0() == robot ? m->getBody1() : m->getBody1() == robot ? m->getBody0() : nullptr;
+    if (other == nullptr) continue;
+    for (int p = 0; p < m->getNumContacts(); ++p) {
+      if (m->getContactPoint(p).getDistance() <= 0.001f) {
+        touching.push_back(other);
+        break;
+      }
+    }
+  }
+  std::vector<std::string> out;
+  for (const auto& b : impl_->bodies) {
+    if (std::find(touching.begin(), touching.end(), b->rigid.get()) != touching.end()) out.push_back(b->name);
+  }
+  return out;
 }
 
 bool World::robot_supported() const { return has_robot() && impl_->supported(); }

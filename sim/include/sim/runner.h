@@ -1,5 +1,6 @@
 #pragma once
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -7,14 +8,24 @@
 #include "drivers/odometry.h"
 #include "drivers/sim_time.h"
 #include "sim/scenario.h"
+#include "sim/scheduler.h"
 #include "sim/sim_sensors.h"
 #include "sim/world.h"
 
 namespace sim {
 
+// What runs the robot's software in the loop: called once before the run
+// with the scheduler (register clients after the sensors'), the sensors'
+// drivers and the world (for overlays only). It returns where desired
+// velocity commands go (the scenario's command and command events), or an
+// empty function to send them to the base directly.
+using DesiredCommandSink = std::function<void(const drivers::VelocityCommand&)>;
+using AttachStack = std::function<DesiredCommandSink(Scheduler*, SimSensors*, const World&)>;
+
 struct RunOptions {
   bool record_step_hashes = false;                                // keep the hash after every physics step
   int threads = 1;                                                // for ray casting; results do not depend on it
+  AttachStack attach_stack;                                       // empty: no robot software (the command drives the base)
   drivers::TimeNs trajectory_period_ns = 100 * drivers::kNsPerMillisecond;  // sampling of the trajectory (ns)
 };
 
@@ -38,6 +49,7 @@ struct RunResult {
   std::vector<std::uint64_t> step_hashes;  // one per step when recorded
   std::vector<TrajectorySample> trajectory;
   std::vector<EventRecord> events;
+  std::vector<std::string> touched;      // bodies the robot touched at some step, in first-touch order
   std::uint64_t sensor_hash = 0;         // over every sensor message produced
   std::int64_t laser_scans = 0;          // produced
   std::int64_t stereo_frames = 0;        // produced

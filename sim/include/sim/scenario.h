@@ -2,6 +2,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <variant>
 #include <vector>
@@ -9,6 +10,7 @@
 #include "drivers/pose2d.h"
 #include "drivers/sim_time.h"
 #include "drivers/velocity_command.h"
+#include "config/yaml_node.h"
 #include "sim/package_resolver.h"
 #include "sim/robot_model.h"
 #include "sim/sensors_config.h"
@@ -44,6 +46,9 @@ struct Scenario {
   drivers::VelocityCommand command;     // constant command from t = 0
   std::vector<ScenarioEvent> events;    // in file order
   SensorsConfig sensors;                // the robot's sensors (used when there is a robot)
+  // The robot software to run, as written; the simulator does not interpret
+  // it (it must not know the stack): whoever runs the scenario does.
+  std::optional<config::YamlNode> stack;
 };
 
 // Loads a scenario and the world and robot it names. Package roots listed in

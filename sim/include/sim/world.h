@@ -111,6 +111,9 @@ class World {
   Eigen::Isometry3d robot_link_in_base(const std::string& link) const;
   const RobotModel& robot_model() const;
   bool robot_supported() const;  // some contact holds the robot from below
+  // Bodies touching the robot after the last step (contact points at or
+  // within 1 mm), in creation order; the floor it stands on included.
+  std::vector<std::string> robot_contacts() const;
 
  private:
   struct Impl;

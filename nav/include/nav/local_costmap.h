@@ -1,0 +1,194 @@
+#pragma once
+// Rolling-window local costmap: the "short-term memory local map" of the
+// second paper ("A Viewpoint Planning and Navigation Algorithm for Mobile
+// Robots using Depth Images", section 4 and Table 1), built the way ROS
+// costmap_2d builds it (obstacle layer + inflation layer), with one grid per
+// height layer of the robot.
+//
+// Section 4: "the 3D objects are projected on the ground plane only if a part
+// of the robot collides with the obstacle" and "different rules may be
+// defined by identifying different layers and footprints for the robot
+// height". So each FootprintLayer is a height band [min, max) of base_link z
+// with the robot's outline in that band; a point marks only the grid of the
+// layer its height falls in, and a pose collides only where a layer's
+// footprint covers a lethal cell of that same layer. The base of the robot
+// may thus pass under a shelf that only its upper parts would hit.
+//
+// Per update (costmap_2d's order): re-centre the window on the robot
+// (whole-cell shifts, the data kept: the grid is fixed in odom), forget cells
+// older than the observation persistence, clear by 2D ray tracing (Bresenham,
+// costmap_2d's raytraceFreespace) from the sensor origin to every point of a
+// layer, cutting rays at raytrace_range and at the window, mark the cells of
+// the points within obstacle_range with the stamp, clear the cells under the
+// robot's own footprint (costmap_2d's footprint_clearing_enabled), inflate.
+//
+// Differences from costmap_2d, on purpose:
+// - Persistence is per cell (the time it was last marked), not per stored
+//   observation: a ray through a cell clears it at once, an unobserved cell
+//   is forgotten observation_persistence after it was last seen.
+// - Inflation is per layer, with that layer's inscribed radius (Nav2's
+//   InflationLayer formula); the combined cost is the maximum over layers.
+// - Unknown space is free (costmap_2d's track_unknown_space: false); a query
+//   outside the window returns kCostNoInformation, but a footprint there
+//   covers nothing lethal.
+// - The sensor origin is one point for the whole cloud (the fused cloud of
+//   the paper, section 3.2, has one origin in base_link).
+#include <Eigen/Core>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <utility>
+#include <vector>
+
+#include "config/yaml_node.h"
+#include "drivers/pose2d.h"
+#include "drivers/sim_time.h"
+
+namespace nav {
+
+// Cell costs, with costmap_2d's values.
+inline constexpr std::uint8_t kCostFree = 0;
+inline constexpr std::uint8_t kCostInscribed = 253;  // the layer's inscribed circle overlaps an obstacle
+inline constexpr std::uint8_t kCostLethal = 254;     // an obstacle in the cell
+inline constexpr std::uint8_t kCostNoInformation = 255;
+
+// One height band of the robot and its outline in that band.
+struct FootprintLayer {
+  double min_height_m = 0.0;               // points with base_link z >= this belong to the band (m)
+  double max_height_m = 0.0;               // ... and z < this (m)
+  std::vector<Eigen::Vector2d> footprint;  // outline polygon in base_link, either winding, containing the origin (m)
+};
+
+// The Pioneer 3-DX of this project: the base (0.03-0.26 m, the deck and
+// wheels) and the upper part (0.26-0.60 m: laser head, mast, stereo bar).
+std::vector<FootprintLayer> pioneer_footprint_layers();
+
+struct LocalCostmapConfig {
+  double width_m = 6.0;                    // window size along odom x (m), Table 1
+  double height_m = 6.0;                   // window size along odom y (m), Table 1
+  double resolution_m = 0.05;              // cell side (m), Table 1
+  double obstacle_range_m = 5.0;           // points farther (3D) from the sensor origin do not mark (m), Table 1
+  double raytrace_range_m = 5.0;           // clearing rays are cut at this planar length (m), Table 1
+  double observation_persistence_s = 5.0;  // a cell not re-marked for longer is forgotten (s), Table 1
+  double update_period_s = 0.2;            // the caller updates at this period, 5 Hz (s), Table 1; see update_due()
+  double inflation_radius_m = 0.24;        // costs fall to 0 beyond this distance from an obstacle (m), Table 1
+  double cost_scaling_factor = 10.0;       // exponential decay rate beyond the inscribed radius (1/m), costmap_2d default
+  bool footprint_clearing = true;          // clear the cells under the robot's footprint at each update
+  std::vector<FootprintLayer> layers = pioneer_footprint_layers();  // height bands, at least one
+};
+
+// Reads a `local_costmap:` mapping; every field optional, unknown keys and
+// values out of range rejected with file:line. Keys are the field names
+// without the unit suffix (width, resolution, observation_persistence, ...);
+// `layers` is a sequence of {min_height, max_height, footprint: [[x, y], ...]}
+// and replaces the default layers as a whole.
+LocalCostmapConfig load_local_costmap_config(const config::YamlNode& node);
+
+class LocalCostmap {
+ public:
+  // Throws std::invalid_argument on an inconsistent config (no layers, an
+  // empty or inverted band, a footprint with < 3 vertices or not containing
+  // the base_link origin, non-positive sizes).
+  explicit LocalCostmap(LocalCostmapConfig config = {});
+
+  // One observation: the cloud in base_link, the sensor origin in base_link,
+  // the robot's odometry pose and the time of the cloud.
+  void update(const std::vector<Eigen::Vector3f>& points_base, const Eigen::Vector3f& sensor_origin_base,
+              const drivers::Pose2D& odom_pose, drivers::TimeNs stamp_ns);
+  // True when update_period has passed since the last update (or there was none).
+  bool update_due(drivers::TimeNs now_ns) const;
+  // Moves the window so that the robot is in its centre cell, keeping the
+  // cells that stay inside; update() does this itself.
+  void recenter(const drivers::Pose2D& odom_pose);
+  void clear();  // forgets every obstacle
+
+  // Costs at an odom-frame point; kCostNoInformation outside the window.
+  std::uint8_t cost_at(double x_m, double y_m) const;  // maximum over layers
+  std::uint8_t layer_cost_at(std::size_t layer, double x_m, double y_m) const;
+
+  // True when any layer's footprint, placed at `pose` (odom), overlaps a
+  // lethal cell of that layer. "Overlaps" is exact for the cell squares: the
+  // cell's centre is inside the polygon or an edge of the polygon crosses the
+  // cell. Poses far from (or deep inside) obstacles are decided from the
+  // distance transform without touching the polygon.
+  bool footprint_in_collision(const drivers::Pose2D& pose) const { return footprint_in_collision(pose, 0.0); }
+  bool layer_footprint_in_collision(std::size_t layer, const drivers::Pose2D& pose) const {
+    return layer_footprint_in_collision(layer, pose, 0.0);
+  }
+  // The same with every footprint grown outward by padding_m (mitred
+  // corners), for a safety margin (costmap_2d's footprint_padding).
+  bool footprint_in_collision(const drivers::Pose2D& pose, double padding_m) const;
+  bool layer_footprint_in_collision(std::size_t layer, const drivers::Pose2D& pose, double padding_m) const;
+
+  // Geometry. Cell (ix, iy) covers [origin_x + ix res, origin_x + (ix+1) res)
+  // x [origin_y + iy res, ...); grids are row-major, index = iy * size_x + ix.
+  int size_x() const { return size_x_; }
+  int size_y() const { return size_y_; }
+  double resolution_m() const { return config_.resolution_m; }
+  double origin_x_m() const;  // odom x of the window's lower-left corner (m)
+  double origin_y_m() const;  // odom y of the window's lower-left corner (m)
+  bool world_to_cell(double x_m, double y_m, int* ix, int* iy) const;  // false outside the window
+  Eigen::Vector2d cell_center(int ix, int iy) const;                   // odom (m)
+  std::size_t index(int ix, int iy) const {
+    return static_cast<std::size_t>(iy) * static_cast<std::size_t>(size_x_) + static_cast<std::size_t>(ix);
+  }
+
+  // Layers and rendering.
+  std::size_t layer_count() const { return layers_.size(); }
+  const FootprintLayer& layer(std::size_t layer) const { return config_.layers.at(layer); }
+  double inscribed_radius_m(std::size_t layer) const { return layers_.at(layer).inscribed_m; }
+  double circumscribed_radius_m(std::size_t layer) const { return layers_.at(layer).circumscribed_m; }
+  std::uint8_t cost(std::size_t layer, int ix, int iy) const { return layers_.at(layer).cost[index(ix, iy)]; }
+  std::uint8_t combined_cost(int ix, int iy) const { return combined_[index(ix, iy)]; }
+  const std::vector<std::uint8_t>& layer_costs(std::size_t layer) const { return layers_.at(layer).cost; }
+  const std::vector<std::uint8_t>& combined_costs() const { return combined_; }
+  // Distance from the cell's centre to the nearest lethal cell centre of the
+  // layer (m); 1e6 when the layer has none.
+  double obstacle_distance_m(std::size_t layer, int ix, int iy) const;
+  // When the cell was last marked; kNever when it is not an obstacle.
+  drivers::TimeNs last_seen_ns(std::size_t layer, int ix, int iy) const { return layers_.at(layer).last_seen[index(ix, iy)]; }
+  drivers::TimeNs last_update_ns() const { return last_update_ns_; }
+  const LocalCostmapConfig& config() const { return config_; }
+
+  static constexpr drivers::TimeNs kNever = std::numeric_limits<drivers::TimeNs>::min();
+
+ private:
+  struct Layer {
+    std::vector<drivers::TimeNs> last_seen;  // mark stamp per cell; kNever = free
+    std::vector<std::uint8_t> cost;          // inflated cost per cell
+    std::vector<float> dist2_cells;          // squared distance to the nearest lethal cell centre (cells^2)
+    std::vector<std::uint8_t> cost_by_dist2; // inflation cost by integer squared cell distance
+    std::vector<std::uint8_t> ray_end;       // scratch: 1 where a ray of this update ends
+    std::vector<std::int32_t> ray_ends;      // scratch: the ray end cells, in first-seen order
+    double inscribed_m = 0.0;
+    double circumscribed_m = 0.0;
+    double miter_factor = 1.0;  // a padded vertex moves at most this times the padding
+    std::vector<Eigen::Vector2d> miter;  // per footprint vertex: its offset for a padding of 1 m
+  };
+
+  void shift_to(std::int64_t origin_cx, std::int64_t origin_cy);
+  void recompute_costs();
+  void inflate(Layer* layer);
+  void clear_ray(Layer* layer, int x0, int y0, int x1, int y1);
+  bool polygon_hits_lethal(const Layer& layer, const Eigen::Vector2d* polygon, std::size_t n) const;
+  int quick_collision_test(const Layer& layer, std::ptrdiff_t cell, double padding_m) const;
+  bool exact_collision_test(std::size_t layer, const drivers::Pose2D& pose, double padding_m) const;
+  std::ptrdiff_t cell_of(double x_m, double y_m) const;  // index, or -1 outside
+  void clear_footprint(Layer* layer, const FootprintLayer& band, const drivers::Pose2D& pose);
+
+  LocalCostmapConfig config_;
+  int size_x_ = 0;
+  int size_y_ = 0;
+  std::int64_t origin_cx_ = 0;  // global cell index (floor(x / res)) of column 0
+  std::int64_t origin_cy_ = 0;  // ... of row 0
+  drivers::TimeNs last_update_ns_ = kNever;
+  std::vector<Layer> layers_;
+  std::vector<std::uint8_t> combined_;
+  // Scratch, kept to avoid allocations per update.
+  std::vector<drivers::TimeNs> shift_buffer_;
+  std::vector<std::pair<std::uint32_t, std::int32_t>> marks_;  // (layer, cell)
+  std::vector<double> edt_f_, edt_d_, edt_z_, edt_col_;
+  std::vector<int> edt_v_;
+};
+
+}  // namespace nav

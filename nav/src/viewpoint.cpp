@@ -1,0 +1,76 @@
+#include "nav/viewpoint.h"
+
+#include <cmath>
+#include <numbers>
+
+namespace nav {
+namespace {
+
+double wrap_angle(double a) {
+  a = std::fmod(a + std::numbers::pi, 2.0 * std::numbers::pi);
+  if (a < 0.0) a += 2.0 * std::numbers::pi;
+  return a - std::numbers::pi;
+}
+
+}  // namespace
+
+ViewpointConfig load_viewpoint_config(const config::YamlNode& node) {
+  node.allow_only({"min_size", "max_size", "max_distance", "standoff", "replan_distance", "replan_yaw"});
+  ViewpointConfig c;
+  if (const auto n = node.optional("min_size")) c.min_size_m = n->vector3(0.0, 10.0, "m");
+  if (const auto n = node.optional("max_size")) c.max_size_m = n->vector3(0.0, 10.0, "m");
+  for (int i = 0; i < 3; ++i) {
+    if (c.max_size_m[i] < c.min_size_m[i]) node["max_size"].fail("sizes at least min_size");
+  }
+  c.max_distance_m = node.number_or("max_distance", c.max_distance_m, 0.0, 100.0, "m");
+  c.standoff_m = node.number_or("standoff", c.standoff_m, 0.0, 10.0, "m");
+  c.replan_distance_m = node.number_or("replan_distance", c.replan_distance_m, 0.0, 10.0, "m");
+  c.replan_yaw_rad = node.number_or("replan_yaw", c.replan_yaw_rad, 0.0, 3.2, "rad");
+  return c;
+}
+
+bool viewpoint_target_fits(const perception::DetectedObject& object, const ViewpointConfig& config) {
+  const Eigen::Vector3d size = object.max - object.min;
+  for (int i = 0; i < 3; ++i) {
+    if (size[i] < config.min_size_m[i] || size[i] > config.max_size_m[i]) return false;
+  }
+  return object.closest_distance_m <= config.max_distance_m;
+}
+
+std::optional<std::size_t> choose_viewpoint_target(const std::vector<perception::DetectedObject>& objects,
+                                                   const ViewpointConfig& config) {
+  std::optional<std::size_t> best;
+  for (std::size_t i = 0; i < objects.size(); ++i) {
+    if (!viewpoint_target_fits(objects[i], config)) continue;
+    if (!best || objects[i].closest_distance_m < objects[*best].closest_distance_m) best = i;
+  }
+  return best;
+}
+
+drivers::Pose2D viewpoint_goal_in_robot_frame(const perception::DetectedObject& object,
+                                              const ViewpointConfig& config) {
+  const double depth = object.max.x() - object.min.x();  // d_c
+  drivers::Pose2D goal;
+  goal.x_m = object.centroid.x() + depth + config.standoff_m;
+  goal.y_m = object.centroid.y();
+  goal.yaw_rad = std::atan2(-goal.y_m, -goal.x_m);  // toward the robot's position at detection
+  return goal;
+}
+
+drivers::Pose2D viewpoint_goal(const perception::DetectedObject& object, const drivers::Pose2D& odom_pose,
+                               const ViewpointConfig& config) {
+  const drivers::Pose2D local = viewpoint_goal_in_robot_frame(object, config);
+  const double c = std::cos(odom_pose.yaw_rad);
+  const double s = std::sin(odom_pose.yaw_rad);
+  return {odom_pose.x_m + c * local.x_m - s * local.y_m, odom_pose.y_m + s * local.x_m + c * local.y_m,
+          wrap_angle(odom_pose.yaw_rad + local.yaw_rad)};
+}
+
+bool viewpoint_should_replan(const drivers::Pose2D& current_goal, const drivers::Pose2D& new_goal,
+                             const ViewpointConfig& config) {
+  const double moved = std::hypot(new_goal.x_m - current_goal.x_m, new_goal.y_m - current_goal.y_m);
+  const double turned = std::fabs(wrap_angle(new_goal.yaw_rad - current_goal.yaw_rad));
+  return moved > config.replan_distance_m || turned > config.replan_yaw_rad;
+}
+
+}  // namespace nav

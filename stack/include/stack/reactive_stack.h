@@ -1,0 +1,54 @@
+#pragma once
+#include <deque>
+
+#include "config/yaml_node.h"
+#include "drivers/base_driver.h"
+#include "drivers/sensor_drivers.h"
+#include "nav/area_of_interest.h"
+#include "nav/reactive_avoidance.h"
+#include "perception/virtual_maps.h"
+
+namespace stack {
+
+// The first paper's robot: the nodding laser's virtual maps and the three
+// reactive behaviours over a desired command (section 5), with the area of
+// interest following the speed (section 3.3), or the 2D baseline with the
+// scanner held level.
+struct ReactiveStackConfig {
+  bool three_d = true;                                    // nodding (3D) or the level scanner (2D)
+  perception::VirtualMapsConfig maps;
+  nav::ReactiveConfig reactive;
+  nav::AoiConfig aoi;
+  drivers::TimeNs control_period_ns = 50'000'000;         // 20 Hz behaviours (ns)
+  drivers::TimeNs aoi_period_ns = 500'000'000;            // area-of-interest updates (ns)
+  drivers::TimeNs latency_ns = 0;                         // compute time charged: a command takes effect this much later (ns)
+};
+ReactiveStackConfig load_reactive_stack_config(const config::YamlNode& node);
+
+// Robot code: runs on whatever calls tick() with the time (the simulator's
+// scheduler, or the robot's main loop), through the driver interfaces only.
+class ReactiveStack {
+ public:
+  ReactiveStack(const ReactiveStackConfig& config, drivers::LaserDriver* laser, drivers::BaseDriver* base);
+
+  void set_desired(const drivers::VelocityCommand& desired) { desired_ = desired; }
+  void tick(drivers::TimeNs now_ns);
+
+  const perception::VirtualMaps& maps() const { return maps_; }
+  const nav::ReactiveAvoidance& behaviours() const { return reactive_; }
+  const drivers::VelocityCommand& last_command() const { return last_; }
+
+ private:
+  ReactiveStackConfig config_;
+  drivers::LaserDriver* laser_;
+  drivers::BaseDriver* base_;
+  perception::VirtualMaps maps_;
+  nav::ReactiveAvoidance reactive_;
+  drivers::VelocityCommand desired_;
+  drivers::VelocityCommand last_;
+  drivers::TimeNs next_control_ns_ = 0;
+  drivers::TimeNs next_aoi_ns_ = 0;
+  std::deque<std::pair<drivers::TimeNs, drivers::VelocityCommand>> pending_;  // (release time, command)
+};
+
+}  // namespace stack

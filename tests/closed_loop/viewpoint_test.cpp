@@ -1,0 +1,101 @@
+// Closed-loop experiments with the second paper's stack: fused cloud,
+// layered costmap, DWA and viewpoint planning (sections 3-6).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+#include <numbers>
+#include <set>
+
+#include "sensor_scenes.h"
+#include "sim/scheduler.h"
+#include "sim/sim_sensors.h"
+#include "sim/world.h"
+#include "stack/viewpoint_stack.h"
+#include "test_paths.h"
+
+namespace nodsim_test {
+namespace {
+
+struct ViewpointLoop {
+  sim::WorldModel model;
+  sim::RobotModel robot = sim::test::pioneer();
+  std::unique_ptr<sim::World> world;
+  std::unique_ptr<sim::SimSensors> sensors;
+  std::unique_ptr<stack::ViewpointStack> stack;
+  sim::Scheduler scheduler;
+  std::set<std::string> touched;
+  double side_passed = 0.0;  // the robot's y where it went by the target's depth (m)
+
+  ViewpointLoop(sim::WorldModel w, const stack::ViewpointStackConfig& config, std::uint64_t seed = 1) : model(std::move(w)) {
+    world = std::make_unique<sim::World>(model, &robot, sim::RobotPlacement{});
+    scheduler.add_periodic("physics", world->step_ns(), world->step_ns(), [this](const sim::Tick&) {
+      world->step();
+      for (const auto& b : world->robot_contacts()) {
+        if (b != "floor") touched.insert(b);
+      }
+      const Eigen::Vector3d p = world->robot_state().pose.translation();
+      if (std::fabs(p.x() - 1.6) < 0.15 && std::fabs(p.y()) > std::fabs(side_passed)) side_passed = p.y();
+    });
+    sensors = std::make_unique<sim::SimSensors>(world.get(), sim::SensorsConfig{}, seed, 2);
+    sensors->register_clients(&scheduler, world->step_ns());
+    stack = std::make_unique<stack::ViewpointStack>(config, &sensors->laser(), &sensors->stereo(), &sensors->base());
+    scheduler.add_periodic("stack", world->step_ns(), 0, [this](const sim::Tick& t) { stack->tick(t.now_ns); });
+  }
+  bool run_until_done(double seconds) {
+    const drivers::TimeNs end = drivers::seconds_to_ns(seconds);
+    while (scheduler.now_ns() < end) {
+      scheduler.run_until(scheduler.now_ns() + 100'000'000);
+      const auto s = stack->state();
+      if (s == stack::ViewpointStack::State::kReached || s == stack::ViewpointStack::State::kUnreachable) return true;
+    }
+    return false;
+  }
+  drivers::Pose2D pose() const {
+    const Eigen::Isometry3d p = world->robot_state().pose;
+    return {p.translation().x(), p.translation().y(), std::atan2(p.linear()(1, 0), p.linear()(0, 0))};
+  }
+};
+
+// The second paper's Figure 5: a box to look behind, with a bar protruding
+// on its right at 0.45 m, above the level laser's plane and below the
+// robot's top. Only the stereo pair can see the bar.
+sim::WorldModel figure5_scene() {
+  sim::WorldModel w = sim::test::empty_room();
+  sim::test::add_box(&w, "target", {1.6, 0.0, 0.2}, {0.3, 0.3, 0.4}, "grey");
+  sim::test::add_box(&w, "bar", {1.6, -0.55, 0.45}, {0.06, 0.8, 0.05}, "grey");
+  sim::test::add_box(&w, "bar_post", {1.6, -0.93, 0.2}, {0.04, 0.04, 0.4}, "grey");
+  return w;
+}
+
+TEST(Figure5, TheRobotReachesTheBackOfTheObjectFromTheFreeSide) {
+  ViewpointLoop loop(figure5_scene(), stack::ViewpointStackConfig{});
+  const bool done = loop.run_until_done(60.0);
+  ASSERT_TRUE(done) << "still at " << loop.pose().x_m << ", " << loop.pose().y_m;
+  EXPECT_EQ(loop.stack->state(), stack::ViewpointStack::State::kReached);
+  const drivers::Pose2D p = loop.pose();
+  EXPECT_GT(p.x_m, 1.6 + 0.15);  // behind the target
+  EXPECT_GT(std::fabs(std::remainder(p.yaw_rad, 2 * std::numbers::pi)), 2.5);  // facing back toward the start
+  EXPECT_GT(loop.side_passed, 0.3);  // by the free (left) side: the bar is on the right
+  EXPECT_FALSE(loop.touched.count("bar"));
+  EXPECT_FALSE(loop.touched.count("bar_post"));
+  EXPECT_FALSE(loop.touched.count("target"));
+}
+
+TEST(Goal, AnUnreachableGoalIsReportedAndTheRobotStops) {
+  sim::WorldModel w = sim::test::empty_room();
+  // A closed ring of boxes around (2, 0).
+  for (int k = 0; k < 16; ++k) {
+    const double a = 2 * std::numbers::pi * k / 16;
+    sim::test::add_box(&w, "ring_" + std::to_string(k), {2.0 + 0.6 * std::cos(a), 0.6 * std::sin(a), 0.3}, {0.3, 0.3, 0.6}, "grey");
+  }
+  stack::ViewpointStackConfig config;
+  config.goal = drivers::Pose2D{2.0, 0.0, 0.0};
+  ViewpointLoop loop(w, config);
+  ASSERT_TRUE(loop.run_until_done(40.0));
+  EXPECT_EQ(loop.stack->state(), stack::ViewpointStack::State::kUnreachable);
+  EXPECT_TRUE(loop.touched.empty());
+}
+
+}  // namespace
+}  // namespace nodsim_test
