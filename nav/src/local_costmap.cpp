@@ -419,6 +419,13 @@ void LocalCostmap::update(const std::vector<Eigen::Vector3f>& points_base, const
     const double py = static_cast<double>(p.y());
     const double pz = static_cast<double>(p.z());
     if (!std::isfinite(px) || !std::isfinite(py) || !std::isfinite(pz)) continue;
+    // Section 4: a point counts only where it meets a part of the robot
+    // (floor and overhead points leave at once).
+    bool in_some_band = false;
+    for (const FootprintLayer& band : config_.layers) {
+      in_some_band = in_some_band || (pz >= band.min_height_m && pz < band.max_height_m);
+    }
+    if (!in_some_band) continue;
     const Eigen::Vector2d w(odom_pose.x_m + c * px - s * py, odom_pose.y_m + s * px + c * py);
     const double r2 = (px - ox) * (px - ox) + (py - oy) * (py - oy) + (pz - oz) * (pz - oz);
     int ix = -1;
@@ -426,7 +433,6 @@ void LocalCostmap::update(const std::vector<Eigen::Vector3f>& points_base, const
     const bool inside = world_to_cell(w.x(), w.y(), &ix, &iy);
     for (std::size_t li = 0; li < layers_.size(); ++li) {
       const FootprintLayer& band = config_.layers[li];
-      // Section 4: a point counts only where it meets a part of the robot.
       if (pz < band.min_height_m || pz >= band.max_height_m) continue;
       Layer& layer = layers_[li];
       if (inside && r2 <= obstacle_range2) marks_.emplace_back(static_cast<std::uint32_t>(li), static_cast<std::int32_t>(index(ix, iy)));
@@ -488,9 +494,18 @@ void LocalCostmap::inflate(Layer* layer) {
   edt_v_.resize(static_cast<std::size_t>(n_max));
   edt_col_.resize(cells);
   for (int x = 0; x < size_x_; ++x) {
-    for (int y = 0; y < size_y_; ++y) edt_f_[y] = layer->last_seen[index(x, y)] != kNever ? 0.0 : kBigDist2;
-    edt_1d(edt_f_.data(), size_y_, edt_d_.data(), edt_v_.data(), edt_z_.data());
-    for (int y = 0; y < size_y_; ++y) edt_col_[index(x, y)] = edt_d_[y];
+    bool column_has_obstacle = false;
+    for (int y = 0; y < size_y_; ++y) {
+      const bool lethal = layer->last_seen[index(x, y)] != kNever;
+      edt_f_[y] = lethal ? 0.0 : kBigDist2;
+      column_has_obstacle = column_has_obstacle || lethal;
+    }
+    if (column_has_obstacle) {
+      edt_1d(edt_f_.data(), size_y_, edt_d_.data(), edt_v_.data(), edt_z_.data());
+      for (int y = 0; y < size_y_; ++y) edt_col_[index(x, y)] = edt_d_[y];
+    } else {
+      for (int y = 0; y < size_y_; ++y) edt_col_[index(x, y)] = kBigDist2;
+    }
   }
   const std::size_t table = layer->cost_by_dist2.size();
   for (int y = 0; y < size_y_; ++y) {

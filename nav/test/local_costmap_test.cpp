@@ -261,6 +261,25 @@ TEST(LocalCostmap, AnOverhangBlocksOnlyTheUpperFootprint) {
   EXPECT_EQ(high.cost_at(1.5, 0.0), kCostFree);
 }
 
+TEST(LocalCostmap, PaddingGrowsTheFootprint) {
+  LocalCostmap map;
+  map.update(point(0.525, 0.025, 0.1), kSensor, {}, 0);  // cell [0.50, 0.55)
+  EXPECT_NEAR(map.obstacle_distance_m(0, 65, 60), 0.25, 1e-9);  // from the cell at x = 0.275
+  EXPECT_GT(map.obstacle_distance_m(1, 65, 60), 1e5);             // nothing in the upper band
+  // The base front at 0.23 + x: 3 cm short of the cell at x = 0.24.
+  const Pose2D pose{0.24, 0.0, 0.0};
+  EXPECT_FALSE(map.footprint_in_collision(pose));
+  EXPECT_FALSE(map.footprint_in_collision(pose, 0.02));
+  EXPECT_TRUE(map.footprint_in_collision(pose, 0.04));
+  EXPECT_TRUE(map.layer_footprint_in_collision(0, pose, 0.04));
+  EXPECT_FALSE(map.layer_footprint_in_collision(1, pose, 0.04));
+  // Corners are mitred: the padded corner reaches the cell diagonally.
+  LocalCostmap corner;
+  corner.update(point(0.275, 0.225, 0.1), kSensor, {}, 0);  // cell [0.25, 0.30) x [0.20, 0.25)
+  EXPECT_FALSE(corner.footprint_in_collision({0.0, 0.0, 0.0}, 0.015));
+  EXPECT_TRUE(corner.footprint_in_collision({0.0, 0.0, 0.0}, 0.025));
+}
+
 // The distance-transform shortcuts agree with a brute-force overlap test:
 // dense samples of the footprint (no false negatives) and of the footprint
 // grown by 5 mm (no false positives).

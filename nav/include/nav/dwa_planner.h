@@ -28,25 +28,28 @@
 //    (line 8, lower is better, as base_local_planner's TrajectoryPlanner):
 //      path_distance_bias * path_dist + goal_distance_bias * goal_dist
 //      + occdist_scale * occ + speed_bias * (1 - v / max_vel_x)
-//    with path_dist = distance (cells) from the trajectory's end to the
-//    nearest point of the global path near the robot, goal_dist = the path's
-//    remaining length (cells) from that point, occ = the highest combined
-//    cost (0..253) under the trajectory's poses, and pick the lowest (line 9;
-//    ties: the first sample, v from high to low, w from low to high).
-//    path_dist is the largest of the distances checked every ~0.2 s along
-//    the trajectory and at its end, so that arcs do not cut the corners the
-//    path goes around. A trajectory whose footprint, grown by
-//    footprint_padding, touches an obstacle is admissible but ranks after
-//    every one that keeps the margin (cells flicker by one as the cloud and
-//    the odometry move: a margin of one cell keeps the robot off them).
-//    Path distances are measured along the path, not by base_local_planner's
-//    obstacle-aware grid flood fill; the search for the nearest path point is
-//    limited to the stretch the trajectories can reach, so a path coming
-//    back behind a wall is never "near".
+//    with
+//    - path_dist: the distance (cells) to the nearest point of the global
+//      path, the largest of those taken every ~0.2 s along the trajectory
+//      and at its end (base_local_planner takes the end only; with it, arcs
+//      cut the corners the path goes around and the rectangular robot gets
+//      boxed in at them);
+//    - goal_dist: the path's remaining length (cells) from the point nearest
+//      to the trajectory's end (along the path, not base_local_planner's
+//      obstacle-aware flood fill; the nearest point is searched only on the
+//      stretch the trajectories can reach, so a path folding back behind a
+//      wall is never "near");
+//    - occ: the highest combined costmap cost (0..253) under the
+//      trajectory's poses;
+//    and pick the lowest (line 9; ties: the first sample, v from high to
+//    low, w from low to high). A trajectory whose footprint, grown by
+//    footprint_padding, touches a lethal cell is admissible but ranks after
+//    every one that keeps the margin: cells flicker by one as the cloud and
+//    the odometry move, and a margin of one cell keeps the robot off them.
 // 5. Nothing admissible: turn in place (by at least
 //    rotate_to_path_threshold) toward the path's side, else the other way,
-//    else by half and a quarter of that angle, or brake when all collide. After
-//    unreachable_timeout without progress: kUnreachable. Progress is an
+//    else by half and a quarter of that angle, or brake when all collide.
+//    After unreachable_timeout without progress: kUnreachable. Progress is an
 //    admissible sampled trajectory, a turn to the goal heading, or a turn
 //    toward the path while the sampled arcs are not blocked; turns made while
 //    they are blocked (step 5, and step 3 right after it) do not count, so a
