@@ -69,7 +69,9 @@ void BM_Maps_ClassifyFloor(benchmark::State& state) {
 }
 
 void BM_Maps_Transform(benchmark::State& state) {
-  perception::VirtualMap map(perception::MapType::kObstacle, perception::MapConfig{});
+  perception::MapConfig never_forget;
+  never_forget.max_transformations = 1 << 30;  // keep the map full for every iteration
+  perception::VirtualMap map(perception::MapType::kObstacle, never_forget);
   for (int b = 0; b < map.size(); ++b) map.insert({2.0 * std::cos(map.bin_angle(b)), 2.0 * std::sin(map.bin_angle(b)), 0.1});
   for (auto _ : state) map.transform({0.004, 0.0, 0.005});
 }

@@ -9,9 +9,10 @@ namespace {
 // too far apart to tell, or differ in height by less than a step.
 double slope(const ScanPoint& a, const ScanPoint& b, const FloorConfig& c) {
   if (b.max_range) return -1.0;
-  const double horizontal = std::hypot(a.p.x() - b.p.x(), a.p.y() - b.p.y());
+  const double dx = a.p.x() - b.p.x(), dy = a.p.y() - b.p.y();
   const double vertical = std::fabs(a.p.z() - b.p.z());
-  const double distance = std::hypot(horizontal, vertical);
+  const double horizontal = std::sqrt(dx * dx + dy * dy);
+  const double distance = std::sqrt(dx * dx + dy * dy + vertical * vertical);
   if (distance < c.min_baseline_m || distance > c.max_baseline_m || vertical < c.min_step_m) return -1.0;
   return std::atan2(vertical, horizontal);
 }

@@ -24,6 +24,8 @@ VirtualMap::VirtualMap(MapType type, const MapConfig& config) : type_(type), con
     throw std::invalid_argument("VirtualMap: aperture must be in (0, 360] deg with a positive resolution");
   }
   points_.resize(static_cast<std::size_t>(std::lround(n)));
+  dummies_.resize(points_.size());
+  for (int b = 0; b < size(); ++b) dummies_[static_cast<std::size_t>(b)] = dummy(b);
   clear();
 }
 
@@ -36,13 +38,14 @@ MapPoint VirtualMap::dummy(int bin) const {
   return p;
 }
 
-void VirtualMap::clear() {
-  for (int b = 0; b < size(); ++b) points_[static_cast<std::size_t>(b)] = dummy(b);
-}
+void VirtualMap::clear() { points_ = dummies_; }
 
 int VirtualMap::bin_of(double theta_rad) const {
   const double half = config_.aperture_rad / 2;
-  const double t = std::remainder(theta_rad, 2 * std::numbers::pi);
+  // atan2's results need no wrapping; std::remainder is a tenth of an update.
+  const double t = theta_rad >= -std::numbers::pi && theta_rad < std::numbers::pi
+                       ? theta_rad
+                       : std::remainder(theta_rad, 2 * std::numbers::pi);
   if (t < -half || t >= half) {
     // A full circle wraps; a narrower aperture ends.
     if (config_.aperture_rad < 2 * std::numbers::pi - 1e-9) return -1;
@@ -61,9 +64,9 @@ bool VirtualMap::better(double d_new, double d_old) const {
   return type_ == MapType::kObstacle ? d_new <= d_old : d_new >= d_old;
 }
 
-void VirtualMap::insert(const Eigen::Vector3d& p) {
-  const double d = std::hypot(p.x(), p.y());
-  const double theta = std::atan2(p.y(), p.x());
+void VirtualMap::insert(const Eigen::Vector3d& p) { insert(p, std::sqrt(p.x() * p.x() + p.y() * p.y()), std::atan2(p.y(), p.x())); }
+
+void VirtualMap::insert(const Eigen::Vector3d& p, double d, double theta) {
   const int b = bin_of(theta);
   if (b < 0) return;
   MapPoint& slot = points_[static_cast<std::size_t>(b)];
@@ -74,15 +77,14 @@ void VirtualMap::insert(const Eigen::Vector3d& p) {
 
 void VirtualMap::transform(const PoseShift& shift) {
   if (shift.is_zero()) return;  // standing still: steps 1 and 2 are skipped (section 4.4)
-  scratch_.resize(points_.size());
-  for (int b = 0; b < size(); ++b) scratch_[static_cast<std::size_t>(b)] = dummy(b);
+  scratch_ = dummies_;
   const double c = std::cos(shift.dtheta_rad), s = std::sin(shift.dtheta_rad);
   for (const MapPoint& p : points_) {
     if (p.dummy || p.transformations + 1 > config_.max_transformations) continue;
     MapPoint q = p;
     q.x_m = c * p.x_m - s * p.y_m + shift.dx_m;  // equation (4)
     q.y_m = s * p.x_m + c * p.y_m + shift.dy_m;
-    q.d_m = std::hypot(q.x_m, q.y_m);
+    q.d_m = std::sqrt(q.x_m * q.x_m + q.y_m * q.y_m);  // not std::hypot: metres need no overflow guard, and it is slow
     q.theta_rad = std::atan2(q.y_m, q.x_m);
     ++q.transformations;
     const int b = bin_of(q.theta_rad);

@@ -21,12 +21,14 @@ void VirtualMaps::update(const drivers::LaserScan& scan, const drivers::Pose2D& 
   const Eigen::Vector3d& origin = config_.mount.translation;  // the mirror centre: eq. (3)'s t_s
   for (std::size_t i = 0; i < current_.size(); ++i) {
     const Eigen::Vector3d& p = current_[i].p;
+    if (classes_[i] == PointClass::kMaxRange) continue;
+    const double d = std::sqrt(p.x() * p.x() + p.y() * p.y()), theta = std::atan2(p.y(), p.x());
     switch (classes_[i]) {
       case PointClass::kMaxRange:
       case PointClass::kFloor:
         break;
       case PointClass::kObstacle:
-        if (p.z() <= config_.corridor.max_height_m) obstacles_.insert(p);
+        if (p.z() <= config_.corridor.max_height_m) obstacles_.insert(p, d, theta);
         break;
       case PointClass::kBelowFloor: {
         // Where the beam crossed the floor plane: the stair's edge (section 4.2, Fig. 4's red cross).
@@ -35,7 +37,7 @@ void VirtualMaps::update(const drivers::LaserScan& scan, const drivers::Pose2D& 
         break;
       }
     }
-    if (classes_[i] != PointClass::kMaxRange) structure_.insert(p);
+    structure_.insert(p, d, theta);
   }
   previous_.swap(current_);
   current_ = previous_;  // keep the last scan readable

@@ -51,6 +51,9 @@ class VirtualMap {
   // Section 4.4.3: the point (base_link) replaces its bin's point when it is
   // at most as far (obstacle map) or at least as far (structure map).
   void insert(const Eigen::Vector3d& p);
+  // The same with the point's horizontal distance and direction already known
+  // (both maps of one scan share them).
+  void insert(const Eigen::Vector3d& p, double d_m, double theta_rad);
   void clear();  // every bin a dummy
 
   int bin_of(double theta_rad) const;  // -1 outside the aperture
@@ -72,6 +75,7 @@ class VirtualMap {
   MapType type_;
   MapConfig config_;
   std::vector<MapPoint> points_;
+  std::vector<MapPoint> dummies_;  // per bin, computed once: transform() refills from it
   std::vector<MapPoint> scratch_;  // transform() re-bins into this, then swaps
 };
 
