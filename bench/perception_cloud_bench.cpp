@@ -1,10 +1,14 @@
 // The fused-cloud cycle (second paper, section 3.2, Algorithm 1) and the
 // object detection on it (section 3.3, Algorithm 2), stage by stage and
-// whole, on what the simulator produced in the kitchen: the Pioneer at
-// (0.5, 0) facing +x, the default sensors (a 320 x 240 stereo frame and
-// ~15 laser scans per 5 Hz cycle). One core: no threads anywhere.
+// whole, on what the simulator produced in the kitchen (worlds/kitchen.yaml)
+// with the Pioneer at (0.5, 0) and the default sensors: a 320 x 240 stereo
+// frame and 15 laser scans per 5 Hz cycle. view:0 faces +x, toward the
+// cabinets, whose white fronts are textureless (the block matcher finds no
+// depth there: a laser-only cloud); view:1 faces -x, toward the painted
+// west wall and the table, where 86% of the pixels have depth (a worst case
+// for the stereo stages). One core: no threads anywhere.
 // Target (the issue): one cycle (laser + stereo, k = 5, ICP, clustering)
-// within 50 ms.
+// within 50 ms: BM_Cloud_CycleAndDetect.
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
@@ -33,10 +37,7 @@ struct Inputs {
   std::vector<drivers::Pose2D> odometry;      // at each frame
 };
 
-// view 0: at (0.5, 0) facing +x, toward the cabinets. Their white fronts
-// are textureless: the block matcher finds no depth there and the camera
-// contributes (almost) nothing. view 1: the same spot facing -x, toward the
-// painted west wall and the table, where the stereo cloud is dense.
+// The robot stands still: the odometry shifts are zero, ICP still runs.
 Inputs record(int view) {
   const std::filesystem::path src = NODSIM_SOURCE_DIR;
   const sim::PackageResolver resolver({src / "robots", src / "worlds"});
@@ -80,7 +81,7 @@ CloudFusion make_fusion() {
   return CloudFusion(perception::FusionConfig{}, perception::CameraMount{}, perception::LaserMount{});
 }
 
-// A fusion whose FIFO holds the first k - 1 cycles; the next is inputs()[k - 1].
+// A fusion whose FIFO holds the first k - 1 cycles; the next input is in[k - 1].
 std::unique_ptr<CloudFusion> primed_fusion(const Inputs& in) {
   auto fusion = std::make_unique<CloudFusion>(perception::FusionConfig{}, perception::CameraMount{}, perception::LaserMount{});
   const auto k = static_cast<std::size_t>(fusion->config().k);
@@ -127,7 +128,8 @@ void BM_Cloud_LaserProjectionAndFusion(benchmark::State& state) {
 }
 
 // Lines 16-19 for one past cloud: the current cloud's voxel grid and
-// kd-trees, ICP of the previous cycle's voxels and the correspondence check.
+// neighbour grids, ICP of the previous cycle's voxels and the correspondence
+// check (the past cloud's voxels come from the FIFO, made when it was current).
 void BM_Cloud_VoxelAndIcpOnePast(benchmark::State& state) {
   const Inputs& in = inputs(static_cast<int>(state.range(0)));
   const CloudFusion fusion = make_fusion();
@@ -201,51 +203,30 @@ void BM_Cloud_CycleAndDetect(benchmark::State& state) {
   }
 }
 
-BENCHMARK(BM_Cloud_StereoToBase)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_Cloud_StereoToBaseWithoutSor)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_Cloud_LaserProjectionAndFusion)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_Cloud_VoxelAndIcpOnePast)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_Cloud_FullCycleK5)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_Cloud_Detect)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_Cloud_CycleAndDetect)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
-
-}  // namespace
-namespace {
-void BM_Tmp_Windows(benchmark::State& state) {
-  const Inputs& in = inputs(1);
-  const auto& f = in.frames[0];
-  const int w = static_cast<int>(f.width), h = static_cast<int>(f.height);
-  std::size_t hist[30] = {};
-  for (auto _ : state) {
-    for (int v = 0; v < h; ++v) for (int u = 0; u < w; ++u) {
-      if (!std::isfinite(f.cloud.points[static_cast<std::size_t>(v * w + u)].z)) continue;
-      int n = 0;
-      for (int y = std::max(0, v - 2); y <= std::min(h - 1, v + 2); ++y) for (int x = std::max(0, u - 2); x <= std::min(w - 1, u + 2); ++x) n += std::isfinite(f.cloud.points[static_cast<std::size_t>(y * w + x)].z);
-      ++hist[n];
-    }
-  }
-  for (int i = 0; i < 26; ++i) state.counters["n" + std::to_string(i)] = static_cast<double>(hist[i]);
-}
-BENCHMARK(BM_Tmp_Windows)->Iterations(1);
-void BM_Tmp_CycleDetect(benchmark::State& state) {
+// The same with the paper's simplified pipeline, without SOR.
+void BM_Cloud_CycleAndDetectWithoutSor(benchmark::State& state) {
   const Inputs& in = inputs(static_cast<int>(state.range(0)));
-  perception::FusionConfig fc;
-  fc.sor_enabled = state.range(1) != 0;
-  auto fusion = std::make_unique<CloudFusion>(fc, perception::CameraMount{}, perception::LaserMount{});
-  for (std::size_t i = 0; i < 4; ++i) fusion->cycle(in.frames[i], in.scans[i], in.odometry[i]);
-  perception::DetectorConfig config;
-  config.voxel_leaf_m = static_cast<double>(state.range(2)) / 1000.0;
-  std::size_t i = 4;
-  double points = 0, objects = 0;
+  perception::FusionConfig no_sor;
+  no_sor.sor_enabled = false;
+  CloudFusion fusion(no_sor, perception::CameraMount{}, perception::LaserMount{});
+  const auto k = static_cast<std::size_t>(no_sor.k);
+  for (std::size_t i = 0; i + 1 < k; ++i) fusion.cycle(in.frames[i], in.scans[i], in.odometry[i]);
+  const perception::DetectorConfig config;
+  std::size_t i = k - 1;
   for (auto _ : state) {
     const std::size_t j = i++ % in.frames.size();
-    const auto& cloud = fusion->cycle(in.frames[j], in.scans[j], in.odometry[j]);
-    const auto found = perception::detect_objects(cloud, config);
-    points = static_cast<double>(cloud.size());
-    objects = static_cast<double>(found.size());
+    const auto found = perception::detect_objects(fusion.cycle(in.frames[j], in.scans[j], in.odometry[j]), config);
+    benchmark::DoNotOptimize(found.data());
   }
-  state.counters["points"] = points;
-  state.counters["objects"] = objects;
 }
-BENCHMARK(BM_Tmp_CycleDetect)->Args({1, 1, 10})->Args({1, 0, 10})->Args({1, 1, 20})->Args({1, 0, 20})->Args({0, 1, 10})->Unit(benchmark::kMillisecond);
+
+BENCHMARK(BM_Cloud_StereoToBase)->ArgName("view")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Cloud_StereoToBaseWithoutSor)->ArgName("view")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Cloud_LaserProjectionAndFusion)->ArgName("view")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Cloud_VoxelAndIcpOnePast)->ArgName("view")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Cloud_FullCycleK5)->ArgName("view")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Cloud_Detect)->ArgName("view")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Cloud_CycleAndDetect)->ArgName("view")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Cloud_CycleAndDetectWithoutSor)->ArgName("view")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
 }  // namespace

@@ -17,7 +17,6 @@
 #include <pcl/registration/transformation_estimation_2D.h>
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <cstdint>
 #include <utility>
@@ -285,8 +284,8 @@ Registration CloudFusion::register_past(const Cloud& past_voxels, const Eigen::I
     using Icp = pcl::IterativeClosestPoint<pcl::PointXYZRGB, pcl::PointXYZRGB>;
     Icp icp;
     if (config_.icp_planar) {
-      icp.setTransformationEstimation(
-          Icp::TransformationEstimationPtr(new pcl::registration::TransformationEstimation2D<pcl::PointXYZRGB, pcl::PointXYZRGB>));
+      using Planar = pcl::registration::TransformationEstimation2D<pcl::PointXYZRGB, pcl::PointXYZRGB>;
+      icp.setTransformationEstimation(Icp::TransformationEstimationPtr(new Planar));
     }
     icp.setInputSource(source);
     icp.setInputTarget(t.structure);

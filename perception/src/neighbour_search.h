@@ -122,12 +122,17 @@ class RadiusGrid {
   }
 
   // The nearest point within `radius`, or -1. Ties go to the lower index.
+  // First within half the radius (fewer, nearer cells: where ICP's nearest
+  // neighbours are once it is close), then, if that found nothing, within
+  // all of it; exact either way.
   std::int64_t nearest(float qx, float qy, float qz, float* d2_out) const {
     std::int64_t best = -1;
     float best_d2 = std::numeric_limits<float>::infinity();
-    for_each_within(qx, qy, qz, radius_, [&](std::uint32_t i, float d2) {
+    const auto keep = [&](std::uint32_t i, float d2) {
       if (d2 < best_d2 || (d2 == best_d2 && static_cast<std::int64_t>(i) < best)) best = i, best_d2 = d2;
-    });
+    };
+    for_each_within(qx, qy, qz, 0.5f * radius_, keep);
+    if (best < 0) for_each_within(qx, qy, qz, radius_, keep);
     if (d2_out) *d2_out = best_d2;
     return best;
   }
@@ -209,7 +214,8 @@ class GridSearch : public pcl::search::KdTree<Point> {
       std::vector<std::size_t> order(k_indices.size());
       for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
       std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-        return k_sqr_distances[a] < k_sqr_distances[b] || (k_sqr_distances[a] == k_sqr_distances[b] && k_indices[a] < k_indices[b]);
+        const float da = k_sqr_distances[a], db = k_sqr_distances[b];
+        return da < db || (da == db && k_indices[a] < k_indices[b]);
       });
       if (max_nn > 0 && order.size() > max_nn) order.resize(max_nn);
       pcl::Indices indices;
@@ -287,7 +293,8 @@ class WindowKnn {
       total = s0 + s1;
       for (std::size_t j = 0; j < extra; ++j) total -= largest[j];
     } else {
-      std::nth_element(d_.begin(), d_.begin() + static_cast<std::ptrdiff_t>(found - 1), d_.begin() + static_cast<std::ptrdiff_t>(n));
+      const auto end = d_.begin() + static_cast<std::ptrdiff_t>(n);
+      std::nth_element(d_.begin(), d_.begin() + static_cast<std::ptrdiff_t>(found - 1), end);
       for (std::size_t j = 0; j < found; ++j) total += std::sqrt(d_[j]);  // the query adds 0
     }
     return (static_cast<double>(total) + static_cast<double>(want - found)) / k;  // missing neighbours at 1 m

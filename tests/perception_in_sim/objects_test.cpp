@@ -4,8 +4,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <cstdlib>
-#include <map>
 #include <memory>
 
 #include "perception/cloud_fusion.h"
@@ -36,7 +34,8 @@ struct SceneRun {
 // The robot standing at the origin facing +x, a can in front of it; the
 // stack drains the drivers every physics step and runs Algorithm 1 and 2 on
 // every stereo frame with the scans that arrived since the previous one.
-SceneRun run_can_scene(const Eigen::Vector2d& can_xy, std::uint64_t seed, drivers::TimeNs duration_ns, double leaf = 0.01) {
+SceneRun run_can_scene(const Eigen::Vector2d& can_xy, std::uint64_t seed, drivers::TimeNs duration_ns,
+                       const perception::DetectorConfig& detector = {}) {
   sim::WorldModel model = sim::test::empty_room();
   sim::test::add_cylinder(&model, "can", {can_xy.x(), can_xy.y(), kCanLength / 2}, kCanRadius, kCanLength, "grey", true);
   const sim::RobotModel robot = sim::test::pioneer();
@@ -47,8 +46,6 @@ SceneRun run_can_scene(const Eigen::Vector2d& can_xy, std::uint64_t seed, driver
   sensors.register_clients(&scheduler, world.step_ns());
 
   perception::CloudFusion fusion(perception::FusionConfig{}, pioneer_camera(), pioneer_laser());
-  perception::DetectorConfig detector;
-  detector.voxel_leaf_m = leaf;
   std::vector<perception::TimedScan> scans;
   SceneRun run;
   scheduler.add_periodic("stack", world.step_ns(), world.step_ns(), [&](const sim::Tick&) {
@@ -85,63 +82,39 @@ TEST(ObjectsInSim, TheSensorMountsMatchThePioneerUrdf) {
   EXPECT_TRUE(world.robot_link_in_base("laser").translation().isApprox(pioneer_laser().translation, 1e-9));
 }
 
-TEST(ObjectsInSim, Explore) {
-  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
-    for (const Eigen::Vector2d& xy : {Eigen::Vector2d(1.3, 0.0), Eigen::Vector2d(1.25, 0.05), Eigen::Vector2d(1.0, 0.0)}) {
-     for (const double leaf : {0.0, 0.01, 0.015, 0.02}) {
-      const SceneRun run = run_can_scene(xy, seed, 1500 * drivers::kNsPerMillisecond, leaf);
-      if (run.objects.empty()) { std::printf("seed %d xy %.3f %.3f: none\n", (int)seed, xy.x(), xy.y()); continue; }
-      const auto& o = run.objects.front();
-      const Eigen::Vector3d lo = run.can - Eigen::Vector3d(kCanRadius, kCanRadius, kCanLength / 2);
-      const Eigen::Vector3d hi = run.can + Eigen::Vector3d(kCanRadius, kCanRadius, kCanLength / 2);
-      const Eigen::Vector3d ec = o.centroid - run.can;
-      const Eigen::Vector3d el = o.min - lo;
-      const Eigen::Vector3d eh = o.max - hi;
-      std::printf("leaf %.3f seed %d xy %.3f %.3f: n=%zu cyl=%d sil=%d r=%.4f  dc=(%+.4f %+.4f %+.4f) dmin=(%+.4f %+.4f %+.4f) dmax=(%+.4f %+.4f %+.4f) %s\n",
-                  leaf, (int)seed, xy.x(), xy.y(), o.points, o.cylinder_fit, o.radius_from_silhouette, o.radius_m, ec.x(), ec.y(), ec.z(), el.x(), el.y(), el.z(), eh.x(), eh.y(), eh.z(),
-                  (ec.cwiseAbs().maxCoeff() < 0.02 && el.cwiseAbs().maxCoeff() < 0.02 && eh.cwiseAbs().maxCoeff() < 0.02) ? "ok" : "FAIL");
-     }
-    }
+// Section 3.3's use case: the object nearest the robot, its centroid and its
+// bounding box. The can (6.6 cm wide, 12 cm tall) is 1.3 m ahead, below the
+// stereo pair's field of view (the camera looks level from 0.52 m with a
+// 7.5 degree half-height, so the image's lower edge passes 35 cm above the
+// floor there): only the nodding laser sees it, three 1-degree beams wide,
+// each beam on it at a few pitches per sweep. The completions do the rest:
+// the box down to the floor, the axis from the silhouette.
+TEST(ObjectsInSim, TheNearestObjectIsTheCanWithItsCentreAndBoxWithin2cm) {
+  const SceneRun run = run_can_scene({1.3, 0.0}, 7, 1500 * drivers::kNsPerMillisecond);
+  EXPECT_GE(run.cycles, 7);       // 5 Hz frames for 1.5 s
+  EXPECT_EQ(run.max_stored, 4u);  // k - 1 past clouds
+  EXPECT_EQ(run.stats.past_accepted + run.stats.past_rejected, 4u);
+  ASSERT_FALSE(run.objects.empty());
+  const perception::DetectedObject& can = run.objects.front();
+  EXPECT_TRUE(can.cylinder_fit);
+  const Eigen::Vector3d half(kCanRadius, kCanRadius, kCanLength / 2);
+  for (int axis = 0; axis < 3; ++axis) {
+    EXPECT_NEAR(can.centroid[axis], run.can[axis], 0.02) << "centroid, axis " << axis;
+    EXPECT_NEAR(can.min[axis], run.can[axis] - half[axis], 0.02) << "box min, axis " << axis;
+    EXPECT_NEAR(can.max[axis], run.can[axis] + half[axis], 0.02) << "box max, axis " << axis;
   }
+  EXPECT_NEAR(can.closest_distance_m, run.can.x() - kCanRadius, 0.02);
 }
 
-TEST(ObjectsInSim, Columns) {
-  sim::WorldModel model = sim::test::empty_room();
-  sim::test::add_cylinder(&model, "can", {1.3, 0.0, kCanLength / 2}, kCanRadius, kCanLength, "grey", true);
-  const sim::RobotModel robot = sim::test::pioneer();
-  sim::World world(model, &robot, sim::RobotPlacement{});
-  sim::Scheduler scheduler;
-  scheduler.add_periodic("physics", world.step_ns(), world.step_ns(), [&](const sim::Tick&) { world.step(); });
-  sim::SimSensors sensors(&world, sim::SensorsConfig{}, 7, 1);
-  sensors.register_clients(&scheduler, world.step_ns());
-  perception::CloudFusion fusion(perception::FusionConfig{}, pioneer_camera(), pioneer_laser());
-  std::vector<perception::TimedScan> scans;
-  scheduler.add_periodic("stack", world.step_ns(), world.step_ns(), [&](const sim::Tick&) {
-    drivers::LaserScan scan;
-    while (sensors.laser().next_scan(&scan)) scans.push_back({scan, sensors.base().odometry().pose});
-  });
-  scheduler.run_until(20 * drivers::kNsPerSecond);
-  const auto cloud = fusion.laser_to_base(scans, drivers::Pose2D{}, nullptr);
-  double sum[3] = {0, 0, 0}, sq[3] = {0, 0, 0}; int n[3] = {0, 0, 0};
-  for (const auto& p : *cloud) {
-    if (std::abs(p.x - 1.3f) > 0.1f || std::abs(p.y) > 0.05f || p.z < 0.005f || p.z > 0.11f) continue;
-    const int col = p.y < -0.01f ? 0 : (p.y > 0.01f ? 2 : 1);
-    sum[col] += p.x; sq[col] += p.x * p.x; ++n[col];
-  }
-  for (int k = 0; k < 3; ++k) {
-    const double m = sum[k] / n[k];
-    std::printf("col %d n=%d mean=%.5f sd=%.5f\n", k, n[k], m, std::sqrt(sq[k] / n[k] - m * m));
-  }
-  std::map<long, std::vector<double>> by_pitch;
-  for (const auto& t : scans) by_pitch[std::lround(t.scan.pitch_rad * 1000)].push_back(t.scan.ranges_m[90]);
-  for (const auto& [k, v] : by_pitch) {
-    if (v.size() < 5) continue;
-    double m = 0, q = 0;
-    for (double r : v) m += r, q += r * r;
-    m /= static_cast<double>(v.size());
-    std::printf("pitch %ld mrad n=%zu mean=%.4f sd=%.4f\n", k, v.size(), m, std::sqrt(q / static_cast<double>(v.size()) - m * m));
-  }
-  std::printf("true front %.5f side %.5f\n", 1.3 - kCanRadius, 1.3 - std::sqrt(kCanRadius * kCanRadius - 0.0209 * 0.0209));
+// Why the completion: the laser's points cover the can's near side only.
+TEST(ObjectsInSim, WithoutTheCompletionTheCanLooksHalfAsDeepAndTooNear) {
+  perception::DetectorConfig raw;
+  raw.complete_upright_cylinders = false;
+  const SceneRun run = run_can_scene({1.3, 0.0}, 7, 1500 * drivers::kNsPerMillisecond, raw);
+  ASSERT_FALSE(run.objects.empty());
+  const perception::DetectedObject& can = run.objects.front();
+  EXPECT_LT(can.max.x() - can.min.x(), 0.05);        // 6.6 cm deep in truth
+  EXPECT_LT(can.centroid.x(), run.can.x() - 0.015);  // about 2r/pi in front of the axis
 }
 
 }  // namespace

@@ -3,8 +3,20 @@
 // the second paper ("A Viewpoint Planning and Navigation Algorithm for Mobile
 // Robots using Depth Images", section 3.2). Every cycle turns one stereo frame
 // and the laser scans that arrived since the previous frame into one fused
-// cloud in base_link, then adds the last k-1 fused clouds that ICP aligns to
-// it and that pass the kd-tree correspondence check.
+// cloud P_t in base_link (NaN removal, SOR and the near cut on the camera's
+// points, the laser's points by equation (3) of the first paper, fusion with
+// priority to the laser), then adds those of the last k - 1 fused clouds
+// that ICP aligns to it and that pass the correspondence check.
+// Where this departs from the paper, and why (details at the fields):
+// - ICP runs per past cloud from its odometry guess (the paper estimates
+//   T_t^{t-1} once and moves all of V with it), in x, y and yaw on the
+//   voxels above the floor (icp_planar).
+// - The filters run in the optical frame and the near cut before SOR's
+//   statistics (the rigid move commutes with them; SOR still sees every
+//   valid point as a neighbour).
+// - Neighbour queries (SOR's k-NN, the laser's priority, ICP's and the
+//   correspondence check's) come from src/neighbour_search.h, not FLANN's
+//   kd-tree, whose per-query OpenMP region costs 8x the search itself here.
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 
@@ -52,12 +64,13 @@ struct FusionConfig {
   // The robot drives on the floor: between two clouds only x, y and yaw
   // change, and the floor itself says nothing about them, while point-to-point
   // ICP lets the differently sampled laser lines on it drag a cloud along it
-  // by centimetres. So ICP estimates x, y, yaw (PCL's
-  // TransformationEstimation2D) on the voxels above the floor only.
+  // (1 to 3 cm per cycle in the simulated empty room, with exact odometry).
+  // So ICP estimates x, y, yaw (PCL's TransformationEstimation2D) on the
+  // voxels above the floor only.
   bool icp_planar = true;                 // x, y, yaw only; false: full 6 DOF (SVD)
   double icp_min_height_m = 0.05;         // voxels at or below this height in base_link are floor, not used by ICP (m)
   int icp_min_points = 10;                // fewer voxels above the floor in either cloud: the odometry guess stands (points)
-  int icp_max_points = 1000;              // ICP's source: at most this many of a past cloud's voxels above the floor, evenly picked (points)
+  int icp_max_points = 1000;              // ICP's source: at most this many voxels above the floor, evenly picked (points)
   double correspondence_distance_m = 0.05;   // a past point "has a correspondence" within this (m)
   double min_correspondence_fraction = 0.5;  // a past cloud joins when at least this fraction of it does (1)
 };
@@ -92,8 +105,8 @@ struct FusionStats {
 };
 
 // The current voxel cloud prepared as a registration target (made by
-// CloudFusion::prepare_target): the kd-trees are built once per cycle and
-// shared by every past cloud's ICP and correspondence check.
+// CloudFusion::prepare_target): the neighbour grids are built once per cycle
+// and shared by every past cloud's ICP and correspondence check.
 class RegistrationTarget {
  public:
   ~RegistrationTarget();
@@ -139,7 +152,8 @@ class CloudFusion {
   void reset();  // forgets the FIFO
 
   // --- Stages (section 3.2, Algorithm 1) -----------------------------------
-  // Lines 3-8 for the camera: NaN removal, near/far cut, SOR, base_link.
+  // Lines 3-8 for the camera: NaN removal, near/far cut, SOR, base_link;
+  // SOR's neighbours from the image when the frame's cloud is organized.
   Cloud::Ptr stereo_to_base(const drivers::StereoFrame& frame, FusionStats* stats) const;
   // Lines 2-3 for the laser: equation (3) per scan, max-range beams dropped,
   // each scan moved by its odometry shift into base_link at `odom_at_frame`.
@@ -153,7 +167,7 @@ class CloudFusion {
   // The current cloud's voxels as the target of register_past().
   RegistrationTarget prepare_target(Cloud::ConstPtr voxels) const;
   // Lines 16-19 for one past cloud: ICP from `guess` (the odometry shift),
-  // then the kd-tree correspondence check.
+  // then the correspondence check (section 3.2's "kd-tree" association).
   Registration register_past(const Cloud& past_voxels, const Eigen::Isometry3d& guess,
                              const RegistrationTarget& target) const;
 

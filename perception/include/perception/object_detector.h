@@ -92,7 +92,8 @@ struct DetectorConfig {
   double circle_max_radius_m = 0.3;          // (m)
   double circle_top_band_m = 0.01;           // points this close below the top are its flat face (m)
   int circle_max_iterations = 200;           // RANSAC iterations (iterations)
-  double circle_silhouette_tolerance_m = 0.02;  // a point within this of a silhouette circle fits it: 2 sigma of a laser's range noise (m)
+  // A point within this (in depth) of a silhouette circle fits it: about 2 sigma of a laser's range noise (m).
+  double circle_silhouette_tolerance_m = 0.02;
 };
 
 // Reads a `detector:` mapping; every field optional, unknown keys and values
