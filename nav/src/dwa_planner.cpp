@@ -1,3 +1,4 @@
+#include "nav/angles.h"
 #include "nav/dwa_planner.h"
 
 #include <algorithm>
@@ -9,12 +10,6 @@
 
 namespace nav {
 namespace {
-
-double wrap_angle(double a) {
-  a = std::fmod(a + std::numbers::pi, 2.0 * std::numbers::pi);
-  if (a < 0.0) a += 2.0 * std::numbers::pi;
-  return a - std::numbers::pi;
-}
 
 double move_toward(double value, double target, double max_step) {
   return value + std::clamp(target - value, -max_step, max_step);

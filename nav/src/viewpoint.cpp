@@ -3,16 +3,9 @@
 #include <cmath>
 #include <numbers>
 
+#include "nav/angles.h"
+
 namespace nav {
-namespace {
-
-double wrap_angle(double a) {
-  a = std::fmod(a + std::numbers::pi, 2.0 * std::numbers::pi);
-  if (a < 0.0) a += 2.0 * std::numbers::pi;
-  return a - std::numbers::pi;
-}
-
-}  // namespace
 
 ViewpointConfig load_viewpoint_config(const config::YamlNode& node) {
   node.allow_only({"min_size", "max_size", "max_distance", "standoff", "replan_distance", "replan_yaw"});
