@@ -6,6 +6,12 @@ set(NODSIM_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-con
 function(nodsim_target_settings target)
   target_compile_options(${target} PRIVATE ${NODSIM_WARNINGS})
   if(NODSIM_SANITIZE)
+    # Eigen stops trusting malloc's 16-byte alignment under ASan and frees with
+    # its own scheme, while the uninstrumented PCL libraries allocate Eigen
+    # containers (point clouds) the plain way: clouds made inside PCL and freed
+    # here would corrupt the heap. Keep the libraries' choice; ASan's malloc is
+    # 16-byte aligned too.
+    target_compile_definitions(${target} PRIVATE EIGEN_MALLOC_ALREADY_ALIGNED=1)
     target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
     target_link_options(${target} PRIVATE -fsanitize=address,undefined)
   endif()
