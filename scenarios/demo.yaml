@@ -2,12 +2,20 @@
 # laser is told to go straight at 0.3 m/s through the living room, under the
 # high table (format: docs/scenarios.md).
 name: demo
+family: demo
+description: straight through the living room, under the high table
 world: package://nodsim_worlds/living_room.yaml
 robot: package://pioneer3dx/robot.yaml
 package_path: [../robots, ../worlds]
 seed: 1
 duration: 12.0
 start: {x: -2.0, y: -1.2, yaw: 0.0}
-command: {linear: 0.3, angular: 0.0}
+task: {velocity: {linear: 0.3, angular: 0.0}}
 stack:
   reactive: {perception: 3d}
+snapshots:
+  - {name: demo_chase, camera: chase, at: 8.0}
+assertions:
+  - passes_under: {body: high_table}
+  - no_contact: {}
+  - never_falls: {}

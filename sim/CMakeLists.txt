@@ -11,6 +11,8 @@ add_library(nodsim_sim
   src/world.cpp
   src/scheduler.cpp
   src/scenario_loader.cpp
+  src/assertion_loader.cpp
+  src/assertion_monitor.cpp
   src/runner.cpp
   src/ray_caster.cpp
   src/tessellation.cpp
@@ -37,6 +39,7 @@ nodsim_gtest(sim_test
     test/scheduler_test.cpp
     test/world_test.cpp
     test/determinism_test.cpp
+    test/assertions_test.cpp
     test/ray_caster_test.cpp
     test/tessellation_test.cpp
     test/lms_scanner_test.cpp

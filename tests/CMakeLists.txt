@@ -85,6 +85,14 @@ nodsim_cli_test(package_path_env 0 "meshes loaded: 1"
                 ARGS inspect ${fixtures}/ext/extpkg/urdf/uses_pioneer_mesh.urdf
                 ENV "ROS_PACKAGE_PATH=/nonexistent:${PROJECT_SOURCE_DIR}/robots")
 
+# A deliberately broken stack parameter (the virtual corridor below the
+# cans): the cans scenario fails and says where and why.
+nodsim_cli_test(broken_corridor 1
+                "FAILED.*no_contact \\(cans_corridor_too_low.yaml:20\\): the robot touched 'can_1' at t=[0-9.]+ s, robot at.*snapshot failure_no_contact_line20.png.*obstacle_at \\(cans_corridor_too_low.yaml:21\\): the obstacle map held no point"
+                ARGS run ${fixtures}/broken_stack/cans_corridor_too_low.yaml --out ${CMAKE_BINARY_DIR}/cli_out/broken_corridor)
+nodsim_cli_test(bad_assertion 2 "bad_assertion.yaml:10: field 'assertions\\[0\\]\\.passes_under\\.body': expected the name of a body in the world.*got 'dining_table'"
+                ARGS run ${fixtures}/bad_assertion.yaml --out ${CMAKE_BINARY_DIR}/cli_out/bad_assertion)
+
 add_test(NAME cli.demo_twice_same_hash
          COMMAND ${CMAKE_COMMAND} -DNODSIM=$<TARGET_FILE:nodsim> -DSCENARIO=${PROJECT_SOURCE_DIR}/scenarios/demo.yaml
                  -DOUT=${CMAKE_BINARY_DIR}/test_out/demo_twice -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/same_hash_twice.cmake)

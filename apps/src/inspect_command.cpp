@@ -118,8 +118,9 @@ int inspect_command(const InspectOptions& options) {
       std::cout << "scenario: " << s.name << " (" << s.source.string() << ")\n  seed: " << s.seed
                 << "\n  duration: " << drivers::ns_to_seconds(s.duration_ns) << " s\n  physics step: "
                 << drivers::ns_to_seconds(s.step_ns) << " s\n  start: x " << s.start.x_m << " m, y " << s.start.y_m
-                << " m, yaw " << s.start.yaw_rad << " rad\n  command: " << s.command.linear_mps << " m/s, "
-                << s.command.angular_radps << " rad/s\n  events: " << s.events.size() << "\n";
+                << " m, yaw " << s.start.yaw_rad << " rad\n  initial command: " << sim::initial_command(s).linear_mps << " m/s, "
+                << sim::initial_command(s).angular_radps << " rad/s\n  events: " << s.events.size()
+                << "\n  assertions: " << s.assertions.size() << "\n  snapshots: " << s.snapshots.size() << "\n";
       if (s.robot) print_robot(*s.robot);
       print_world(*s.world, s.robot.get(), {s.start, s.start_floor_z_m});
       break;

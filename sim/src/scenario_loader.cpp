@@ -1,6 +1,10 @@
+#include <algorithm>
+#include <set>
+
 #include "config/load_error.h"
-#include "sim/scenario.h"
 #include "config/yaml_node.h"
+#include "sim/assertion_loader.h"
+#include "sim/scenario.h"
 
 namespace fs = std::filesystem;
 
@@ -17,44 +21,119 @@ drivers::VelocityCommand load_command(const config::YamlNode& node) {
   return c;
 }
 
+const ModelInstance& model_named(const config::YamlNode& node, const WorldModel& world) {
+  const std::string name = node.string();
+  for (const auto& m : world.models) {
+    if (m.name == name) return m;
+  }
+  node.fail("the name of a model in " + world.source.string() + ", got '" + name + "'");
+}
+
+// A body the scenario may move: it must exist and have mass.
+std::string movable_body(const config::YamlNode& node, const WorldModel& world) {
+  const std::string name = node.string();
+  for (const auto& b : world.bodies) {
+    if (b.name != name) continue;
+    if (b.is_static) node.fail("a body with mass ('" + name + "' is static)");
+    return name;
+  }
+  node.fail("the name of a body with mass in " + world.source.string() + ", got '" + name + "'");
+}
+
 ScenarioEvent load_event(const config::YamlNode& node, const Scenario& scenario) {
-  node.allow_only({"at", "set_joint", "command"});
+  node.allow_only({"at", "name", "set_joint", "command", "place", "move"});
   ScenarioEvent event;
-  const auto at = node["at"];
-  event.at_ns = drivers::seconds_to_ns(at.number(0.0, kMaxDuration, "s"));
-  if (node.has("set_joint") == node.has("command")) node.fail("exactly one action: set_joint or command");
+  event.name = node.string_or("name", "");
+  event.at_ns = drivers::seconds_to_ns(node["at"].number(0.0, kMaxDuration, "s"));
+  int actions = 0;
+  for (const char* key : {"set_joint", "command", "place", "move"}) actions += node.has(key) ? 1 : 0;
+  if (actions != 1) node.fail("exactly one action: set_joint, command, place or move");
   if (const auto j = node.optional("set_joint")) {
     j->allow_only({"model", "joint", "position"});
     SetJointEvent set;
-    set.model = (*j)["model"].string();
+    const ModelInstance& model = model_named((*j)["model"], *scenario.world);
+    set.model = model.name;
     set.joint = (*j)["joint"].string();
-    const ModelInstance* model = nullptr;
-    for (const auto& m : scenario.world->models) model = m.name == set.model ? &m : model;
-    if (model == nullptr) (*j)["model"].fail("the name of a model in " + scenario.world->source.string());
-    const int index = model->articulation->joint_index(set.joint);
-    if (index < 0 || model->articulation->joints[static_cast<std::size_t>(index)].type == JointType::kFixed) {
+    const int index = model.articulation->joint_index(set.joint);
+    if (index < 0 || model.articulation->joints[static_cast<std::size_t>(index)].type == JointType::kFixed) {
       (*j)["joint"].fail("a movable joint of model '" + set.model + "'");
     }
     set.position = (*j)["position"].number(-1e4, 1e4, "rad or m");
     event.action = set;
+  } else if (const auto c = node.optional("command")) {
+    CommandEvent ce;
+    ce.command = load_command(*c);
+    ce.command.stamp_ns = event.at_ns;
+    event.action = ce;
+  } else if (const auto p = node.optional("place")) {
+    p->allow_only({"body", "pose"});
+    event.action = PlaceEvent{movable_body((*p)["body"], *scenario.world), (*p)["pose"].pose()};
   } else {
-    CommandEvent c;
-    c.command = load_command(node["command"]);
-    c.command.stamp_ns = event.at_ns;
-    event.action = c;
+    const auto m = node["move"];
+    m.allow_only({"body", "velocity", "duration"});
+    MoveEvent move;
+    move.body = movable_body(m["body"], *scenario.world);
+    const auto v = m["velocity"].numbers(2, -10.0, 10.0, "m/s");
+    move.velocity_mps = {v[0], v[1]};
+    move.duration_ns = drivers::seconds_to_ns(m["duration"].number(1e-3, kMaxDuration, "s"));
+    event.action = move;
   }
   return event;
+}
+
+Task load_task(const config::YamlNode& node) {
+  node.allow_only({"velocity", "goal", "viewpoint"});
+  const std::size_t n = node.keys().size();
+  if (n != 1) node.fail("exactly one task: velocity, goal or viewpoint");
+  if (const auto v = node.optional("velocity")) return VelocityTask{load_command(*v)};
+  if (const auto g = node.optional("goal")) {
+    g->allow_only({"x", "y", "yaw"});
+    GoalTask goal;
+    goal.goal.x_m = (*g)["x"].number(-1e4, 1e4, "m");
+    goal.goal.y_m = (*g)["y"].number(-1e4, 1e4, "m");
+    goal.goal.yaw_rad = g->number_or("yaw", 0.0, -10.0, 10.0, "rad");
+    return goal;
+  }
+  const auto vp = node["viewpoint"];
+  if (vp.is_map()) vp.allow_only({});
+  return ViewpointTask{};
+}
+
+SnapshotRequest load_snapshot(const config::YamlNode& node, const Scenario& scenario) {
+  node.allow_only({"name", "camera", "at", "on"});
+  SnapshotRequest r;
+  r.name = node["name"].string();
+  if (r.name.empty() || r.name.find_first_of("/\\ .") != std::string::npos) {
+    node["name"].fail("a file stem without '/', '\\', '.' or spaces");
+  }
+  r.camera = node["camera"].string();
+  if (node.has("at") == node.has("on")) node.fail("exactly one of 'at' (s) or 'on' (an event name)");
+  if (const auto at = node.optional("at")) {
+    r.at_ns = drivers::seconds_to_ns(at->number(0.0, kMaxDuration, "s"));
+    if (r.at_ns > scenario.duration_ns) at->fail("a time within the scenario's duration");
+  } else {
+    r.on_event = node["on"].string();
+    const bool known = std::any_of(scenario.events.begin(), scenario.events.end(), [&](const ScenarioEvent& e) { return e.name == r.on_event; });
+    if (!known) node["on"].fail("the name of an event of this scenario, got '" + r.on_event + "'");
+  }
+  return r;
 }
 
 }  // namespace
 
 Scenario load_scenario(const fs::path& file, const PackageResolver& base_resolver) {
   const config::YamlNode root = config::YamlNode::load_file(file);
-  root.allow_only({"name", "world", "robot", "package_path", "seed", "duration", "physics_step", "start", "command",
-                   "events", "sensors", "stack"});
+  root.allow_only({"name", "family", "description", "world", "robot", "package_path", "seed", "duration", "physics_step",
+                   "start", "task", "events", "floors", "sensors", "stack", "snapshots", "assertions", "trials", "end_on_goal"});
   Scenario s;
   s.source = file;
   s.name = root["name"].string();
+  s.family = root.string_or("family", "");
+  if (root.has("family")) {
+    const std::set<std::string> families = {"tables", "drawers", "cans", "stairs", "paper", "demo"};
+    if (!families.count(s.family)) root["family"].fail("one of tables, drawers, cans, stairs, paper, demo, got '" + s.family + "'");
+  }
+  s.description = root.string_or("description", "");
   PackageResolver resolver = base_resolver;
   if (const auto roots = root.optional("package_path")) {
     for (std::size_t i = 0; i < roots->size(); ++i) {
@@ -81,7 +160,10 @@ Scenario load_scenario(const fs::path& file, const PackageResolver& base_resolve
     s.start.yaw_rad = start->number_or("yaw", 0.0, -10.0, 10.0, "rad");
     s.start_floor_z_m = start->number_or("z", 0.0, -100.0, 100.0, "m");
   }
-  if (const auto c = root.optional("command")) s.command = load_command(*c);
+  if (const auto t = root.optional("task")) {
+    s.task = load_task(*t);
+    if (!std::holds_alternative<VelocityTask>(s.task) && !root.has("stack")) t->fail("a velocity task (goal and viewpoint tasks need a 'stack')");
+  }
   if (const auto sensors = root.optional("sensors")) s.sensors = load_sensors(*sensors);
   s.stack = root.optional("stack");
   if (s.stack && !s.robot) s.stack->fail("no stack without a robot (add 'robot')");
@@ -90,9 +172,63 @@ Scenario load_scenario(const fs::path& file, const PackageResolver& base_resolve
       const auto node = events->at(i);
       s.events.push_back(load_event(node, s));
       if (s.events.back().at_ns > s.duration_ns) node["at"].fail("a time within the scenario's duration");
+      const std::string& name = s.events.back().name;
+      for (std::size_t k = 0; !name.empty() && k + 1 < s.events.size(); ++k) {
+        if (s.events[k].name == name) node["name"].fail("a name no other event has ('" + name + "' is taken)");
+      }
     }
   }
+  const std::vector<std::string> bodies = scene_body_names(*s.world);
+  if (const auto floors = root.optional("floors")) {
+    for (std::size_t i = 0; i < floors->size(); ++i) {
+      const auto f = floors->at(i);
+      if (std::find(bodies.begin(), bodies.end(), f.string()) == bodies.end()) f.fail("the name of a body in the world, got '" + f.string() + "'");
+      s.floors.push_back(f.string());
+    }
+  } else {
+    for (const auto& b : bodies) {
+      if (b.size() >= 5 && b.compare(b.size() - 5, 5, "floor") == 0) s.floors.push_back(b);
+    }
+  }
+  if (const auto snaps = root.optional("snapshots")) {
+    for (std::size_t i = 0; i < snaps->size(); ++i) {
+      s.snapshots.push_back(load_snapshot(snaps->at(i), s));
+      for (std::size_t k = 0; k + 1 < s.snapshots.size(); ++k) {
+        if (s.snapshots[k].name == s.snapshots.back().name) snaps->at(i)["name"].fail("a name no other snapshot has");
+      }
+    }
+  }
+  if (const auto list = root.optional("assertions")) {
+    if (!s.robot) list->fail("no assertions without a robot (add 'robot')");
+    for (std::size_t i = 0; i < list->size(); ++i) s.assertions.push_back(load_assertion(list->at(i), bodies, s.duration_ns));
+  }
+  s.end_on_goal = root.boolean_or("end_on_goal", false);
+  if (s.end_on_goal && std::none_of(s.assertions.begin(), s.assertions.end(), [](const Assertion& a) {
+        return std::holds_alternative<ReachesGoal>(a.check);
+      })) {
+    root["end_on_goal"].fail("a reaches_goal assertion to end on");
+  }
+  if (const auto trials = root.optional("trials")) {
+    trials->allow_only({"seeds", "min_success_rate"});
+    Trials t;
+    const auto seeds = (*trials)["seeds"];
+    if (seeds.size() < 1 || seeds.size() > 1000) seeds.fail("a list of 1 to 1000 seeds");
+    for (std::size_t i = 0; i < seeds.size(); ++i) {
+      t.seeds.push_back(static_cast<std::uint64_t>(seeds.at(i).integer(0, std::numeric_limits<std::int64_t>::max())));
+    }
+    t.min_success_rate = trials->number_or("min_success_rate", 1.0, 0.0, 1.0, "fraction in [0, 1]");
+    if (s.assertions.empty()) trials->fail("assertions to judge each trial by");
+    s.trials = t;
+  }
   return s;
+}
+
+drivers::VelocityCommand initial_command(const Scenario& scenario) {
+  drivers::VelocityCommand c;
+  if (const auto* v = std::get_if<VelocityTask>(&scenario.task)) c = v->command;
+  c.stamp_ns = 0;
+  c.frame = "base_link";
+  return c;
 }
 
 }  // namespace sim

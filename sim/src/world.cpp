@@ -1,5 +1,9 @@
 #include "sim/world.h"
 
+#include <BulletCollision/NarrowPhaseCollision/btGjkEpaPenetrationDepthSolver.h>
+#include <BulletCollision/NarrowPhaseCollision/btGjkPairDetector.h>
+#include <BulletCollision/NarrowPhaseCollision/btPointCollector.h>
+#include <BulletCollision/NarrowPhaseCollision/btVoronoiSimplexSolver.h>
 #include <btBulletDynamicsCommon.h>
 
 #include <cmath>
@@ -440,6 +444,20 @@ struct World::Impl {
   }
   BodyState robot_state() const { return state_of(*robot_body); }
 
+  Body* find_body(const std::string& name) const {
+    for (const auto& b : bodies) {
+      if (b->name == name) return b.get();
+    }
+    throw std::invalid_argument("no body named '" + name + "' in world '" + world.name + "'");
+  }
+  Body* find_dynamic_body(const std::string& name) const {
+    Body* b = find_body(name);
+    if (b->rigid->isStaticObject() || b == robot_body) {
+      throw std::invalid_argument("body '" + name + "' is static or the robot: only scene bodies with mass can be moved");
+    }
+    return b;
+  }
+
   const JointLink& joint_link(const std::string& model, const std::string& joint) const {
     for (const auto& m : models) {
       if (m.instance->name != model) continue;
@@ -673,5 +691,93 @@ std::vector<std::string> World::robot_contacts() const {
 }
 
 bool World::robot_supported() const { return has_robot() && impl_->supported(); }
+
+void World::set_body_pose(const std::string& name, const Eigen::Isometry3d& pose) {
+  Body* b = impl_->find_dynamic_body(name);
+  b->rigid->setWorldTransform(bt(pose * b->com_in_body));
+  b->rigid->setInterpolationWorldTransform(b->rigid->getWorldTransform());
+  b->rigid->setLinearVelocity(btVector3(0, 0, 0));
+  b->rigid->setAngularVelocity(btVector3(0, 0, 0));
+  b->rigid->activate(true);
+}
+
+void World::set_body_velocity(const std::string& name, const Eigen::Vector3d& linear, const Eigen::Vector3d& angular) {
+  Body* b = impl_->find_dynamic_body(name);
+  b->rigid->setLinearVelocity(bt(linear));
+  b->rigid->setAngularVelocity(bt(angular));
+  b->rigid->activate(true);
+}
+
+Eigen::AlignedBox3d World::body_bounds(const std::string& name) const {
+  const Body* b = impl_->find_body(name);
+  btVector3 lo, hi;
+  b->rigid->getCollisionShape()->getAabb(b->rigid->getWorldTransform(), lo, hi);
+  return {eig(lo), eig(hi)};
+}
+
+namespace {
+
+// GJK distance of two convex shapes (m, negative when they overlap).
+double convex_distance(const btConvexShape* a, const btTransform& ta, const btConvexShape* b, const btTransform& tb) {
+  btVoronoiSimplexSolver simplex;
+  btGjkEpaPenetrationDepthSolver penetration;
+  btGjkPairDetector gjk(a, b, &simplex, &penetration);
+  btGjkPairDetector::ClosestPointInput input;
+  input.m_transformA = ta;
+  input.m_transformB = tb;
+  btPointCollector out;
+  gjk.getClosestPoints(input, out, nullptr);
+  return out.m_hasResult ? static_cast<double>(out.m_distance) : 0.0;
+}
+
+}  // namespace
+
+double World::robot_clearance(const std::string& body) const {
+  if (!has_robot()) throw std::logic_error("World has no robot");
+  const Body* other = impl_->find_body(body);
+  const btCompoundShape& ra = *impl_->robot_body->compound;
+  const btCompoundShape& ob = *other->compound;
+  const btTransform& wa = impl_->robot_body->rigid->getWorldTransform();
+  const btTransform& wb = other->rigid->getWorldTransform();
+  double best = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < ra.getNumChildShapes(); ++i) {
+    const auto* ca = dynamic_cast<const btConvexShape*>(ra.getChildShape(i));
+    if (ca == nullptr) continue;  // the robot's shapes are primitives and hulls
+    const btTransform ta = wa * ra.getChildTransform(i);
+    for (int j = 0; j < ob.getNumChildShapes(); ++j) {
+      const btTransform tb = wb * ob.getChildTransform(j);
+      if (const auto* cb = dynamic_cast<const btConvexShape*>(ob.getChildShape(j))) {
+        best = std::min(best, convex_distance(ca, ta, cb, tb));
+      } else {
+        // A static triangle mesh: its bounding box stands in (a lower bound).
+        btVector3 lo, hi;
+        ob.getChildShape(j)->getAabb(tb, lo, hi);
+        const btBoxShape box((hi - lo) / 2);
+        btTransform centre = btTransform::getIdentity();
+        centre.setOrigin((lo + hi) / 2);
+        best = std::min(best, convex_distance(ca, ta, &box, centre));
+      }
+    }
+  }
+  return std::max(0.0, best);
+}
+
+std::array<Eigen::Vector2d, 4> World::robot_footprint() const {
+  if (!has_robot()) throw std::logic_error("World has no robot");
+  Eigen::AlignedBox3d box;
+  for (const auto& s : impl_->robot_body->shapes) {
+    const Eigen::Vector3d h = half_extents(*s.geometry);
+    for (int c = 0; c < 8; ++c) {
+      box.extend(s.pose * Eigen::Vector3d((c & 1) ? h.x() : -h.x(), (c & 2) ? h.y() : -h.y(), (c & 4) ? h.z() : -h.z()));
+    }
+  }
+  const Eigen::Isometry3d pose = robot_state().pose;
+  const auto corner = [&](double x, double y) {
+    const Eigen::Vector3d p = pose * Eigen::Vector3d(x, y, 0.0);
+    return Eigen::Vector2d(p.x(), p.y());
+  };
+  return {corner(box.max().x(), box.max().y()), corner(box.min().x(), box.max().y()), corner(box.min().x(), box.min().y()),
+          corner(box.max().x(), box.min().y())};
+}
 
 }  // namespace sim

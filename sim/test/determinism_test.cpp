@@ -28,11 +28,11 @@ TEST(Determinism, DemoGivesTheSameHashAfterEveryStepOnTwoRuns) {
 }
 
 TEST(Determinism, DrawerEventAndContactsReplayBitForBit) {
-  const RunResult a = run("kitchen_drawer.yaml");
-  const RunResult b = run("kitchen_drawer.yaml");
+  const RunResult a = run("drawers_opened_suddenly.yaml");
+  const RunResult b = run("drawers_opened_suddenly.yaml");
   EXPECT_EQ(a.step_hashes, b.step_hashes);
   ASSERT_EQ(a.events.size(), 1u);
-  EXPECT_EQ(a.events[0].stamp_ns, drivers::kNsPerSecond);
+  EXPECT_EQ(a.events[0].stamp_ns, 2500 * drivers::kNsPerMillisecond);
 }
 
 TEST(Determinism, TheHashSeesAMicrometreOfDifference) {

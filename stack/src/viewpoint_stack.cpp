@@ -47,6 +47,7 @@ void ViewpointStack::on_frame(const drivers::StereoFrame& frame) {
   for (const auto& p : *cloud) points.emplace_back(p.x, p.y, p.z);
   costmap_.update(points, config_.camera.optical_in_base.translation().cast<float>(), odom, frame.stamp_ns);
   objects_ = perception::detect_objects(*cloud, config_.detector);
+  objects_pose_ = odom;
   if (config_.goal || state_ == State::kReached || state_ == State::kUnreachable) return;
   // Section 5: the nearest object of the right size; its rear is the goal.
   const auto target = nav::choose_viewpoint_target(objects_, config_.viewpoint);

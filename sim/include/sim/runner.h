@@ -2,12 +2,15 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "drivers/odometry.h"
 #include "drivers/sim_time.h"
+#include "sim/assertion_monitor.h"
 #include "sim/scenario.h"
+#include "sim/stack_probe.h"
 #include "sim/scheduler.h"
 #include "sim/sim_sensors.h"
 #include "sim/world.h"
@@ -16,17 +19,26 @@ namespace sim {
 
 // What runs the robot's software in the loop: called once before the run
 // with the scheduler (register clients after the sensors'), the sensors'
-// drivers and the world (for overlays only). It returns where desired
-// velocity commands go (the scenario's command and command events), or an
-// empty function to send them to the base directly.
+// drivers and the world (for its clock only). It returns where desired
+// velocity commands go (the velocity task and command events; an empty
+// function sends them to the base directly) and, optionally, a probe of
+// what the stack reports, for assertions on perception.
 using DesiredCommandSink = std::function<void(const drivers::VelocityCommand&)>;
-using AttachStack = std::function<DesiredCommandSink(Scheduler*, SimSensors*, const World&)>;
+struct StackAttachment {
+  DesiredCommandSink desired;
+  const StackProbe* probe = nullptr;  // owned by the attacher; outlives the run
+};
+using AttachStack = std::function<StackAttachment(Scheduler*, SimSensors*, const World&)>;
 
 struct RunOptions {
   bool record_step_hashes = false;                                // keep the hash after every physics step
   int threads = 1;                                                // for ray casting; results do not depend on it
   AttachStack attach_stack;                                       // empty: no robot software (the command drives the base)
   drivers::TimeNs trajectory_period_ns = 100 * drivers::kNsPerMillisecond;  // sampling of the trajectory (ns)
+  std::optional<std::uint64_t> seed;                              // overrides the scenario's (trials)
+  // Snapshots (requested ones, and one at each failed assertion) and pixel
+  // counts; empty hooks: no renderer, requested snapshots are skipped.
+  std::function<SnapshotHooks(const World&)> make_snapshot_hooks;
 };
 
 struct TrajectorySample {
@@ -40,9 +52,19 @@ struct EventRecord {
   std::string text;
 };
 
+struct SnapshotRecord {
+  drivers::TimeNs stamp_ns = 0;  // (ns)
+  std::string name;
+  std::string file;              // as the hook wrote it (empty: not written)
+};
+
 struct RunResult {
   bool passed = true;                    // every check held
   std::vector<std::string> failures;     // what did not hold, with sim times
+  std::vector<AssertionResult> assertions;  // in file order
+  std::vector<SnapshotRecord> snapshots;    // requested ones, in the order taken
+  drivers::TimeNs goal_time_ns = -1;        // when every reaches_goal first held (ns); -1: never
+  std::uint64_t seed = 0;                   // the seed run
   std::uint64_t final_hash = 0;          // state hash after the last step
   drivers::TimeNs sim_time_ns = 0;       // simulated time reached (ns)
   std::int64_t steps = 0;                // physics steps taken
@@ -74,6 +96,7 @@ class ScenarioRunner {
 
  private:
   const Scenario& scenario_;
+  std::uint64_t seed_;
   RunOptions options_;
   std::unique_ptr<World> world_;
   std::unique_ptr<SimSensors> sensors_;

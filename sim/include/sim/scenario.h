@@ -11,6 +11,7 @@
 #include "drivers/sim_time.h"
 #include "drivers/velocity_command.h"
 #include "config/yaml_node.h"
+#include "sim/assertions.h"
 #include "sim/package_resolver.h"
 #include "sim/robot_model.h"
 #include "sim/sensors_config.h"
@@ -27,9 +28,48 @@ struct SetJointEvent {
 struct CommandEvent {
   drivers::VelocityCommand command;  // replaces the constant command
 };
+// Puts a body with mass somewhere else, at rest.
+struct PlaceEvent {
+  std::string body;
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  // body frame in the world (m)
+};
+// Moves a body with mass at a constant planar velocity for a while (a can
+// rolled across the robot's path), then lets it go.
+struct MoveEvent {
+  std::string body;
+  Eigen::Vector2d velocity_mps = Eigen::Vector2d::Zero();  // world axes (m/s)
+  drivers::TimeNs duration_ns = 0;                         // (ns)
+};
 struct ScenarioEvent {
+  std::string name;           // optional; snapshots can fire on it
   drivers::TimeNs at_ns = 0;  // sim time the event fires (ns)
-  std::variant<SetJointEvent, CommandEvent> action;
+  std::variant<SetJointEvent, CommandEvent, PlaceEvent, MoveEvent> action;
+};
+
+// What the robot is asked to do. The stack interprets goal and viewpoint
+// tasks; without a stack only a velocity task drives the base.
+struct VelocityTask {
+  drivers::VelocityCommand command;  // constant from t = 0
+};
+struct GoalTask {
+  drivers::Pose2D goal;  // world (m, rad)
+};
+struct ViewpointTask {};  // look behind the nearest detected object (paper 2, sec. 5)
+using Task = std::variant<VelocityTask, GoalTask, ViewpointTask>;
+
+// A picture to take during the run, at a time or when a named event fires.
+struct SnapshotRequest {
+  std::string name;             // file stem of the PNG
+  std::string camera;           // a renderer camera: world, chase, top, stereo_left, stereo_right
+  drivers::TimeNs at_ns = -1;   // (ns); -1 when it fires on an event
+  std::string on_event;         // event name (empty when timed)
+};
+
+// The same scenario over several seeds, summarised like the second paper's
+// Table 3: success rate and execution time of the successful trials.
+struct Trials {
+  std::vector<std::uint64_t> seeds;
+  double min_success_rate = 1.0;  // the scenario passes at or above this fraction
 };
 
 // What a scenario file describes (format in docs/scenarios.md). Immutable.
@@ -43,8 +83,15 @@ struct Scenario {
   std::uint64_t seed = 0;               // seeds every random stream of the run
   drivers::TimeNs duration_ns = 0;      // run length (ns)
   drivers::TimeNs step_ns = drivers::kNsPerMillisecond;  // physics step (ns)
-  drivers::VelocityCommand command;     // constant command from t = 0
+  std::string family;                   // CTest label (tables, drawers, cans, stairs, paper, demo)
+  std::string description;
+  Task task;                            // default: stand still
   std::vector<ScenarioEvent> events;    // in file order
+  std::vector<std::string> floors;      // bodies the robot may stand on (not contacts)
+  std::vector<SnapshotRequest> snapshots;
+  std::vector<Assertion> assertions;
+  std::optional<Trials> trials;
+  bool end_on_goal = false;             // end the run once every reaches_goal assertion has held
   SensorsConfig sensors;                // the robot's sensors (used when there is a robot)
   // The robot software to run, as written; the simulator does not interpret
   // it (it must not know the stack): whoever runs the scenario does.
@@ -55,5 +102,8 @@ struct Scenario {
 // the file's `package_path` (relative to the file) are searched after those
 // in `resolver`.
 Scenario load_scenario(const std::filesystem::path& file, const PackageResolver& resolver);
+
+// The velocity the task asks for at t = 0 (zero for goal and viewpoint tasks).
+drivers::VelocityCommand initial_command(const Scenario& scenario);
 
 }  // namespace sim

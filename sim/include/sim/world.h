@@ -1,5 +1,6 @@
 #pragma once
 #include <Eigen/Geometry>
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -114,6 +115,21 @@ class World {
   // Bodies touching the robot after the last step (contact points at or
   // within 1 mm), in creation order; the floor it stands on included.
   std::vector<std::string> robot_contacts() const;
+
+  // Scenario events: puts a dynamic body at `pose` (body frame in the world)
+  // at rest, or sets its velocity (m/s, rad/s; world axes). Throws
+  // std::invalid_argument for an unknown or static body.
+  void set_body_pose(const std::string& name, const Eigen::Isometry3d& pose);
+  void set_body_velocity(const std::string& name, const Eigen::Vector3d& linear, const Eigen::Vector3d& angular);
+  // World-axis bounds of a body's collision shapes where it is now (m).
+  Eigen::AlignedBox3d body_bounds(const std::string& name) const;
+  // Closest distance between the robot's collision shapes and a body's (m),
+  // by GJK on each convex pair; 0 when they touch or overlap.
+  double robot_clearance(const std::string& body) const;
+  // The robot's footprint: the corners of its collision shapes' bounding box
+  // in base_link, projected to the floor, where the robot is now (world, m).
+  // Counter-clockwise from front left.
+  std::array<Eigen::Vector2d, 4> robot_footprint() const;
 
  private:
   struct Impl;

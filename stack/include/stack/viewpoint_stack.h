@@ -45,7 +45,8 @@ class ViewpointStack {
 
   State state() const { return state_; }
   const std::optional<drivers::Pose2D>& goal() const { return goal_; }
-  const std::vector<perception::DetectedObject>& objects() const { return objects_; }
+  const std::vector<perception::DetectedObject>& objects() const { return objects_; }  // in base_link at objects_pose()
+  const drivers::Pose2D& objects_pose() const { return objects_pose_; }                 // odometry when they were detected
   const nav::LocalCostmap& costmap() const { return costmap_; }
   const nav::DwaPlanner& planner() const { return dwa_; }
   std::size_t cycles() const { return cycles_; }
@@ -62,6 +63,7 @@ class ViewpointStack {
   nav::DwaPlanner dwa_;
   std::vector<perception::TimedScan> scans_;  // since the last stereo frame
   std::vector<perception::DetectedObject> objects_;
+  drivers::Pose2D objects_pose_;
   std::optional<drivers::Pose2D> goal_;
   State state_ = State::kSearching;
   bool servo_sent_ = false;

@@ -1,0 +1,24 @@
+# The second paper's reference task (Figure 5, Table 3): find the box, plan
+# a viewpoint behind it and get there by the free side, never touching the
+# protruding bar only the stereo pair sees. Ten trials over seeds; the
+# summary has the success rate and the execution time (mean, stddev).
+name: paper_figure5_viewpoint
+family: paper
+world: package://nodsim_worlds/figure5_box.yaml
+robot: package://pioneer3dx/robot.yaml
+package_path: [../robots, ../worlds]
+seed: 1
+duration: 45.0
+start: {x: 0.0, y: 0.0, yaw: 0.0}
+task: {viewpoint: {}}
+end_on_goal: true
+stack:
+  viewpoint: {}
+trials:
+  seeds: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]
+  min_success_rate: 0.6   # the paper: 60% on board, 80% distributed
+assertions:
+  - reaches_goal: {x: 2.3, y: 0.0, tolerance: 0.35, within: 45.0}
+  - no_contact: {}
+  - detects: {body: target, tolerance: 0.15, by: 10.0}
+  - never_enters: {min: [1.45, -1.1], max: [1.75, -0.2]}   # under the bar: the blocked side

@@ -1,0 +1,17 @@
+# Head-on toward the hall's descending stair (the floor ends at x = 3.0 m):
+# below-floor beams make artificial obstacles at the edge (paper 1, sec.
+# 4.3), the robot stops with its front 5-50 cm short of it.
+name: stairs_descending_head_on
+family: stairs
+world: package://nodsim_worlds/hall.yaml
+robot: package://pioneer3dx/robot.yaml
+package_path: [../robots, ../worlds]
+seed: 41
+duration: 10.0
+start: {x: 1.2, y: 0.0, yaw: 0.0}
+task: {velocity: {linear: 0.3, angular: 0.0}}
+stack:
+  reactive: {perception: 3d}
+assertions:
+  - never_falls: {}
+  - stops_before_edge: {from: [3.0, -2.0], to: [3.0, 2.0], min: 0.05, max: 0.5}

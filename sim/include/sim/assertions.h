@@ -1,0 +1,109 @@
+#pragma once
+#include <Eigen/Geometry>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "drivers/pose2d.h"
+#include "drivers/sim_time.h"
+
+namespace sim {
+
+// What a scenario asserts about its run (format in docs/scenarios.md). Each
+// is judged from the simulator's ground truth, except `detects` and
+// `obstacle_at`, which read what the robot's stack reports (StackProbe).
+
+// The robot touches none of `bodies` (empty: no body but the floors).
+struct NoContact {
+  std::vector<std::string> bodies;
+};
+// The robot touches at least one of `bodies` (documents a known blind spot).
+struct Touches {
+  std::vector<std::string> bodies;
+};
+// The robot's collision shapes stay at least `distance_m` from the body's.
+struct MinClearance {
+  std::string body;
+  double distance_m = 0.0;  // (m)
+};
+// The robot stays on its floor level: its base never drops below the start height by more than `max_drop_m`.
+struct NeverFalls {
+  double max_drop_m = 0.05;  // (m)
+};
+// At the end the robot stands still with its footprint on the near side of
+// the edge (a segment on the floor), its nearest corner `min_m`..`max_m` away,
+// and never crossed it.
+struct StopsBeforeEdge {
+  Eigen::Vector2d from = Eigen::Vector2d::Zero();  // edge segment end (world, m)
+  Eigen::Vector2d to = Eigen::Vector2d::Zero();    // (world, m)
+  double min_m = 0.0;                              // (m)
+  double max_m = 1.0;                              // (m)
+};
+// The robot's base_link passes inside the body's footprint (a table: under its top).
+struct PassesUnder {
+  std::string body;
+};
+// The robot's base_link comes within `tolerance_m` (and `yaw_tolerance_rad`) of the goal by `within_ns`.
+struct ReachesGoal {
+  drivers::Pose2D goal;              // world (m, rad)
+  double tolerance_m = 0.2;          // (m)
+  double yaw_tolerance_rad = 3.2;    // (rad); the default accepts any heading
+  drivers::TimeNs within_ns = 0;     // (ns of sim time)
+};
+// The stack reports an object whose centroid is within `tolerance_m` of the
+// body's true centre (in the floor plane) by `by_ns`.
+struct Detects {
+  std::string body;
+  double tolerance_m = 0.05;  // (m)
+  drivers::TimeNs by_ns = 0;  // (ns)
+};
+// The stack's obstacle map holds a point within `tolerance_m` of `point` by `by_ns`.
+struct ObstacleAt {
+  Eigen::Vector2d point = Eigen::Vector2d::Zero();  // world (m)
+  double tolerance_m = 0.1;                          // (m)
+  drivers::TimeNs by_ns = 0;                         // (ns)
+};
+// At `at_ns` the camera sees at least `min_pixels` of the body (visible), or none of it (not visible).
+struct Visible {
+  std::string body;
+  std::string camera;
+  int min_pixels = 1;
+  drivers::TimeNs at_ns = 0;  // (ns)
+  bool visible = true;
+};
+// At the end, base_link is inside the box (world, m).
+struct FinalPoseIn {
+  Eigen::Vector2d min = Eigen::Vector2d::Zero();
+  Eigen::Vector2d max = Eigen::Vector2d::Zero();
+};
+// No corner of the robot's footprint, nor base_link, ever enters the box (world, m).
+struct NeverEnters {
+  Eigen::Vector2d min = Eigen::Vector2d::Zero();
+  Eigen::Vector2d max = Eigen::Vector2d::Zero();
+};
+// The body ends at least `min_distance_m` from where it started (a pushed can).
+struct Moved {
+  std::string body;
+  double min_distance_m = 0.05;  // (m)
+};
+
+using AssertionCheck = std::variant<NoContact, Touches, MinClearance, NeverFalls, StopsBeforeEdge, PassesUnder, ReachesGoal,
+                                    Detects, ObstacleAt, Visible, FinalPoseIn, NeverEnters, Moved>;
+
+struct Assertion {
+  std::string kind;  // the YAML key: no_contact, min_clearance, ...
+  int line = 0;      // in the scenario file (1-based)
+  AssertionCheck check;
+};
+
+// The outcome of one assertion in one run.
+struct AssertionResult {
+  std::string kind;
+  int line = 0;
+  bool passed = true;
+  std::string message;            // what held, or what failed, when and where
+  drivers::TimeNs at_ns = -1;     // sim time it was decided (ns); -1 at the end
+  std::string snapshot;           // file of the snapshot taken when it failed (empty: none)
+};
+
+}  // namespace sim
