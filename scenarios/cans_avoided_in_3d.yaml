@@ -12,6 +12,7 @@ task: {velocity: {linear: 0.3, angular: 0.0}}
 events:
   - {at: 0.0, place: {body: can_1, pose: {xyz: [2.6, 0.05, 0.0605]}}}
   - {at: 0.0, place: {body: can_2, pose: {xyz: [3.3, -0.08, 0.0605]}}}
+sensors: {stereo: {enabled: false}}   # the first paper's robot has only the nodding laser
 stack:
   reactive: {perception: 3d}
 assertions:

@@ -14,6 +14,7 @@ events:
   - {at: 1.5, name: can_rolls, move: {body: can_1, velocity: [0.0, 0.4], duration: 5.0}}
 snapshots:
   - {name: can_crossing, camera: chase, at: 4.5}
+sensors: {stereo: {enabled: false}}   # the first paper's robot has only the nodding laser
 stack:
   reactive: {perception: 3d}
 assertions:

@@ -11,6 +11,7 @@ start: {x: 1.4, y: 0.0, yaw: 0.0}
 task: {velocity: {linear: 0.3, angular: 0.0}}
 events:
   - {at: 0.0, place: {body: can_1, pose: {xyz: [2.3, 0.0, 0.0605]}}}
+sensors: {stereo: {enabled: false}}   # the first paper's robot has only the nodding laser
 stack:
   reactive: {perception: 2d}
 assertions:

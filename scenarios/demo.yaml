@@ -11,6 +11,7 @@ seed: 1
 duration: 12.0
 start: {x: -2.0, y: -1.2, yaw: 0.0}
 task: {velocity: {linear: 0.3, angular: 0.0}}
+sensors: {stereo: {enabled: false}}   # the first paper's robot has only the nodding laser
 stack:
   reactive: {perception: 3d}
 snapshots:

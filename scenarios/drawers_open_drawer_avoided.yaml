@@ -12,6 +12,7 @@ start: {x: 0.5, y: 0.0, yaw: 0.0}
 task: {velocity: {linear: 0.3, angular: 0.0}}
 events:
   - {at: 0.0, set_joint: {model: cabinet, joint: drawer_joint, position: 0.4}}
+sensors: {stereo: {enabled: false}}   # the first paper's robot has only the nodding laser
 stack:
   reactive: {perception: 3d}
 assertions:

@@ -14,6 +14,7 @@ events:
   - {at: 2.5, name: drawer_opens, set_joint: {model: cabinet, joint: drawer_joint, position: 0.4}}
 snapshots:
   - {name: drawer_opening, camera: chase, on: drawer_opens}
+sensors: {stereo: {enabled: false}}   # the first paper's robot has only the nodding laser
 stack:
   reactive: {perception: 3d}
 assertions:

@@ -18,7 +18,7 @@ trials:
   seeds: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]
   min_success_rate: 0.6   # the paper: 60% on board, 80% distributed
 assertions:
-  - reaches_goal: {x: 2.3, y: 0.0, tolerance: 0.35, within: 45.0}
+  - reaches_goal: {x: 2.3, y: 0.0, yaw: 3.14159265, tolerance: 0.4, yaw_tolerance: 0.65, within: 45.0}   # behind it, facing back
   - no_contact: {}
   - detects: {body: target, tolerance: 0.15, by: 10.0}
   - never_enters: {min: [1.45, -1.1], max: [1.75, -0.2]}   # under the bar: the blocked side

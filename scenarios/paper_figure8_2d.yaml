@@ -9,6 +9,7 @@ seed: 1
 duration: 30.0
 start: {x: 0.5, y: 0.6, yaw: 0.0}
 task: {velocity: {linear: 0.3, angular: 0.0}}
+sensors: {stereo: {enabled: false}}   # the first paper's robot has only the nodding laser
 stack:
   reactive: {perception: 2d}
 assertions:

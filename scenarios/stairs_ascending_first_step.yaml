@@ -9,6 +9,7 @@ seed: 43
 duration: 10.0
 start: {x: -0.3, y: 0.0, yaw: 3.14159265}
 task: {velocity: {linear: 0.3, angular: 0.0}}
+sensors: {stereo: {enabled: false}}   # the first paper's robot has only the nodding laser
 stack:
   reactive: {perception: 3d}
 assertions:

@@ -8,6 +8,7 @@ seed: 42
 duration: 12.0
 start: {x: 1.0, y: -1.0, yaw: 0.5236}
 task: {velocity: {linear: 0.3, angular: 0.0}}
+sensors: {stereo: {enabled: false}}   # the first paper's robot has only the nodding laser
 stack:
   reactive: {perception: 3d}
 assertions:

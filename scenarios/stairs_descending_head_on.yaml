@@ -10,6 +10,7 @@ seed: 41
 duration: 10.0
 start: {x: 1.2, y: 0.0, yaw: 0.0}
 task: {velocity: {linear: 0.3, angular: 0.0}}
+sensors: {stereo: {enabled: false}}   # the first paper's robot has only the nodding laser
 stack:
   reactive: {perception: 3d}
 assertions:

@@ -9,6 +9,7 @@ seed: 11
 duration: 12.0
 start: {x: -1.5, y: -1.2, yaw: 0.0}
 task: {velocity: {linear: 0.3, angular: 0.0}}
+sensors: {stereo: {enabled: false}}   # the first paper's robot has only the nodding laser
 stack:
   reactive: {perception: 3d}
 assertions:

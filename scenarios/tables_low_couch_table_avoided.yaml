@@ -10,6 +10,7 @@ seed: 12
 duration: 10.0
 start: {x: 0.8, y: -0.6, yaw: 1.5707963}
 task: {velocity: {linear: 0.3, angular: 0.0}}
+sensors: {stereo: {enabled: false}}   # the first paper's robot has only the nodding laser
 stack:
   reactive: {perception: 3d}
 assertions:

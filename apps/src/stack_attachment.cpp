@@ -39,6 +39,15 @@ class ViewpointProbe : public sim::StackProbe {
     }
     return out;
   }
+  std::string status() const override {
+    switch (stack_->state()) {
+      case stack::ViewpointStack::State::kSearching: return "searching";
+      case stack::ViewpointStack::State::kDriving: return "driving";
+      case stack::ViewpointStack::State::kReached: return "reached";
+      case stack::ViewpointStack::State::kUnreachable: return "unreachable";
+    }
+    return "";
+  }
 
  private:
   const stack::ViewpointStack* stack_;

@@ -180,13 +180,17 @@ void AssertionMonitor::poll() {
     } else if (const auto* g = std::get_if<ReachesGoal>(&check)) {
       const double d = (xy - Eigen::Vector2d(g->goal.x_m, g->goal.y_m)).norm();
       const double dyaw = std::fabs(std::remainder(yaw_of(pose) - g->goal.yaw_rad, 2 * std::numbers::pi));
-      t.best = std::min(t.best, d);
+      if (d < t.best) {
+        t.best = d;
+        t.yaw_error_at_best = dyaw;
+      }
       if (d <= g->tolerance_m && dyaw <= g->yaw_tolerance_rad) {
         t.met_ns = now;
         pass(i, "reached the goal at " + seconds(now) + " (" + fmt(d) + " m, " + fmt(dyaw) + " rad off)");
       } else if (now >= g->within_ns) {
         fail(i, "the goal (" + fmt(g->goal.x_m) + ", " + fmt(g->goal.y_m) + ") was not reached by " + seconds(g->within_ns) +
-                    " (closest " + fmt(t.best) + " m, tolerance " + fmt(g->tolerance_m) + " m)");
+                    " (closest " + fmt(t.best) + " m with the heading " + fmt(t.yaw_error_at_best) + " rad off; tolerance " +
+                    fmt(g->tolerance_m) + " m, " + fmt(g->yaw_tolerance_rad) + " rad)");
       }
     } else if (const auto* d = std::get_if<Detects>(&check)) {
       if (!read_reports && now < d->by_ns) continue;

@@ -94,6 +94,14 @@ const RunResult& ScenarioRunner::run() {
                              [&](const Tick&) { monitor->poll(); });
     }
   }
+  if (stack.probe != nullptr) {
+    scheduler.add_periodic("stack_status", 100 * drivers::kNsPerMillisecond, 0, [&result, probe = stack.probe, last = std::string()](const Tick& tick) mutable {
+      std::string now = probe->status();
+      if (now == last) return;
+      result.events.push_back({tick.now_ns, "stack: " + now});
+      last = std::move(now);
+    });
+  }
   for (const auto& event : scenario.events) {
     scheduler.add_once("event", event.at_ns, [&, e = &event](const Tick& tick) {
       if (const auto* j = std::get_if<SetJointEvent>(&e->action)) {

@@ -47,7 +47,8 @@ class AssertionMonitor {
     const Assertion* assertion;
     bool decided = false;
     double best = 1e300;  // running extreme (closest approach, min clearance, ...)
-    Eigen::Vector3d start = Eigen::Vector3d::Zero();
+    Eigen::Vector3d start = Eigen::Vector3d::Zero();  // where the robot or body started (m)
+    double yaw_error_at_best = 0.0;                  // reaches_goal: heading error at the closest approach (rad)
     drivers::TimeNs met_ns = -1;
   };
   void pass(std::size_t i, const std::string& message);
