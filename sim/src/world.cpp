@@ -674,4 +674,41 @@ std::vector<std::string> World::robot_contacts() const {
 
 bool World::robot_supported() const { return has_robot() && impl_->supported(); }
 
+std::vector<PlacedVisual> World::visuals() const {
+  const Impl& s = *impl_;
+  // URDF links each furniture or robot body carries, in the body frame.
+  std::map<const Body*, std::vector<std::pair<const Link*, Eigen::Isometry3d>>> links;
+  for (const auto& m : s.models) {
+    const Articulation& a = *m.instance->articulation;
+    const LinkGroups groups = group_links(a, false);
+    const auto poses = a.link_poses(m.instance->initial_positions);
+    for (std::size_t l = 0; l < a.links.size(); ++l) {
+      const auto g = static_cast<std::size_t>(groups.group_of_link[l]);
+      const auto root = static_cast<std::size_t>(groups.root_link_of_group[g]);
+      links[m.group_bodies[g]].emplace_back(&a.links[l], poses[root].inverse() * poses[l]);
+    }
+  }
+  if (s.robot_body != nullptr) {
+    // The robot is one body, but its wheels and laser turn: pose its links
+    // with the current joint state.
+    const Articulation& a = *s.robot->articulation;
+    const auto poses = a.link_poses(s.robot_joints);
+    for (std::size_t l = 0; l < a.links.size(); ++l) links[s.robot_body].emplace_back(&a.links[l], poses[l]);
+  }
+  std::vector<PlacedVisual> out;
+  for (const auto& b : s.bodies) {
+    const Eigen::Isometry3d pose = b->body_pose();
+    if (const auto it = links.find(b.get()); it != links.end()) {
+      for (const auto& [link, in_body] : it->second) {
+        for (const auto& v : link->visuals) out.push_back({b->name, pose * in_body * v.pose, &v.geometry, v.rgba});
+      }
+      continue;
+    }
+    for (const auto& shape : b->shapes) {
+      out.push_back({b->name, pose * shape.pose, shape.geometry, shape.material != nullptr ? shape.material->rgba : Material{}.rgba});
+    }
+  }
+  return out;
+}
+
 }  // namespace sim

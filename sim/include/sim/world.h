@@ -1,5 +1,6 @@
 #pragma once
 #include <Eigen/Geometry>
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -44,6 +45,16 @@ struct BodyView {
   bool is_static = true;
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  // body frame in the world (m)
   std::vector<PlacedGeometry> shapes;                      // poses in the body frame
+};
+
+// A visual shape where it is now, for the renderer: URDF <visual>s for
+// furniture and the robot (posed with the current joint state), collision
+// shapes and their material colour for scene bodies (which have no other).
+struct PlacedVisual {
+  std::string body;                                        // name of the body it moves with
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  // shape frame in the world (m)
+  const Geometry* geometry = nullptr;                      // points into the models
+  std::array<double, 4> rgba = {0.7, 0.7, 0.7, 1.0};       // colour, each in [0, 1]
 };
 
 // What Bullet's own ray test found (the reference nodsim's caster is checked against).
@@ -114,6 +125,8 @@ class World {
   // Bodies touching the robot after the last step (contact points at or
   // within 1 mm), in creation order; the floor it stands on included.
   std::vector<std::string> robot_contacts() const;
+  // Every visual shape, placed in the world now, in body creation order.
+  std::vector<PlacedVisual> visuals() const;
 
  private:
   struct Impl;
