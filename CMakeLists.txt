@@ -21,11 +21,13 @@ enable_testing()
 
 # Dependency graph (no cycles; perception and nav never see sim):
 #   drivers, config  <- sim <- apps
+#   sim <- render <- apps (render never sees the stack; overlays are plain data)
 #   drivers, config  <- perception <- nav <- stack
 #   sim + stack <- apps, tests (the only places they meet)
 add_subdirectory(drivers)
 add_subdirectory(config)
 add_subdirectory(sim)
+add_subdirectory(render)
 add_subdirectory(perception)
 add_subdirectory(nav)
 add_subdirectory(stack)

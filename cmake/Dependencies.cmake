@@ -10,6 +10,13 @@ find_package(GTest REQUIRED)                       # libgtest-dev, libgmock-dev
 find_package(PNG REQUIRED)                         # libpng-dev
 find_package(embree 3 REQUIRED)                    # libembree-dev
 find_package(TBB REQUIRED)                         # libtbb-dev
+# OSMesa (Mesa's off-screen software rasterizer) for render/: no display and
+# no GPU needed, so CI renders like a desktop. Only libOSMesa is linked: it
+# carries its own GL entry points, and mixing in libGL would split dispatch.
+find_package(PkgConfig REQUIRED)                   # pkg-config
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)  # libosmesa6-dev
+add_library(nodsim_osmesa INTERFACE)
+target_link_libraries(nodsim_osmesa INTERFACE PkgConfig::OSMESA)
 # PCL (libpcl-dev): Debian's PCLConfig.cmake drags in VTK, whose exported
 # targets need MPI and Qt even for PCL's non-visual modules and then fail to
 # configure. The modules used here are found directly instead.

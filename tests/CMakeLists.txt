@@ -47,6 +47,11 @@ endfunction()
 foreach(stack_target nodsim_drivers nodsim_config nodsim_perception nodsim_nav nodsim_stack)
   nodsim_forbid_link(${stack_target} nodsim_sim)
   nodsim_forbid_link(${stack_target} nodsim_bullet)
+  nodsim_forbid_link(${stack_target} nodsim_render)
+endforeach()
+# The renderer takes overlays as plain data and never links the stack.
+foreach(stack_target nodsim_perception nodsim_nav nodsim_stack)
+  nodsim_forbid_link(nodsim_render ${stack_target})
 endforeach()
 
 # --- CLI contract ---------------------------------------------------------

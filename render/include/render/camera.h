@@ -1,0 +1,49 @@
+#pragma once
+#include <Eigen/Geometry>
+#include <string>
+#include <vector>
+
+#include "sim/stereo_camera.h"
+#include "sim/world.h"
+
+namespace render {
+
+enum class Projection { kPerspective, kOrthographic };
+
+// Where a camera is and how it projects. The image size is the Renderer's;
+// a perspective camera has square pixels, fx = (width / 2) / tan(hfov / 2)
+// and its principal point at the image centre, as sim::StereoCamera has it,
+// so a Renderer of the stereo config's size sees exactly the sensor's pixels.
+struct CameraSpec {
+  std::string name;
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  // optical frame in the world: z forward, x right, y down (m)
+  Projection projection = Projection::kPerspective;
+  double hfov_deg = 60.0;             // horizontal field of view, perspective (deg)
+  double ortho_half_width_m = 5.0;    // orthographic: half the extent along the image x that must show (m)
+  double ortho_half_height_m = 5.0;   // orthographic: half the extent along the image y that must show (m)
+  double near_m = 0.05;               // clip distance (m)
+  double far_m = 50.0;                // clip distance (m)
+  bool show_robot = true;             // false for the robot's own cameras: the simulated pair does not see the robot
+};
+
+// Axis-aligned bounds of every visual of the world (m).
+struct Bounds {
+  Eigen::Vector3d min = Eigen::Vector3d::Zero();
+  Eigen::Vector3d max = Eigen::Vector3d::Zero();
+};
+Bounds visual_bounds(const sim::World& world);
+
+// The names resolve_camera knows, in a fixed order.
+const std::vector<std::string>& camera_names();
+
+// The camera `name` for the world as it is now:
+//   world         fixed, from inside the south-west corner of the bounds, looking at their centre
+//   chase         behind and above the robot, looking past it
+//   top           orthographic, straight down over the bounds, north up
+//   stereo_left   the robot's stereo cameras: mount and field of view from `stereo`
+//   stereo_right
+// Throws std::invalid_argument for another name (listing the valid ones) or a
+// robot camera in a world without a robot.
+CameraSpec resolve_camera(const std::string& name, const sim::World& world, const sim::StereoConfig& stereo = {});
+
+}  // namespace render

@@ -1,0 +1,120 @@
+#include "render/camera.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "sim/tessellation.h"
+
+namespace render {
+namespace {
+
+// Optical frame (z forward, x right, y down) in a camera link frame (x
+// forward, y left, z up), as sim::StereoCamera mounts it.
+Eigen::Matrix3d optical_in_link() {
+  Eigen::Matrix3d r;
+  r << 0, 0, 1,  //
+      -1, 0, 0,  //
+      0, -1, 0;
+  return r;
+}
+
+// Optical frame at `eye` looking at `target`, image y toward the world's -z.
+Eigen::Isometry3d look_at(const Eigen::Vector3d& eye, const Eigen::Vector3d& target) {
+  const Eigen::Vector3d forward = (target - eye).normalized();
+  const Eigen::Vector3d right = forward.cross(Eigen::Vector3d::UnitZ()).normalized();
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.linear().col(0) = right;
+  pose.linear().col(1) = forward.cross(right);
+  pose.linear().col(2) = forward;
+  pose.translation() = eye;
+  return pose;
+}
+
+std::string valid_names() {
+  std::string out;
+  for (const auto& n : camera_names()) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+
+}  // namespace
+
+Bounds visual_bounds(const sim::World& world) {
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
+  Eigen::Vector3d hi = -lo;
+  for (const auto& v : world.visuals()) {
+    // Corners of the shape's own bounding box, placed: tight enough for framing.
+    const Eigen::Vector3d h = sim::half_extents(*v.geometry);
+    for (int i = 0; i < 8; ++i) {
+      const Eigen::Vector3d corner(i & 1 ? h.x() : -h.x(), i & 2 ? h.y() : -h.y(), i & 4 ? h.z() : -h.z());
+      const Eigen::Vector3d p = v.pose * corner;
+      lo = lo.cwiseMin(p);
+      hi = hi.cwiseMax(p);
+    }
+  }
+  if (!std::isfinite(lo.x())) return {};
+  return {lo, hi};
+}
+
+const std::vector<std::string>& camera_names() {
+  static const std::vector<std::string> names = {"world", "chase", "top", "stereo_left", "stereo_right"};
+  return names;
+}
+
+CameraSpec resolve_camera(const std::string& name, const sim::World& world, const sim::StereoConfig& stereo) {
+  CameraSpec c;
+  c.name = name;
+  const bool robot_camera = name == "chase" || name == "stereo_left" || name == "stereo_right";
+  if (std::find(camera_names().begin(), camera_names().end(), name) == camera_names().end()) {
+    throw std::invalid_argument("unknown camera '" + name + "' (valid: " + valid_names() + ")");
+  }
+  if (robot_camera && !world.has_robot()) throw std::invalid_argument("camera '" + name + "' needs a robot in the world");
+  const Bounds b = visual_bounds(world);
+  const Eigen::Vector3d size = b.max - b.min;
+  const Eigen::Vector3d centre = (b.min + b.max) / 2.0;
+  if (name == "world") {
+    // Inside the room (walls would hide it from outside), high in a corner.
+    const Eigen::Vector3d eye(b.min.x() + 0.1 * size.x(), b.min.y() + 0.1 * size.y(), std::clamp(0.8 * b.max.z(), 1.0, 3.0));
+    c.pose = look_at(eye, {centre.x(), centre.y(), std::max(b.min.z(), 0.0)});
+    c.hfov_deg = 75.0;
+    c.far_m = 2.0 * size.norm() + 1.0;
+  } else if (name == "chase") {
+    // Follows the heading only, so a rocking base does not shake the view.
+    const Eigen::Isometry3d base = world.robot_state().pose;
+    const double yaw = std::atan2(base.linear()(1, 0), base.linear()(0, 0));
+    const Eigen::Vector3d p = base.translation();
+    const Eigen::Vector3d ahead(std::cos(yaw), std::sin(yaw), 0.0);
+    Eigen::Vector3d eye = p - 1.6 * ahead + Eigen::Vector3d(0, 0, 1.3);
+    // Like a spring arm: a wall between the robot and the camera would fill
+    // the view, so the camera moves in to just before it.
+    const Eigen::Vector3d pivot = p + Eigen::Vector3d(0, 0, 0.6);
+    const Eigen::Vector3d back = eye - pivot;
+    const sim::BulletRayHit hit = world.bullet_ray_test(pivot, back.normalized(), back.norm());
+    if (hit.hit) eye = pivot + back.normalized() * std::max(0.0, hit.range_m - 0.15);
+    c.pose = look_at(eye, p + 1.0 * ahead + Eigen::Vector3d(0, 0, 0.2));
+    c.hfov_deg = 65.0;
+    c.far_m = 2.0 * size.norm() + 3.0;
+  } else if (name == "top") {
+    c.projection = Projection::kOrthographic;
+    c.pose.linear() << 1, 0, 0,  //
+        0, -1, 0,                //
+        0, 0, -1;
+    c.pose.translation() = Eigen::Vector3d(centre.x(), centre.y(), b.max.z() + 1.0);
+    c.ortho_half_width_m = 0.51 * size.x();
+    c.ortho_half_height_m = 0.51 * size.y();
+    c.near_m = 0.5;
+    c.far_m = size.z() + 2.0;
+  } else {
+    const std::string& link = name == "stereo_left" ? stereo.left_link : stereo.right_link;
+    c.pose = world.robot_state().pose * world.robot_link_in_base(link);
+    c.pose.linear() = c.pose.linear() * optical_in_link();
+    c.hfov_deg = stereo.hfov_deg;
+    c.near_m = 0.02;
+    c.far_m = 30.0;
+    c.show_robot = false;
+  }
+  return c;
+}
+
+}  // namespace render
