@@ -56,10 +56,14 @@ endforeach()
 
 # --- CLI contract ---------------------------------------------------------
 function(nodsim_cli_test name exit regex)
-  cmake_parse_arguments(C "" "" "ARGS;ENV" ${ARGN})
+  cmake_parse_arguments(C "" "FILE" "ARGS;ENV" ${ARGN})
+  set(file_arg "")
+  if(C_FILE)
+    set(file_arg "-DEXPECT_FILE=${C_FILE}")
+  endif()
   add_test(NAME cli.${name}
            COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:nodsim>;${C_ARGS}" -DEXPECT_EXIT=${exit}
-                   "-DEXPECT_OUTPUT=${regex}" "-DENV_VARS=${C_ENV}" -P ${expect}
+                   "-DEXPECT_OUTPUT=${regex}" "-DENV_VARS=${C_ENV}" ${file_arg} -P ${expect}
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(cli.${name} PROPERTIES LABELS "cli")
 endfunction()
@@ -89,6 +93,27 @@ nodsim_cli_test(package_path_flag 0 "meshes loaded: 1"
 nodsim_cli_test(package_path_env 0 "meshes loaded: 1"
                 ARGS inspect ${fixtures}/ext/extpkg/urdf/uses_pioneer_mesh.urdf
                 ENV "ROS_PACKAGE_PATH=/nonexistent:${PROJECT_SOURCE_DIR}/robots")
+
+# Rendering: off-screen, so these run with no display and no GPU.
+set(render_out ${CMAKE_BINARY_DIR}/test_out/render)
+file(MAKE_DIRECTORY ${render_out})
+nodsim_cli_test(render_chase 0 "demo at 2 s, camera chase, 640x480"
+                ARGS render scenarios/demo.yaml --at 2.0 --camera chase --out ${render_out}/chase.png
+                FILE ${render_out}/chase.png)
+nodsim_cli_test(render_top_no_overlays 0 "camera top, 320x240"
+                ARGS render scenarios/demo.yaml --at 0.5 --camera top --width 320 --height 240 --no-overlays
+                     --out ${render_out}/top.png
+                FILE ${render_out}/top.png)
+nodsim_cli_test(render_bad_camera 2 "unknown camera 'fisheye' \\(valid: world, chase, top, stereo_left, stereo_right\\)"
+                ARGS render scenarios/demo.yaml --at 2.0 --camera fisheye --out ${render_out}/bad.png)
+nodsim_cli_test(render_time_past_the_end 2 "--at.*a sim time in \\[0, 12"
+                ARGS render scenarios/demo.yaml --at 99 --camera top --out ${render_out}/late.png)
+nodsim_cli_test(render_unwritable_out 2 "cannot write /nonexistent_dir/x.png"
+                ARGS render scenarios/demo.yaml --at 0.1 --camera top --out /nonexistent_dir/x.png)
+add_test(NAME cli.render_same_png_bytes_1_and_2_threads
+         COMMAND ${CMAKE_COMMAND} -DNODSIM=$<TARGET_FILE:nodsim> -DSCENARIO=${PROJECT_SOURCE_DIR}/scenarios/demo.yaml
+                 -DAT=2.0 -DCAMERA=world -DOUT=${render_out}/same_bytes -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/same_png_twice.cmake)
+set_tests_properties(cli.render_same_png_bytes_1_and_2_threads PROPERTIES LABELS "cli;determinism;render")
 
 add_test(NAME cli.demo_twice_same_hash
          COMMAND ${CMAKE_COMMAND} -DNODSIM=$<TARGET_FILE:nodsim> -DSCENARIO=${PROJECT_SOURCE_DIR}/scenarios/demo.yaml

@@ -19,4 +19,17 @@ struct RunOptions {
 };
 int run_command(const RunOptions& options);
 
+struct RenderOptions {
+  std::string scenario;
+  double at_s = 0.0;            // sim time to render (s)
+  std::string camera = "world";  // render::camera_names()
+  std::string out;               // PNG file
+  int width = 640;               // pixels
+  int height = 480;              // pixels
+  bool no_overlays = false;      // scene only: no maps, scan or path
+  std::vector<std::string> package_path;
+  int threads = 2;               // ray-casting threads for the run up to --at; the picture does not depend on it
+};
+int render_command(const RenderOptions& options);
+
 }  // namespace apps

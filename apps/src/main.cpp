@@ -1,4 +1,4 @@
-// nodsim: run and inspect scenarios. Exit codes in exit_codes.h.
+// nodsim: run, inspect and render scenarios. Exit codes in exit_codes.h.
 #include <CLI/CLI.hpp>
 #include <iostream>
 
@@ -23,6 +23,18 @@ int main(int argc, char** argv) {
   run_cmd->add_flag("--step-hashes", run.step_hashes, "Also write the state hash after every physics step");
   run_cmd->add_option("--threads", run.threads, "Ray-casting threads (outputs are identical for any count)")->check(CLI::Range(1, 64));
 
+  apps::RenderOptions render;
+  auto* render_cmd = app.add_subcommand("render", "Render the state of a scenario at a sim time to a PNG (off-screen, no display needed)");
+  render_cmd->add_option("SCENARIO", render.scenario, "Scenario YAML file")->required();
+  render_cmd->add_option("--at", render.at_s, "Sim time to render (s)")->required();
+  render_cmd->add_option("--camera", render.camera, "world, chase, top, stereo_left or stereo_right");
+  render_cmd->add_option("--out", render.out, "PNG file to write")->required();
+  render_cmd->add_option("--width", render.width, "Image width (pixels)")->check(CLI::Range(1, 4096));
+  render_cmd->add_option("--height", render.height, "Image height (pixels)")->check(CLI::Range(1, 4096));
+  render_cmd->add_flag("--no-overlays", render.no_overlays, "Draw the scene only: no scan, maps or path");
+  render_cmd->add_option("--package-path", render.package_path, "Folder searched for package:// URIs (repeatable)");
+  render_cmd->add_option("--threads", render.threads, "Ray-casting threads for the run (the image is identical for any count)")->check(CLI::Range(1, 64));
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -31,6 +43,7 @@ int main(int argc, char** argv) {
   }
   try {
     if (*inspect_cmd) return apps::inspect_command(inspect);
+    if (*render_cmd) return apps::render_command(render);
     return apps::run_command(run);
   } catch (const config::LoadError& e) {
     std::cerr << "nodsim: error: " << e.what() << "\n";
