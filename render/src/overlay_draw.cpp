@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 namespace render {
 namespace {
@@ -12,33 +13,53 @@ void colour(const Rgba& c) { glColor4f(c[0], c[1], c[2], c[3]); }
 
 void vertex(const Eigen::Vector3d& p) { glVertex3d(p.x(), p.y(), p.z()); }
 
+// Vertices with one colour each, drawn in one call: immediate mode costs a
+// function call per vertex, which dominated a busy frame.
+struct ColouredVertices {
+  std::vector<float> xyz;
+  std::vector<float> rgba;
+  void add(double x, double y, double z, const Rgba& c) {
+    xyz.insert(xyz.end(), {static_cast<float>(x), static_cast<float>(y), static_cast<float>(z)});
+    rgba.insert(rgba.end(), c.begin(), c.end());
+  }
+  void draw(GLenum mode) const {
+    if (xyz.empty()) return;
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glEnableClientState(GL_COLOR_ARRAY);
+    glVertexPointer(3, GL_FLOAT, 0, xyz.data());
+    glColorPointer(4, GL_FLOAT, 0, rgba.data());
+    glDrawArrays(mode, 0, static_cast<GLsizei>(xyz.size() / 3));
+    glDisableClientState(GL_COLOR_ARRAY);
+    glDisableClientState(GL_VERTEX_ARRAY);
+  }
+};
+
 void draw_points(const std::vector<Eigen::Vector3d>& points, const Rgba& c, float size_px) {
   if (points.empty()) return;
+  ColouredVertices v;
+  for (const auto& p : points) v.add(p.x(), p.y(), p.z(), c);
   glPointSize(size_px);
-  colour(c);
-  glBegin(GL_POINTS);
-  for (const auto& p : points) vertex(p);
-  glEnd();
+  v.draw(GL_POINTS);
 }
 
 void draw_grid(const Grid2D& g) {
   const auto cells = static_cast<std::size_t>(g.width) * static_cast<std::size_t>(g.height);
   if (g.width <= 0 || g.height <= 0 || g.cost.size() != cells || !(g.resolution_m > 0)) return;
-  glBegin(GL_QUADS);
+  ColouredVertices v;
   for (int y = 0; y < g.height; ++y) {
     for (int x = 0; x < g.width; ++x) {
       const float cost = g.cost[static_cast<std::size_t>(y) * static_cast<std::size_t>(g.width) + static_cast<std::size_t>(x)];
       if (!(cost > 0.0f)) continue;  // free or unknown (NaN): leave the scene visible
-      glColor4f(g.colour[0], g.colour[1], g.colour[2], g.colour[3] * std::fmin(cost, 1.0f));
+      const Rgba c = {g.colour[0], g.colour[1], g.colour[2], g.colour[3] * std::fmin(cost, 1.0f)};
       const double x0 = g.origin_m.x() + x * g.resolution_m, y0 = g.origin_m.y() + y * g.resolution_m;
       const double x1 = x0 + g.resolution_m, y1 = y0 + g.resolution_m;
-      glVertex3d(x0, y0, g.z_m);
-      glVertex3d(x1, y0, g.z_m);
-      glVertex3d(x1, y1, g.z_m);
-      glVertex3d(x0, y1, g.z_m);
+      v.add(x0, y0, g.z_m, c);
+      v.add(x1, y0, g.z_m, c);
+      v.add(x1, y1, g.z_m, c);
+      v.add(x0, y1, g.z_m, c);
     }
   }
-  glEnd();
+  v.draw(GL_QUADS);
 }
 
 void draw_box(const Box3& b) {
@@ -105,13 +126,10 @@ void draw_overlays(const Overlays& overlays) {
 
   for (const auto& s : overlays.point_sets) draw_points(s.points, s.colour, s.size_px);
   if (!overlays.laser_points.empty()) {
+    ColouredVertices v;
+    for (const auto& p : overlays.laser_points) v.add(p.p.x(), p.p.y(), p.p.z(), colour_of(p.point_class));
     glPointSize(overlays.laser_point_size_px);
-    glBegin(GL_POINTS);
-    for (const auto& p : overlays.laser_points) {
-      colour(colour_of(p.point_class));
-      vertex(p.p);
-    }
-    glEnd();
+    v.draw(GL_POINTS);
   }
   for (const auto& line : overlays.polylines) {
     if (line.points.size() < 2) continue;

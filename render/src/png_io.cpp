@@ -29,7 +29,7 @@ bool encode(std::FILE* fp, png_uint_32 width, png_uint_32 height, png_bytepp row
   }
   png_init_io(png, fp);
   // Fixed settings, no tIME or text chunks: the bytes depend on the pixels only.
-  png_set_compression_level(png, 6);
+  png_set_compression_level(png, 3);
   png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB);
   png_set_IHDR(png, info, width, height, 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
                PNG_FILTER_TYPE_DEFAULT);

@@ -202,6 +202,12 @@ Renderer::~Renderer() {
 }
 
 int Renderer::width() const { return impl_->width; }
+
+std::string Renderer::gl_renderer() {
+  impl_->make_current();
+  const GLubyte* name = glGetString(GL_RENDERER);
+  return name == nullptr ? std::string("unknown") : std::string(reinterpret_cast<const char*>(name));
+}
 int Renderer::height() const { return impl_->height; }
 
 Image Renderer::render(const sim::World& world, const CameraSpec& camera, const Overlays& overlays) {

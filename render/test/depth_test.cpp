@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "render/renderer.h"
 #include "render_scenes.h"
@@ -41,6 +42,7 @@ TEST(Depth, LeftStereoCameraMatchesTheRayCasterInTheKitchen) {
   }
   // Most of the image: the view is full of cabinet front, can and ball.
   EXPECT_GT(both, quiet.width * quiet.height / 2);
+  std::printf("depth: %d of %d common pixels within 1 cm\n", agree, both);
   EXPECT_GE(agree, 0.99 * both) << agree << " of " << both << " pixels within 1 cm";
 }
 

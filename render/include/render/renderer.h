@@ -27,6 +27,8 @@ class Renderer {
 
   int width() const;
   int height() const;
+  // GL_RENDERER of the context, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)", for reports.
+  std::string gl_renderer();
 
   // Lit colours of the visuals with the overlays on top.
   Image render(const sim::World& world, const CameraSpec& camera, const Overlays& overlays = {});
