@@ -20,3 +20,9 @@ nodsim_target_settings(bench_perception)
 add_executable(bench_nav nav_bench.cpp)
 target_link_libraries(bench_nav PRIVATE nodsim_nav benchmark::benchmark)
 nodsim_target_settings(bench_nav)
+
+# Rendering: a 640 x 480 kitchen snapshot with overlays, on one core.
+add_executable(bench_render bench_render.cpp)
+target_link_libraries(bench_render PRIVATE nodsim_render nodsim_sim benchmark::benchmark)
+target_compile_definitions(bench_render PRIVATE NODSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+nodsim_target_settings(bench_render)
