@@ -23,6 +23,7 @@ nodsim_gtest(render_test
     test/depth_test.cpp
     test/golden_test.cpp
     test/png_test.cpp
+    test/visuals_test.cpp
     ${PROJECT_SOURCE_DIR}/sim/test/test_paths.cpp
   LIBS nodsim_render nodsim_sim
   LABELS unit)

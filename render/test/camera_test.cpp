@@ -50,5 +50,15 @@ TEST(Camera, StereoCamerasSitOnTheRobotsMountLookingForward) {
   EXPECT_FALSE(left.show_robot);
 }
 
+TEST(Camera, ChaseCameraStaysInFrontOfTheWallBehindTheRobot) {
+  // 1.6 m behind the robot would be 1 m beyond the west wall (x = -2.05).
+  const auto s = test::make_scene(test::kitchen(), true, {-1.5, 0.0, 0.0});
+  const CameraSpec chase = resolve_camera("chase", s.w());
+  EXPECT_GT(chase.pose.translation().x(), -2.0);
+  EXPECT_LT(chase.pose.translation().x(), -1.5);
+  const auto open = test::make_scene(test::kitchen(), true, {0.5, 0.0, 0.0});
+  EXPECT_NEAR(resolve_camera("chase", open.w()).pose.translation().x(), 0.5 - 1.6, 1e-5);
+}
+
 }  // namespace
 }  // namespace render
