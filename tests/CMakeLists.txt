@@ -108,6 +108,8 @@ nodsim_cli_test(render_bad_camera 2 "unknown camera 'fisheye' \\(valid: world, c
                 ARGS render scenarios/demo.yaml --at 2.0 --camera fisheye --out ${render_out}/bad.png)
 nodsim_cli_test(render_time_past_the_end 2 "--at.*a sim time in \\[0, 12"
                 ARGS render scenarios/demo.yaml --at 99 --camera top --out ${render_out}/late.png)
+nodsim_cli_test(render_bad_size 2 "--width: Value 0 not in range 1 to 4096"
+                ARGS render scenarios/demo.yaml --at 0.1 --width 0 --out ${render_out}/small.png)
 nodsim_cli_test(render_unwritable_out 2 "cannot write /nonexistent_dir/x.png"
                 ARGS render scenarios/demo.yaml --at 0.1 --camera top --out /nonexistent_dir/x.png)
 add_test(NAME cli.render_same_png_bytes_1_and_2_threads

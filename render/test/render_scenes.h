@@ -9,9 +9,10 @@
 
 namespace render::test {
 
-// Models and the World built from them, kept together (the World points into them).
+// Models and the World built from them, kept together: the World points into
+// the models, so they live on the heap and a moved Scene keeps them in place.
 struct Scene {
-  sim::WorldModel world;
+  std::unique_ptr<sim::WorldModel> world;
   std::unique_ptr<sim::RobotModel> robot;
   std::unique_ptr<sim::World> sim_world;
   const sim::World& w() const { return *sim_world; }
@@ -24,9 +25,9 @@ inline sim::WorldModel kitchen() {
 // Builds the World; with a robot at `start` when `with_robot`.
 inline Scene make_scene(sim::WorldModel world, bool with_robot, const drivers::Pose2D& start = {}) {
   Scene s;
-  s.world = std::move(world);
+  s.world = std::make_unique<sim::WorldModel>(std::move(world));
   if (with_robot) s.robot = std::make_unique<sim::RobotModel>(sim::test::pioneer());
-  s.sim_world = std::make_unique<sim::World>(s.world, s.robot.get(), sim::RobotPlacement{start, 0.0});
+  s.sim_world = std::make_unique<sim::World>(*s.world, s.robot.get(), sim::RobotPlacement{start, 0.0});
   return s;
 }
 

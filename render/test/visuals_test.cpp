@@ -19,7 +19,7 @@ TEST(Visuals, SceneBodiesUseTheirMaterialColour) {
   const auto s = test::make_scene(test::kitchen(), false);
   const auto can = of_body(s.w(), "can_1");
   ASSERT_EQ(can.size(), 1u);
-  EXPECT_EQ(can[0].rgba, s.world.materials.at("can_aluminium").rgba);
+  EXPECT_EQ(can[0].rgba, s.world->materials.at("can_aluminium").rgba);
   EXPECT_TRUE(can[0].pose.translation().isApprox(Eigen::Vector3d(0.5, 1.2, 0.06), 1e-3));
 }
 
