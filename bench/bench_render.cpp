@@ -20,6 +20,7 @@
 #include "render/renderer.h"
 #include "sim/package_resolver.h"
 #include "sim/robot_model.h"
+#include "sim/tessellation.h"
 #include "sim/world.h"
 #include "sim/world_model.h"
 
@@ -109,6 +110,9 @@ void BM_Render_Kitchen640x480_NoOverlays(benchmark::State& state) {
   const render::CameraSpec camera = render::resolve_camera("chase", *k.sim_world);
   renderer().render(*k.sim_world, camera);
   for (auto _ : state) benchmark::DoNotOptimize(renderer().render(*k.sim_world, camera));
+  double triangles = 0;
+  for (const auto& v : k.sim_world->visuals()) triangles += static_cast<double>(sim::tessellate(*v.geometry).indices.size());
+  state.counters["triangles"] = triangles;
 }
 
 void BM_Render_Kitchen640x480_IdPass(benchmark::State& state) {
