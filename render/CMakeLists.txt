@@ -26,7 +26,7 @@ nodsim_gtest(render_test
     test/visuals_test.cpp
     ${PROJECT_SOURCE_DIR}/sim/test/test_paths.cpp
   LIBS nodsim_render nodsim_sim
-  LABELS unit)
+  LABELS "unit;render")
 target_include_directories(render_test PRIVATE ${PROJECT_SOURCE_DIR}/sim/test)
 
 # Rewrites the stored golden images from the current renderer (review the

@@ -11,7 +11,12 @@ add_test(NAME layering.check_catches_a_violation
          COMMAND ${CMAKE_COMMAND} -DROOT=${fixtures}/arch_violation -DFOLDERS=perception
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/check_layering.cmake)
 set_tests_properties(layering.check_catches_a_violation PROPERTIES WILL_FAIL TRUE)
-set_tests_properties(layering.stack_never_includes_sim layering.check_catches_a_violation PROPERTIES LABELS "layering")
+add_test(NAME layering.render_never_includes_the_stack
+         COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -DFOLDERS=render "-DPATTERN=perception/|nav/|stack/"
+                 "-DWHAT=the renderer includes the robot stack (overlays must come in as plain data)"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/check_layering.cmake)
+set_tests_properties(layering.stack_never_includes_sim layering.check_catches_a_violation
+                     layering.render_never_includes_the_stack PROPERTIES LABELS "layering")
 
 # Link level, at configure time: a stack library that links sim fails the build.
 function(nodsim_forbid_link target forbidden)
