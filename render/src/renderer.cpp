@@ -73,6 +73,12 @@ struct Renderer::Impl {
   std::vector<float> depth;          // scratch for depth readback, bottom row first
   MeshCache meshes;
 
+  // Here rather than in ~Renderer, so a constructor that throws after
+  // creating the context still frees it.
+  ~Impl() {
+    if (context != nullptr) OSMesaDestroyContext(context);
+  }
+
   void make_current() {
     if (!OSMesaMakeCurrent(context, buffer.data(), GL_UNSIGNED_BYTE, width, height)) {
       throw std::runtime_error("OSMesa: cannot make the " + std::to_string(width) + "x" + std::to_string(height) +
@@ -198,9 +204,7 @@ Renderer::Renderer(int width, int height) : impl_(std::make_unique<Impl>()) {
   impl_->make_current();
 }
 
-Renderer::~Renderer() {
-  if (impl_ && impl_->context != nullptr) OSMesaDestroyContext(impl_->context);
-}
+Renderer::~Renderer() = default;
 
 int Renderer::width() const { return impl_->width; }
 
