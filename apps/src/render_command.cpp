@@ -76,6 +76,8 @@ int render_command(const RenderOptions& options) {
     throw config::LoadError(scenario.source.string(), 0, "--camera", e.what());
   }
   render::Overlays overlays;
+  // From straight above, tables would hide the path driven under them.
+  overlays.always_on_top = camera.projection == render::Projection::kOrthographic;
   if (!options.no_overlays) {
     overlays.polylines.push_back(render::driven_path(result.trajectory));
     if (stack) add_stack_overlays(*stack, runner.world(), &overlays);

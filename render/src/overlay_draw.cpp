@@ -115,6 +115,7 @@ void draw_overlays(const Overlays& overlays) {
   // the camera keeps them from flickering into the floor they mark.
   glDepthRange(0.0, 0.9995);
   glDepthFunc(GL_LEQUAL);
+  if (overlays.always_on_top) glDisable(GL_DEPTH_TEST);
 
   // Translucent cells first, without writing depth, so points and lines drawn
   // later are not hidden under them.
@@ -143,6 +144,7 @@ void draw_overlays(const Overlays& overlays) {
   if (overlays.goal) draw_goal(*overlays.goal);
 
   glDisable(GL_BLEND);
+  glEnable(GL_DEPTH_TEST);
   glDepthRange(0.0, 1.0);
   glDepthFunc(GL_LESS);
 }

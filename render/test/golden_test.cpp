@@ -78,6 +78,26 @@ TEST(Golden, KitchenTopViewWithOverlays) {
   EXPECT_TRUE(r.passed) << r.message;
 }
 
+TEST(Overlays, AlwaysOnTopShowsAPathUnderATable) {
+  const auto s = test::make_scene(test::kitchen(), false);
+  Renderer r(320, 240);
+  const CameraSpec top = resolve_camera("top", s.w());
+  Overlays o;
+  Polyline under;  // along the kitchen table's long axis, beneath its top
+  under.colour = {1.0f, 0.0f, 1.0f, 1.0f};
+  under.width_px = 3.0f;
+  under.points = {{-1.3, -1.2, 0.02}, {-0.3, -1.2, 0.02}};
+  o.polylines.push_back(under);
+  const auto magenta = [](const Image& img) {
+    int n = 0;
+    for (std::size_t i = 0; i < img.rgba.size(); i += 4) n += img.rgba[i] == 255 && img.rgba[i + 1] == 0 && img.rgba[i + 2] == 255;
+    return n;
+  };
+  EXPECT_EQ(magenta(r.render(s.w(), top, o)), 0);
+  o.always_on_top = true;
+  EXPECT_GT(magenta(r.render(s.w(), top, o)), 100);
+}
+
 TEST(Golden, APerturbedImageFailsAndWritesTheDifference) {
   Image image = kitchen_top();
   // Invert a 30 x 30 block: 900 of 76800 pixels, over the 0.2 % allowed.

@@ -68,6 +68,7 @@ struct Overlays {
   std::vector<Polyline> polylines;    // planned path, driven trajectory
   std::vector<Box3> boxes;            // detected objects
   std::optional<GoalPose> goal;
+  bool always_on_top = false;         // skip the depth test: paths under a table stay visible from above
 };
 
 // The robot's true base path from a run's trajectory, 1 cm above its floor.
