@@ -16,7 +16,11 @@ stack:
   reactive: {perception: 3d}
 snapshots:
   - {name: demo_chase, camera: chase, at: 8.0}
+  - {name: demo_top, camera: top, at: 12.0}
 assertions:
   - passes_under: {body: high_table}
   - no_contact: {}
   - never_falls: {}
+  - visible: {body: high_table, camera: chase, min_pixels: 2000, at: 3.0}
+  - visible: {body: can_2, camera: stereo_left, min_pixels: 100, at: 3.0}
+  - not_visible: {body: can_2, camera: chase, at: 3.0}   # hidden from above and behind by the high table's top

@@ -11,7 +11,12 @@ add_test(NAME layering.check_catches_a_violation
          COMMAND ${CMAKE_COMMAND} -DROOT=${fixtures}/arch_violation -DFOLDERS=perception
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/check_layering.cmake)
 set_tests_properties(layering.check_catches_a_violation PROPERTIES WILL_FAIL TRUE)
-set_tests_properties(layering.stack_never_includes_sim layering.check_catches_a_violation PROPERTIES LABELS "layering")
+add_test(NAME layering.render_never_includes_the_stack
+         COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -DFOLDERS=render "-DPATTERN=perception/|nav/|stack/"
+                 "-DWHAT=the renderer includes the robot stack (overlays must come in as plain data)"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/check_layering.cmake)
+set_tests_properties(layering.stack_never_includes_sim layering.check_catches_a_violation
+                     layering.render_never_includes_the_stack PROPERTIES LABELS "layering")
 
 # Link level, at configure time: a stack library that links sim fails the build.
 function(nodsim_forbid_link target forbidden)
@@ -47,14 +52,23 @@ endfunction()
 foreach(stack_target nodsim_drivers nodsim_config nodsim_perception nodsim_nav nodsim_stack)
   nodsim_forbid_link(${stack_target} nodsim_sim)
   nodsim_forbid_link(${stack_target} nodsim_bullet)
+  nodsim_forbid_link(${stack_target} nodsim_render)
+endforeach()
+# The renderer takes overlays as plain data and never links the stack.
+foreach(stack_target nodsim_perception nodsim_nav nodsim_stack)
+  nodsim_forbid_link(nodsim_render ${stack_target})
 endforeach()
 
 # --- CLI contract ---------------------------------------------------------
 function(nodsim_cli_test name exit regex)
-  cmake_parse_arguments(C "" "" "ARGS;ENV" ${ARGN})
+  cmake_parse_arguments(C "" "FILE" "ARGS;ENV" ${ARGN})
+  set(file_arg "")
+  if(C_FILE)
+    set(file_arg "-DEXPECT_FILE=${C_FILE}")
+  endif()
   add_test(NAME cli.${name}
            COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:nodsim>;${C_ARGS}" -DEXPECT_EXIT=${exit}
-                   "-DEXPECT_OUTPUT=${regex}" "-DENV_VARS=${C_ENV}" -P ${expect}
+                   "-DEXPECT_OUTPUT=${regex}" "-DENV_VARS=${C_ENV}" ${file_arg} -P ${expect}
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(cli.${name} PROPERTIES LABELS "cli")
 endfunction()
@@ -92,6 +106,31 @@ nodsim_cli_test(broken_corridor 1
                 ARGS run ${fixtures}/broken_stack/cans_corridor_too_low.yaml --out ${CMAKE_BINARY_DIR}/cli_out/broken_corridor)
 nodsim_cli_test(bad_assertion 2 "bad_assertion.yaml:10: field 'assertions\\[0\\]\\.passes_under\\.body': expected the name of a body in the world.*got 'dining_table'"
                 ARGS run ${fixtures}/bad_assertion.yaml --out ${CMAKE_BINARY_DIR}/cli_out/bad_assertion)
+# Rendering: off-screen, so these run with no display and no GPU.
+set(render_out ${CMAKE_BINARY_DIR}/test_out/render)
+file(MAKE_DIRECTORY ${render_out})
+nodsim_cli_test(render_chase 0 "demo at 2 s, camera chase, 640x480"
+                ARGS render scenarios/demo.yaml --at 2.0 --camera chase --out ${render_out}/chase.png
+                FILE ${render_out}/chase.png)
+nodsim_cli_test(render_top_no_overlays 0 "camera top, 320x240"
+                ARGS render scenarios/demo.yaml --at 0.5 --camera top --width 320 --height 240 --no-overlays
+                     --out ${render_out}/top.png
+                FILE ${render_out}/top.png)
+nodsim_cli_test(render_bad_camera 2 "unknown camera 'fisheye' \\(valid: world, chase, top, stereo_left, stereo_right\\)"
+                ARGS render scenarios/demo.yaml --at 2.0 --camera fisheye --out ${render_out}/bad.png)
+nodsim_cli_test(render_time_past_the_end 2 "--at.*a sim time in \\[0, 12"
+                ARGS render scenarios/demo.yaml --at 99 --camera top --out ${render_out}/late.png)
+nodsim_cli_test(render_bad_size 2 "--width: Value 0 not in range 1 to 4096"
+                ARGS render scenarios/demo.yaml --at 0.1 --width 0 --out ${render_out}/small.png)
+nodsim_cli_test(render_unwritable_out 2 "cannot write /nonexistent_dir/x.png"
+                ARGS render scenarios/demo.yaml --at 0.1 --camera top --out /nonexistent_dir/x.png)
+add_test(NAME cli.render_same_png_bytes_1_and_2_threads
+         COMMAND ${CMAKE_COMMAND} -DNODSIM=$<TARGET_FILE:nodsim> -DSCENARIO=${PROJECT_SOURCE_DIR}/scenarios/demo.yaml
+                 -DAT=2.0 -DCAMERA=world -DOUT=${render_out}/same_bytes -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/same_png_twice.cmake)
+set_tests_properties(cli.render_same_png_bytes_1_and_2_threads PROPERTIES LABELS "cli;determinism;render")
+
+nodsim_cli_test(bad_snapshot_camera 2 "bad_camera.yaml:10: field 'snapshots\\[0\\]\\.camera': expected a camera \\(world, chase, top, stereo_left, stereo_right\\), got 'drone'"
+                ARGS run ${fixtures}/bad_camera.yaml --out ${CMAKE_BINARY_DIR}/cli_out/bad_camera)
 
 add_test(NAME cli.demo_twice_same_hash
          COMMAND ${CMAKE_COMMAND} -DNODSIM=$<TARGET_FILE:nodsim> -DSCENARIO=${PROJECT_SOURCE_DIR}/scenarios/demo.yaml

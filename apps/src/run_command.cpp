@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <iomanip>
@@ -11,6 +12,7 @@
 #include "output_files.h"
 #include "package_roots.h"
 #include "plan_view.h"
+#include "render/camera.h"
 #include "snapshot_hooks.h"
 #include "stack_attachment.h"
 #include "config/load_error.h"
@@ -61,7 +63,7 @@ RunRecord run_once(const sim::Scenario& scenario, std::optional<std::uint64_t> s
   if (scenario.stack) run_options.attach_stack = attach_stack(scenario, &stack);
   const sim::ScenarioRunner* runner_ptr = nullptr;
   run_options.make_snapshot_hooks = [&](const sim::World& world) {
-    return make_snapshot_hooks(dir, world, &runner_ptr->result().trajectory, &stack);
+    return make_snapshot_hooks(dir, scenario, world, &runner_ptr->result().trajectory, &stack);
   };
   sim::ScenarioRunner runner(scenario, run_options);
   runner_ptr = &runner;
@@ -116,6 +118,25 @@ nlohmann::json run_json(const sim::Scenario& scenario, const RunRecord& r, const
   return j;
 }
 
+// Camera names are the renderer's, which the simulator's loader does not know.
+void check_cameras(const sim::Scenario& scenario) {
+  const auto& names = render::camera_names();
+  std::string known;
+  for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
+  const auto check = [&](const std::string& camera, int line, const std::string& field) {
+    if (std::find(names.begin(), names.end(), camera) == names.end()) {
+      throw config::LoadError(scenario.source.string(), line, field, "expected a camera (" + known + "), got '" + camera + "'");
+    }
+  };
+  for (std::size_t i = 0; i < scenario.snapshots.size(); ++i) {
+    check(scenario.snapshots[i].camera, scenario.snapshots[i].line, "snapshots[" + std::to_string(i) + "].camera");
+  }
+  for (std::size_t i = 0; i < scenario.assertions.size(); ++i) {
+    const sim::Assertion& a = scenario.assertions[i];
+    if (const auto* v = std::get_if<sim::Visible>(&a.check)) check(v->camera, a.line, "assertions[" + std::to_string(i) + "]." + a.kind + ".camera");
+  }
+}
+
 }  // namespace
 
 int run_command(const RunOptions& options) {
@@ -125,6 +146,7 @@ int run_command(const RunOptions& options) {
   fs::create_directories(out_dir, ec);
   if (ec) throw config::LoadError(out_dir.string(), 0, "--out", "cannot create the output folder: " + ec.message());
   const sim::Scenario scenario = sim::load_scenario(scenario_file, make_resolver(options.package_path, scenario_file));
+  check_cameras(scenario);
 
   std::vector<RunRecord> runs;
   nlohmann::json summary;

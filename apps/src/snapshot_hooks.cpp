@@ -1,16 +1,49 @@
 #include "snapshot_hooks.h"
 
-#include "plan_view.h"
+#include <memory>
+
+#include "config/load_error.h"
+#include "render/camera.h"
+#include "render/png_io.h"
+#include "render/renderer.h"
+#include "stack_overlays.h"
 
 namespace apps {
+namespace {
 
-sim::SnapshotHooks make_snapshot_hooks(const std::filesystem::path& out_dir, const sim::World& world,
-                                       const std::vector<sim::TrajectorySample>* trajectory, const AttachedStack* /*stack*/) {
+constexpr int kWidth = 640;   // pixels
+constexpr int kHeight = 480;  // pixels
+
+}  // namespace
+
+sim::SnapshotHooks make_snapshot_hooks(const std::filesystem::path& out_dir, const sim::Scenario& scenario,
+                                       const sim::World& world, const std::vector<sim::TrajectorySample>* trajectory,
+                                       const AttachedStack* stack) {
+  // Shared by both hooks, made when the first picture is asked for.
+  auto renderer = std::make_shared<std::unique_ptr<render::Renderer>>();
+  const auto get = [renderer]() -> render::Renderer& {
+    if (!*renderer) *renderer = std::make_unique<render::Renderer>(kWidth, kHeight);
+    return **renderer;
+  };
+  const auto camera = [&scenario, &world](const std::string& name) {
+    try {
+      return render::resolve_camera(name, world, scenario.sensors.stereo);
+    } catch (const std::invalid_argument& e) {
+      throw config::LoadError(scenario.source.string(), 0, "camera", e.what());
+    }
+  };
   sim::SnapshotHooks hooks;
-  hooks.snapshot = [out_dir, &world, trajectory](const std::string& name, const std::string& /*camera*/) {
+  hooks.snapshot = [=, &scenario, &world](const std::string& name, const std::string& camera_name) {
+    const render::CameraSpec spec = camera(camera_name);
+    render::Overlays overlays = stack_overlays(*stack, scenario, world, *trajectory);
+    // From straight above, tables would hide the path driven under them.
+    overlays.always_on_top = spec.projection == render::Projection::kOrthographic;
     const std::string file = name + ".png";
-    write_plan_view_png(out_dir / file, world, *trajectory);
+    render::write_png(get().render(world, spec, overlays), out_dir / file);
     return file;
+  };
+  hooks.visible_pixels = [=, &world](const std::string& camera_name, const std::string& body) {
+    return get().visible_pixels(world, camera(camera_name), body);
   };
   return hooks;
 }

@@ -107,6 +107,7 @@ SnapshotRequest load_snapshot(const config::YamlNode& node, const Scenario& scen
     node["name"].fail("a file stem without '/', '\\', '.' or spaces");
   }
   r.camera = node["camera"].string();
+  r.line = node["camera"].line();
   if (node.has("at") == node.has("on")) node.fail("exactly one of 'at' (s) or 'on' (an event name)");
   if (const auto at = node.optional("at")) {
     r.at_ns = drivers::seconds_to_ns(at->number(0.0, kMaxDuration, "s"));

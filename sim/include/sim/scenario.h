@@ -63,6 +63,7 @@ struct SnapshotRequest {
   std::string camera;           // a renderer camera: world, chase, top, stereo_left, stereo_right
   drivers::TimeNs at_ns = -1;   // (ns); -1 when it fires on an event
   std::string on_event;         // event name (empty when timed)
+  int line = 0;                 // in the scenario file (1-based)
 };
 
 // The same scenario over several seeds, summarised like the second paper's

@@ -1,0 +1,63 @@
+// `nodsim render`: the state of a scenario at a sim time as a PNG, with the
+// stack's maps and the driven path as overlays. Apps is where the stack and
+// the renderer meet: render takes the overlays as plain data.
+#include <cmath>
+#include <iostream>
+
+#include "commands.h"
+#include "exit_codes.h"
+#include "package_roots.h"
+#include "stack_attachment.h"
+#include "stack_overlays.h"
+#include "config/load_error.h"
+#include "render/camera.h"
+#include "render/png_io.h"
+#include "render/renderer.h"
+#include "sim/runner.h"
+
+namespace fs = std::filesystem;
+
+namespace apps {
+
+int render_command(const RenderOptions& options) {
+  const fs::path scenario_file(options.scenario);
+  sim::Scenario scenario = sim::load_scenario(scenario_file, make_resolver(options.package_path, scenario_file));
+  const double duration_s = drivers::ns_to_seconds(scenario.duration_ns);
+  if (!(options.at_s >= 0.0 && options.at_s <= duration_s)) {
+    throw config::LoadError(scenario.source.string(), 0, "--at",
+                            "a sim time in [0, " + std::to_string(duration_s) +
+                                "] s, got " + std::to_string(options.at_s));
+  }
+  // The run up to --at is the scenario's own run, cut short: the same state
+  // `nodsim run` passes through at that time.
+  scenario.duration_ns = drivers::seconds_to_ns(options.at_s);
+  sim::RunOptions run_options;
+  run_options.threads = options.threads;
+  AttachedStack stack;
+  if (scenario.stack) run_options.attach_stack = attach_stack(scenario, &stack);
+  sim::ScenarioRunner runner(scenario, run_options);
+  const sim::RunResult& result = runner.run();
+
+  render::CameraSpec camera;
+  try {
+    camera = render::resolve_camera(options.camera, runner.world(), scenario.sensors.stereo);
+  } catch (const std::invalid_argument& e) {
+    throw config::LoadError(scenario.source.string(), 0, "--camera", e.what());
+  }
+  render::Overlays overlays;
+  if (!options.no_overlays) overlays = stack_overlays(stack, scenario, runner.world(), result.trajectory);
+  // From straight above, tables would hide the path driven under them.
+  overlays.always_on_top = camera.projection == render::Projection::kOrthographic;
+  render::Renderer renderer(options.width, options.height);
+  const render::Image image = renderer.render(runner.world(), camera, overlays);
+  try {
+    render::write_png(image, options.out);
+  } catch (const std::runtime_error& e) {
+    throw config::LoadError(options.out, 0, "--out", e.what());
+  }
+  std::cout << "nodsim: " << scenario.name << " at " << options.at_s << " s, camera " << camera.name << ", "
+            << options.width << "x" << options.height << " -> " << options.out << "\n";
+  return kPassed;
+}
+
+}  // namespace apps
