@@ -4,6 +4,9 @@
 // Target: one obstacle + structure map update within 20 us.
 #include <benchmark/benchmark.h>
 
+#include <bit>
+#include <cstdint>
+
 #include "perception/floor_classifier.h"
 #include "perception/laser_projection.h"
 #include "perception/virtual_maps.h"
@@ -51,9 +54,13 @@ const Recorded& recording() {
 
 void BM_Maps_Project(benchmark::State& state) {
   const Recorded& r = recording();
+  // As VirtualMaps::update projects: the beams' table and the points' storage kept.
+  perception::BeamDirections beams;
+  std::vector<perception::ScanPoint> points;
   std::size_t i = 0;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(perception::project_scan(r.scans[i++ % r.scans.size()], perception::LaserMount{}));
+    perception::project_scan(r.scans[i++ % r.scans.size()], perception::LaserMount{}, &beams, &points);
+    benchmark::DoNotOptimize(points.data());
   }
 }
 
@@ -61,10 +68,12 @@ void BM_Maps_ClassifyFloor(benchmark::State& state) {
   const Recorded& r = recording();
   std::vector<std::vector<perception::ScanPoint>> points;
   for (const auto& s : r.scans) points.push_back(perception::project_scan(s, perception::LaserMount{}));
+  std::vector<perception::PointClass> classes;
   std::size_t i = 1;
   for (auto _ : state) {
     const std::size_t k = i++ % (points.size() - 1) + 1;
-    benchmark::DoNotOptimize(perception::classify_floor(points[k], points[k - 1], perception::FloorConfig{}));
+    perception::classify_floor(points[k], points[k - 1], perception::FloorConfig{}, &classes);
+    benchmark::DoNotOptimize(classes.data());
   }
 }
 
@@ -89,9 +98,43 @@ void BM_Maps_Update(benchmark::State& state) {
   state.counters["beams"] = static_cast<double>(r.scans.front().ranges_m.size());
 }
 
+// FNV-1a over the bits of both maps' bins, folded to 48 bits (exact as a
+// benchmark counter): equal across versions when the update is unchanged.
+double checksum(const perception::VirtualMaps& maps) {
+  std::uint64_t h = 1469598103934665603ULL;
+  const auto add = [&](std::uint64_t v) {
+    for (int byte = 0; byte < 8; ++byte) h = (h ^ ((v >> (8 * byte)) & 0xff)) * 1099511628211ULL;
+  };
+  for (const perception::VirtualMap* map : {&maps.obstacles(), &maps.structure()}) {
+    for (int b = 0; b < map->size(); ++b) {
+      const perception::MapPoint& p = map->at(b);
+      for (const double v : {p.x_m, p.y_m, p.z_m, p.d_m, p.theta_rad}) add(std::bit_cast<std::uint64_t>(v));
+      add(static_cast<std::uint64_t>(p.transformations) * 2 + (p.dummy ? 1 : 0));
+    }
+  }
+  return static_cast<double>(h >> 16);
+}
+
+// The update with a fixed number of updates (ten passes over the
+// recording), for instruction counts that compare across versions
+// (valgrind --tool=callgrind --toggle-collect='perception::VirtualMaps::update*'),
+// and the final maps' checksum.
+void BM_Maps_UpdateFixed(benchmark::State& state) {
+  const Recorded& r = recording();
+  perception::VirtualMaps maps(perception::VirtualMapsConfig{});
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const std::size_t k = i++ % r.scans.size();
+    maps.update(r.scans[k], r.odometry[k]);
+  }
+  state.counters["scans"] = static_cast<double>(r.scans.size());
+  state.counters["checksum"] = checksum(maps);
+}
+
 BENCHMARK(BM_Maps_Project)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Maps_ClassifyFloor)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Maps_Transform)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Maps_Update)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Maps_UpdateFixed)->Unit(benchmark::kMicrosecond)->Iterations(1500);
 
 }  // namespace

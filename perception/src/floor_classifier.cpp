@@ -34,7 +34,15 @@ double slope_along_scan(const std::vector<ScanPoint>& scan, std::size_t i, int s
 
 std::vector<PointClass> classify_floor(const std::vector<ScanPoint>& scan, const std::vector<ScanPoint>& previous,
                                        const FloorConfig& c) {
-  std::vector<PointClass> out(scan.size(), PointClass::kObstacle);
+  std::vector<PointClass> out;
+  classify_floor(scan, previous, c, &out);
+  return out;
+}
+
+void classify_floor(const std::vector<ScanPoint>& scan, const std::vector<ScanPoint>& previous, const FloorConfig& c,
+                    std::vector<PointClass>* classes) {
+  std::vector<PointClass>& out = *classes;
+  out.assign(scan.size(), PointClass::kObstacle);
   for (std::size_t i = 0; i < scan.size(); ++i) {
     const ScanPoint& p = scan[i];
     if (p.max_range) {
@@ -53,7 +61,6 @@ std::vector<PointClass> classify_floor(const std::vector<ScanPoint>& scan, const
     if (i < previous.size()) steepest = std::max(steepest, slope(p, previous[i], c));
     if (steepest <= c.max_slope_rad) out[i] = PointClass::kFloor;
   }
-  return out;
 }
 
 }  // namespace perception

@@ -17,7 +17,11 @@ PoseShift pose_shift(const drivers::Pose2D& previous, const drivers::Pose2D& cur
   return out;
 }
 
-VirtualMap::VirtualMap(MapType type, const MapConfig& config) : type_(type), config_(config) {
+VirtualMap::VirtualMap(MapType type, const MapConfig& config)
+    : type_(type),
+      config_(config),
+      half_aperture_rad_(config.aperture_rad / 2),
+      full_circle_(config.aperture_rad >= 2 * std::numbers::pi - 1e-9) {
   const double n = config.aperture_rad / config.resolution_rad;
   if (!(config.resolution_rad > 0) || !(config.aperture_rad > 0) || config.aperture_rad > 2 * std::numbers::pi + 1e-9 ||
       n > 100000) {
@@ -40,28 +44,8 @@ MapPoint VirtualMap::dummy(int bin) const {
 
 void VirtualMap::clear() { points_ = dummies_; }
 
-int VirtualMap::bin_of(double theta_rad) const {
-  const double half = config_.aperture_rad / 2;
-  // atan2's results need no wrapping; std::remainder is a tenth of an update.
-  const double t = theta_rad >= -std::numbers::pi && theta_rad < std::numbers::pi
-                       ? theta_rad
-                       : std::remainder(theta_rad, 2 * std::numbers::pi);
-  if (t < -half || t >= half) {
-    // A full circle wraps; a narrower aperture ends.
-    if (config_.aperture_rad < 2 * std::numbers::pi - 1e-9) return -1;
-  }
-  int b = static_cast<int>(std::floor((t + half) / config_.resolution_rad));
-  const int n = size();
-  if (config_.aperture_rad >= 2 * std::numbers::pi - 1e-9) b = ((b % n) + n) % n;
-  return b >= 0 && b < n ? b : -1;
-}
-
 double VirtualMap::bin_angle(int bin) const {
   return -config_.aperture_rad / 2 + (bin + 0.5) * config_.resolution_rad;
-}
-
-bool VirtualMap::better(double d_new, double d_old) const {
-  return type_ == MapType::kObstacle ? d_new <= d_old : d_new >= d_old;
 }
 
 void VirtualMap::insert(const Eigen::Vector3d& p) { insert(p, std::sqrt(p.x() * p.x() + p.y() * p.y()), std::atan2(p.y(), p.x())); }
@@ -80,14 +64,14 @@ void VirtualMap::transform(const PoseShift& shift) {
   scratch_ = dummies_;
   const double c = std::cos(shift.dtheta_rad), s = std::sin(shift.dtheta_rad);
   for (const MapPoint& p : points_) {
-    if (p.dummy || p.transformations + 1 > config_.max_transformations) continue;
+    if (!survives(p)) continue;
     MapPoint q = p;
     q.x_m = c * p.x_m - s * p.y_m + shift.dx_m;  // equation (4)
     q.y_m = s * p.x_m + c * p.y_m + shift.dy_m;
     q.d_m = std::sqrt(q.x_m * q.x_m + q.y_m * q.y_m);  // not std::hypot: metres need no overflow guard, and it is slow
     q.theta_rad = std::atan2(q.y_m, q.x_m);
     ++q.transformations;
-    const int b = bin_of(q.theta_rad);
+    const int b = bin_of_wrapped(q.theta_rad);  // atan2's range
     if (b < 0) continue;
     MapPoint& slot = scratch_[static_cast<std::size_t>(b)];
     if (slot.dummy || better(q.d_m, slot.d_m)) slot = q;

@@ -16,8 +16,8 @@ void VirtualMaps::update(const drivers::LaserScan& scan, const drivers::Pose2D& 
     const double c = std::cos(shift.dtheta_rad), s = std::sin(shift.dtheta_rad);
     for (auto& q : previous_) q.p = Eigen::Vector3d(c * q.p.x() - s * q.p.y() + shift.dx_m, s * q.p.x() + c * q.p.y() + shift.dy_m, q.p.z());
   }
-  current_ = project_scan(scan, config_.mount);
-  classes_ = classify_floor(current_, previous_, config_.floor);
+  project_scan(scan, config_.mount, &beams_, &current_);
+  classify_floor(current_, previous_, config_.floor, &classes_);
   const Eigen::Vector3d& origin = config_.mount.translation;  // the mirror centre: eq. (3)'s t_s
   for (std::size_t i = 0; i < current_.size(); ++i) {
     const Eigen::Vector3d& p = current_[i].p;
@@ -39,8 +39,7 @@ void VirtualMaps::update(const drivers::LaserScan& scan, const drivers::Pose2D& 
     }
     structure_.insert(p, d, theta);
   }
-  previous_.swap(current_);
-  current_ = previous_;  // keep the last scan readable
+  previous_.swap(current_);  // the scan stays readable as last_points()
   previous_odom_ = odom;
   has_previous_ = true;
 }

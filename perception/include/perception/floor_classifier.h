@@ -32,5 +32,8 @@ struct FloorConfig {
 // `previous` may be empty (the first scan).
 std::vector<PointClass> classify_floor(const std::vector<ScanPoint>& scan, const std::vector<ScanPoint>& previous,
                                        const FloorConfig& config);
+// The same into `out`, its storage reused.
+void classify_floor(const std::vector<ScanPoint>& scan, const std::vector<ScanPoint>& previous, const FloorConfig& config,
+                    std::vector<PointClass>* out);
 
 }  // namespace perception

@@ -1,5 +1,7 @@
 #pragma once
 #include <Eigen/Core>
+#include <cmath>
+#include <numbers>
 #include <vector>
 
 #include "drivers/laser_scan.h"
@@ -56,7 +58,11 @@ class VirtualMap {
   void insert(const Eigen::Vector3d& p, double d_m, double theta_rad);
   void clear();  // every bin a dummy
 
-  int bin_of(double theta_rad) const;  // -1 outside the aperture
+  int bin_of(double theta_rad) const {  // -1 outside the aperture
+    // atan2's results need no wrapping; std::remainder is a tenth of an update.
+    return theta_rad >= -std::numbers::pi && theta_rad < std::numbers::pi ? bin_of_wrapped(theta_rad)
+                                                                          : bin_of_wrapped(std::remainder(theta_rad, 2 * std::numbers::pi));
+  }
   double bin_angle(int bin) const;     // centre direction of a bin (rad)
   const MapPoint& at(int bin) const { return points_[static_cast<std::size_t>(bin)]; }
   int size() const { return static_cast<int>(points_.size()); }
@@ -70,10 +76,29 @@ class VirtualMap {
 
  private:
   MapPoint dummy(int bin) const;
-  bool better(double d_new, double d_old) const;
+  bool better(double d_new, double d_old) const {
+    return type_ == MapType::kObstacle ? d_new <= d_old : d_new >= d_old;
+  }
+  int bin_of_wrapped(double t) const {  // t in [-pi, pi]
+    if (!full_circle_ && (t < -half_aperture_rad_ || t >= half_aperture_rad_)) return -1;  // a narrower aperture ends
+    // floor() by hand: without SSE4.1 std::floor is a library call, a
+    // tenth of a transformation.
+    const double v = (t + half_aperture_rad_) / config_.resolution_rad;
+    int b = static_cast<int>(v);
+    b -= v < b;
+    const int n = size();
+    if (full_circle_) {  // a full circle wraps
+      if (b < 0) b += n;
+      else if (b >= n) b -= n;
+    }
+    return b >= 0 && b < n ? b : -1;
+  }
+  bool survives(const MapPoint& p) const { return !p.dummy && p.transformations + 1 <= config_.max_transformations; }
 
   MapType type_;
   MapConfig config_;
+  double half_aperture_rad_;  // Theta / 2 (rad)
+  bool full_circle_;          // Theta is 360 deg: directions wrap around
   std::vector<MapPoint> points_;
   std::vector<MapPoint> dummies_;  // per bin, computed once: transform() refills from it
   std::vector<MapPoint> scratch_;  // transform() re-bins into this, then swaps

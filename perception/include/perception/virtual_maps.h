@@ -44,7 +44,7 @@ class VirtualMaps {
   const VirtualMap& obstacles() const { return obstacles_; }
   const VirtualMap& structure() const { return structure_; }
   // The last scan's points (base_link) and their classes, for overlays.
-  const std::vector<ScanPoint>& last_points() const { return current_; }
+  const std::vector<ScanPoint>& last_points() const { return previous_; }
   const std::vector<PointClass>& last_classes() const { return classes_; }
   const VirtualMapsConfig& config() const { return config_; }
 
@@ -54,8 +54,9 @@ class VirtualMaps {
   VirtualMap structure_;
   bool has_previous_ = false;
   drivers::Pose2D previous_odom_;
-  std::vector<ScanPoint> previous_;
-  std::vector<ScanPoint> current_;
+  BeamDirections beams_;              // the scanner's beam directions, computed once
+  std::vector<ScanPoint> previous_;  // the last scan, moved into the current base frame
+  std::vector<ScanPoint> current_;   // the scan being added; storage reused
   std::vector<PointClass> classes_;
 };
 
