@@ -15,6 +15,7 @@
 // tests/perception_in_sim/objects_test.cpp does; no robot runs that.
 #include <benchmark/benchmark.h>
 
+#include <cstdint>
 #include <filesystem>
 #include <memory>
 #include <vector>
@@ -228,6 +229,32 @@ void BM_Cloud_DetectOnVoxels(benchmark::State& state) {
   state.counters["objects"] = static_cast<double>(objects);
 }
 
+// FNV-1a over the bits of what the robot's path makes from the inputs (two
+// cycles after a full FIFO: the voxel cloud and the objects), folded to 48
+// bits (exact as a counter): equal across versions when the path is unchanged.
+double robot_path_checksum(const Inputs& in) {
+  const auto fusion = primed_fusion(in);
+  std::uint64_t h = 1469598103934665603ULL;
+  const auto add = [&](const void* data, std::size_t bytes) {
+    const auto* p = static_cast<const unsigned char*>(data);
+    for (std::size_t i = 0; i < bytes; ++i) h = (h ^ p[i]) * 1099511628211ULL;
+  };
+  const auto k = static_cast<std::size_t>(fusion->config().k) - 1;
+  for (std::size_t j = k; j < k + 2; ++j) {
+    const Cloud::Ptr cloud = fusion->downsample(fusion->cycle(in.frames[j], in.scans[j], in.odometry[j]));
+    for (const auto& p : *cloud) {
+      const float xyz[3] = {p.x, p.y, p.z};
+      add(xyz, sizeof xyz);
+      add(&p.rgba, sizeof p.rgba);
+    }
+    for (const auto& o : perception::detect_objects(*cloud, perception::DetectorConfig{})) {
+      const double v[8] = {o.centroid.x(), o.centroid.y(), o.centroid.z(), o.min.x(), o.min.y(), o.max.x(), o.max.y(), o.radius_m};
+      add(v, sizeof v);
+    }
+  }
+  return static_cast<double>(h >> 16);
+}
+
 // The target as the robot runs it (stack::ViewpointStack::on_frame):
 // one fused-cloud cycle with k = 5, the accumulated cloud downsampled, the
 // detection on it.
@@ -242,6 +269,7 @@ void BM_Cloud_RobotCycle(benchmark::State& state) {
     const auto found = perception::detect_objects(*cloud, config);
     benchmark::DoNotOptimize(found.data());
   }
+  state.counters["checksum"] = robot_path_checksum(in);
 }
 
 // One fused-cloud cycle with k = 5 and the detection on the full

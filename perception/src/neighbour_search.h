@@ -122,16 +122,19 @@ class RadiusGrid {
   }
 
   // The nearest point within `radius`, or -1. Ties go to the lower index.
-  // First within half the radius (fewer, nearer cells: where ICP's nearest
-  // neighbours are once it is close), then, if that found nothing, within
-  // all of it; exact either way.
+  // First within a quarter of the radius, then half, then all of it, each
+  // wider search only when the narrower found nothing (fewer, nearer cells:
+  // once ICP is close its nearest neighbours are a voxel away). Exact: a
+  // point found within rho is nearer than any outside rho, and one at the
+  // same distance is within rho too.
   std::int64_t nearest(float qx, float qy, float qz, float* d2_out) const {
     std::int64_t best = -1;
     float best_d2 = std::numeric_limits<float>::infinity();
     const auto keep = [&](std::uint32_t i, float d2) {
       if (d2 < best_d2 || (d2 == best_d2 && static_cast<std::int64_t>(i) < best)) best = i, best_d2 = d2;
     };
-    for_each_within(qx, qy, qz, 0.5f * radius_, keep);
+    for_each_within(qx, qy, qz, 0.25f * radius_, keep);
+    if (best < 0) for_each_within(qx, qy, qz, 0.5f * radius_, keep);
     if (best < 0) for_each_within(qx, qy, qz, radius_, keep);
     if (d2_out) *d2_out = best_d2;
     return best;
