@@ -115,10 +115,30 @@ class RadiusGrid {
     }
   }
 
+  // Stops at the first point found: the laser's priority and the
+  // correspondence check ask this of every point, and on a surface the
+  // first cell looked at usually answers it.
   bool any_within(float qx, float qy, float qz, float r) const {
-    bool found = false;
-    for_each_within(qx, qy, qz, r, [&](std::uint32_t, float) { found = true; });
-    return found;
+    if (points_.empty()) return false;
+    const float r2 = r * r;
+    const double rr = static_cast<double>(r);
+    const auto lo = [&](float q) { return static_cast<std::int64_t>(std::floor((static_cast<double>(q) - rr) * inv_cell_)); };
+    const auto hi = [&](float q) { return static_cast<std::int64_t>(std::floor((static_cast<double>(q) + rr) * inv_cell_)); };
+    const std::int64_t x0 = lo(qx), x1 = hi(qx), y0 = lo(qy), y1 = hi(qy), z0 = lo(qz), z1 = hi(qz);
+    for (std::int64_t cx = x0; cx <= x1; ++cx) {
+      for (std::int64_t cy = y0; cy <= y1; ++cy) {
+        for (std::int64_t cz = z0; cz <= z1; ++cz) {
+          const Slot* slot = find(key(cx, cy, cz));
+          if (!slot) continue;
+          for (std::uint32_t k = slot->begin; k < slot->end; ++k) {
+            const Entry& e = points_[k];
+            const float dx = e.x - qx, dy = e.y - qy, dz = e.z - qz;
+            if (dx * dx + dy * dy + dz * dz <= r2) return true;
+          }
+        }
+      }
+    }
+    return false;
   }
 
   // The nearest point within `radius`, or -1. Ties go to the lower index.

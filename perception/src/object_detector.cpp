@@ -328,7 +328,7 @@ std::vector<DetectedObject> detect_objects(const pcl::PointCloud<pcl::PointXYZRG
     nodes = borrow(voxels->means());
   }
   // Radius queries from a grid, not FLANN's kd-tree (neighbour_search.h).
-  const auto tree = std::make_shared<detail::GridSearch>(c.cluster_tolerance_m, 1.0);
+  const auto tree = std::make_shared<detail::GridSearch>(c.cluster_tolerance_m, 2.0);
   tree->setInputCloud(nodes);
   std::vector<pcl::PointIndices> clusters;
   pcl::EuclideanClusterExtraction<Point> extraction;
