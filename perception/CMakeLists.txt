@@ -12,6 +12,11 @@ add_library(nodsim_perception
 target_include_directories(nodsim_perception PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(nodsim_perception PUBLIC nodsim_drivers nodsim_config Eigen3::Eigen nodsim_pcl)
 nodsim_target_settings(nodsim_perception)
+# sqrt never sees a negative argument here (squared distances), so errno is
+# never set; without the flag GCC still guards each sqrtsd with a branch to
+# the library call, which also keeps SOR's and the maps' loops scalar. The
+# results are the same: sqrt is correctly rounded either way.
+target_compile_options(nodsim_perception PRIVATE -fno-math-errno)
 
 nodsim_gtest(perception_test
   SOURCES
