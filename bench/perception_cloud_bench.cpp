@@ -8,9 +8,14 @@
 // west wall and the table, where 86% of the pixels have depth (a worst case
 // for the stereo stages). One core: no threads anywhere.
 // Target (the issue): one cycle (laser + stereo, k = 5, ICP, clustering)
-// within 50 ms: BM_Cloud_CycleAndDetect.
+// within 50 ms: BM_Cloud_RobotCycle, the path the robot runs
+// (stack::ViewpointStack::on_frame: the cycle, its accumulated cloud at the
+// registration's voxel size, the detection on that). BM_Cloud_CycleAndDetect
+// detects on the full accumulated cloud instead, as
+// tests/perception_in_sim/objects_test.cpp does; no robot runs that.
 #include <benchmark/benchmark.h>
 
+#include <cstdint>
 #include <filesystem>
 #include <memory>
 #include <vector>
@@ -190,7 +195,86 @@ void BM_Cloud_Detect(benchmark::State& state) {
   state.counters["objects"] = static_cast<double>(objects);
 }
 
-// The issue's target: one fused-cloud cycle with k = 5 and the detection.
+// The accumulated cloud of a k = 5 cycle at the registration's voxel size:
+// what the robot's costmap and detector get (stack::ViewpointStack::on_frame).
+void BM_Cloud_DownsampleAccumulated(benchmark::State& state) {
+  const Inputs& in = inputs(static_cast<int>(state.range(0)));
+  const auto fusion = primed_fusion(in);
+  const std::size_t k = static_cast<std::size_t>(fusion->config().k) - 1;
+  const Cloud cloud = fusion->cycle(in.frames[k], in.scans[k], in.odometry[k]);
+  std::size_t voxels = 0;
+  for (auto _ : state) {
+    const Cloud::Ptr down = fusion->downsample(cloud);
+    voxels = down->size();
+    benchmark::DoNotOptimize(down->data());
+  }
+  state.counters["points"] = static_cast<double>(cloud.size());
+  state.counters["voxels"] = static_cast<double>(voxels);
+}
+
+// Algorithm 2 on that voxel cloud, as the robot runs it.
+void BM_Cloud_DetectOnVoxels(benchmark::State& state) {
+  const Inputs& in = inputs(static_cast<int>(state.range(0)));
+  const auto fusion = primed_fusion(in);
+  const std::size_t k = static_cast<std::size_t>(fusion->config().k) - 1;
+  const Cloud::Ptr cloud = fusion->downsample(fusion->cycle(in.frames[k], in.scans[k], in.odometry[k]));
+  const perception::DetectorConfig config;
+  std::size_t objects = 0;
+  for (auto _ : state) {
+    const auto found = perception::detect_objects(*cloud, config);
+    objects = found.size();
+    benchmark::DoNotOptimize(found.data());
+  }
+  state.counters["points"] = static_cast<double>(cloud->size());
+  state.counters["objects"] = static_cast<double>(objects);
+}
+
+// FNV-1a over the bits of what the robot's path makes from the inputs (two
+// cycles after a full FIFO: the voxel cloud and the objects), folded to 48
+// bits (exact as a counter): equal across versions when the path is unchanged.
+double robot_path_checksum(const Inputs& in) {
+  const auto fusion = primed_fusion(in);
+  std::uint64_t h = 1469598103934665603ULL;
+  const auto add = [&](const void* data, std::size_t bytes) {
+    const auto* p = static_cast<const unsigned char*>(data);
+    for (std::size_t i = 0; i < bytes; ++i) h = (h ^ p[i]) * 1099511628211ULL;
+  };
+  const auto k = static_cast<std::size_t>(fusion->config().k) - 1;
+  for (std::size_t j = k; j < k + 2; ++j) {
+    const Cloud::Ptr cloud = fusion->downsample(fusion->cycle(in.frames[j], in.scans[j], in.odometry[j]));
+    for (const auto& p : *cloud) {
+      const float xyz[3] = {p.x, p.y, p.z};
+      add(xyz, sizeof xyz);
+      add(&p.rgba, sizeof p.rgba);
+    }
+    for (const auto& o : perception::detect_objects(*cloud, perception::DetectorConfig{})) {
+      const double v[8] = {o.centroid.x(), o.centroid.y(), o.centroid.z(), o.min.x(), o.min.y(), o.max.x(), o.max.y(), o.radius_m};
+      add(v, sizeof v);
+    }
+  }
+  return static_cast<double>(h >> 16);
+}
+
+// The issue's target as the robot runs it (stack::ViewpointStack::on_frame):
+// one fused-cloud cycle with k = 5, the accumulated cloud downsampled, the
+// detection on it.
+void BM_Cloud_RobotCycle(benchmark::State& state) {
+  const Inputs& in = inputs(static_cast<int>(state.range(0)));
+  const auto fusion = primed_fusion(in);
+  const perception::DetectorConfig config;
+  std::size_t i = static_cast<std::size_t>(fusion->config().k) - 1;
+  for (auto _ : state) {
+    const std::size_t j = i++ % in.frames.size();
+    const Cloud::Ptr cloud = fusion->downsample(fusion->cycle(in.frames[j], in.scans[j], in.odometry[j]));
+    const auto found = perception::detect_objects(*cloud, config);
+    benchmark::DoNotOptimize(found.data());
+  }
+  state.counters["checksum"] = robot_path_checksum(in);
+}
+
+// One fused-cloud cycle with k = 5 and the detection on the full
+// accumulated cloud (the path of tests/perception_in_sim/objects_test.cpp,
+// not the robot's).
 void BM_Cloud_CycleAndDetect(benchmark::State& state) {
   const Inputs& in = inputs(static_cast<int>(state.range(0)));
   const auto fusion = primed_fusion(in);
@@ -226,6 +310,9 @@ BENCHMARK(BM_Cloud_LaserProjectionAndFusion)->ArgName("view")->Arg(0)->Arg(1)->U
 BENCHMARK(BM_Cloud_VoxelAndIcpOnePast)->ArgName("view")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Cloud_FullCycleK5)->ArgName("view")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Cloud_Detect)->ArgName("view")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Cloud_DownsampleAccumulated)->ArgName("view")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Cloud_DetectOnVoxels)->ArgName("view")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Cloud_RobotCycle)->ArgName("view")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Cloud_CycleAndDetect)->ArgName("view")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Cloud_CycleAndDetectWithoutSor)->ArgName("view")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 

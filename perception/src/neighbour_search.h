@@ -115,23 +115,46 @@ class RadiusGrid {
     }
   }
 
+  // Stops at the first point found: the laser's priority and the
+  // correspondence check ask this of every point, and on a surface the
+  // first cell looked at usually answers it.
   bool any_within(float qx, float qy, float qz, float r) const {
-    bool found = false;
-    for_each_within(qx, qy, qz, r, [&](std::uint32_t, float) { found = true; });
-    return found;
+    if (points_.empty()) return false;
+    const float r2 = r * r;
+    const double rr = static_cast<double>(r);
+    const auto lo = [&](float q) { return static_cast<std::int64_t>(std::floor((static_cast<double>(q) - rr) * inv_cell_)); };
+    const auto hi = [&](float q) { return static_cast<std::int64_t>(std::floor((static_cast<double>(q) + rr) * inv_cell_)); };
+    const std::int64_t x0 = lo(qx), x1 = hi(qx), y0 = lo(qy), y1 = hi(qy), z0 = lo(qz), z1 = hi(qz);
+    for (std::int64_t cx = x0; cx <= x1; ++cx) {
+      for (std::int64_t cy = y0; cy <= y1; ++cy) {
+        for (std::int64_t cz = z0; cz <= z1; ++cz) {
+          const Slot* slot = find(key(cx, cy, cz));
+          if (!slot) continue;
+          for (std::uint32_t k = slot->begin; k < slot->end; ++k) {
+            const Entry& e = points_[k];
+            const float dx = e.x - qx, dy = e.y - qy, dz = e.z - qz;
+            if (dx * dx + dy * dy + dz * dz <= r2) return true;
+          }
+        }
+      }
+    }
+    return false;
   }
 
   // The nearest point within `radius`, or -1. Ties go to the lower index.
-  // First within half the radius (fewer, nearer cells: where ICP's nearest
-  // neighbours are once it is close), then, if that found nothing, within
-  // all of it; exact either way.
+  // First within a quarter of the radius, then half, then all of it, each
+  // wider search only when the narrower found nothing (fewer, nearer cells:
+  // once ICP is close its nearest neighbours are a voxel away). Exact: a
+  // point found within rho is nearer than any outside rho, and one at the
+  // same distance is within rho too.
   std::int64_t nearest(float qx, float qy, float qz, float* d2_out) const {
     std::int64_t best = -1;
     float best_d2 = std::numeric_limits<float>::infinity();
     const auto keep = [&](std::uint32_t i, float d2) {
       if (d2 < best_d2 || (d2 == best_d2 && static_cast<std::int64_t>(i) < best)) best = i, best_d2 = d2;
     };
-    for_each_within(qx, qy, qz, 0.5f * radius_, keep);
+    for_each_within(qx, qy, qz, 0.25f * radius_, keep);
+    if (best < 0) for_each_within(qx, qy, qz, 0.5f * radius_, keep);
     if (best < 0) for_each_within(qx, qy, qz, radius_, keep);
     if (d2_out) *d2_out = best_d2;
     return best;
