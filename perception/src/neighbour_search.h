@@ -93,52 +93,17 @@ class RadiusGrid {
   // (any r; the cells looked at are those the sphere's bounding box meets).
   template <class F>
   void for_each_within(float qx, float qy, float qz, float r, F&& f) const {
-    if (points_.empty()) return;
-    const float r2 = r * r;
-    const double rr = static_cast<double>(r);
-    const auto lo = [&](float q) { return static_cast<std::int64_t>(std::floor((static_cast<double>(q) - rr) * inv_cell_)); };
-    const auto hi = [&](float q) { return static_cast<std::int64_t>(std::floor((static_cast<double>(q) + rr) * inv_cell_)); };
-    const std::int64_t x0 = lo(qx), x1 = hi(qx), y0 = lo(qy), y1 = hi(qy), z0 = lo(qz), z1 = hi(qz);
-    for (std::int64_t cx = x0; cx <= x1; ++cx) {
-      for (std::int64_t cy = y0; cy <= y1; ++cy) {
-        for (std::int64_t cz = z0; cz <= z1; ++cz) {
-          const Slot* slot = find(key(cx, cy, cz));
-          if (!slot) continue;
-          for (std::uint32_t k = slot->begin; k < slot->end; ++k) {
-            const Entry& e = points_[k];
-            const float dx = e.x - qx, dy = e.y - qy, dz = e.z - qz;
-            const float d2 = dx * dx + dy * dy + dz * dz;
-            if (d2 <= r2) f(e.index, d2);
-          }
-        }
-      }
-    }
+    visit_within(qx, qy, qz, r, [&f](std::uint32_t index, float d2) {
+      f(index, d2);
+      return false;
+    });
   }
 
   // Stops at the first point found: the laser's priority and the
   // correspondence check ask this of every point, and on a surface the
   // first cell looked at usually answers it.
   bool any_within(float qx, float qy, float qz, float r) const {
-    if (points_.empty()) return false;
-    const float r2 = r * r;
-    const double rr = static_cast<double>(r);
-    const auto lo = [&](float q) { return static_cast<std::int64_t>(std::floor((static_cast<double>(q) - rr) * inv_cell_)); };
-    const auto hi = [&](float q) { return static_cast<std::int64_t>(std::floor((static_cast<double>(q) + rr) * inv_cell_)); };
-    const std::int64_t x0 = lo(qx), x1 = hi(qx), y0 = lo(qy), y1 = hi(qy), z0 = lo(qz), z1 = hi(qz);
-    for (std::int64_t cx = x0; cx <= x1; ++cx) {
-      for (std::int64_t cy = y0; cy <= y1; ++cy) {
-        for (std::int64_t cz = z0; cz <= z1; ++cz) {
-          const Slot* slot = find(key(cx, cy, cz));
-          if (!slot) continue;
-          for (std::uint32_t k = slot->begin; k < slot->end; ++k) {
-            const Entry& e = points_[k];
-            const float dx = e.x - qx, dy = e.y - qy, dz = e.z - qz;
-            if (dx * dx + dy * dy + dz * dz <= r2) return true;
-          }
-        }
-      }
-    }
-    return false;
+    return visit_within(qx, qy, qz, r, [](std::uint32_t, float) { return true; });
   }
 
   // The nearest point within `radius`, or -1. Ties go to the lower index.
@@ -158,6 +123,33 @@ class RadiusGrid {
     if (best < 0) for_each_within(qx, qy, qz, radius_, keep);
     if (d2_out) *d2_out = best_d2;
     return best;
+  }
+
+  // The cells the sphere's bounding box meets, in a fixed order; stop(index,
+  // squared distance) returning true ends the walk (and makes this true).
+  template <class Stop>
+  bool visit_within(float qx, float qy, float qz, float r, Stop&& stop) const {
+    if (points_.empty()) return false;
+    const float r2 = r * r;
+    const double rr = static_cast<double>(r);
+    const auto lo = [&](float q) { return static_cast<std::int64_t>(std::floor((static_cast<double>(q) - rr) * inv_cell_)); };
+    const auto hi = [&](float q) { return static_cast<std::int64_t>(std::floor((static_cast<double>(q) + rr) * inv_cell_)); };
+    const std::int64_t x0 = lo(qx), x1 = hi(qx), y0 = lo(qy), y1 = hi(qy), z0 = lo(qz), z1 = hi(qz);
+    for (std::int64_t cx = x0; cx <= x1; ++cx) {
+      for (std::int64_t cy = y0; cy <= y1; ++cy) {
+        for (std::int64_t cz = z0; cz <= z1; ++cz) {
+          const Slot* slot = find(key(cx, cy, cz));
+          if (!slot) continue;
+          for (std::uint32_t k = slot->begin; k < slot->end; ++k) {
+            const Entry& e = points_[k];
+            const float dx = e.x - qx, dy = e.y - qy, dz = e.z - qz;
+            const float d2 = dx * dx + dy * dy + dz * dz;
+            if (d2 <= r2 && stop(e.index, d2)) return true;
+          }
+        }
+      }
+    }
+    return false;
   }
 
  private:
