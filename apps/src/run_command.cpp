@@ -90,7 +90,7 @@ RunRecord run_once(const sim::Scenario& scenario, std::optional<std::uint64_t> s
   return record;
 }
 
-nlohmann::json run_json(const sim::Scenario& scenario, const RunRecord& r, const RunOptions& options) {
+nlohmann::json run_json(const RunRecord& r, const RunOptions& options) {
   const sim::RunResult& result = r.result;
   const double sim_s = drivers::ns_to_seconds(result.sim_time_ns);
   nlohmann::json j;
@@ -114,7 +114,6 @@ nlohmann::json run_json(const sim::Scenario& scenario, const RunRecord& r, const
   j["sim_time_s"] = sim_s;
   j["wall_time_s"] = r.wall_s;
   j["real_time_factor"] = r.wall_s > 0 ? sim_s / r.wall_s : 0.0;
-  (void)scenario;
   return j;
 }
 
@@ -153,7 +152,7 @@ int run_command(const RunOptions& options) {
   bool passed = true;
   if (!scenario.trials) {
     runs.push_back(run_once(scenario, std::nullopt, out_dir, options));
-    summary = run_json(scenario, runs.back(), options);
+    summary = run_json(runs.back(), options);
     passed = runs.back().result.passed;
   } else {
     // The second paper's Table 3: success rate and execution time over seeds.
@@ -165,7 +164,7 @@ int run_command(const RunOptions& options) {
       runs.push_back(run_once(scenario, seed, out_dir / ("seed_" + std::to_string(seed)), options));
       const sim::RunResult& r = runs.back().result;
       all.add(r.final_hash);
-      trials.push_back(run_json(scenario, runs.back(), options));
+      trials.push_back(run_json(runs.back(), options));
       if (r.passed) times.push_back(drivers::ns_to_seconds(r.goal_time_ns >= 0 ? r.goal_time_ns : r.sim_time_ns));
       sim_s += drivers::ns_to_seconds(r.sim_time_ns);
       wall_s += runs.back().wall_s;

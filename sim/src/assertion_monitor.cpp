@@ -199,7 +199,7 @@ void AssertionMonitor::poll() {
       if (t.best <= d->tolerance_m) {
         pass(i, "detected '" + d->body + "' " + fmt(t.best) + " m from its true centre by " + seconds(now));
       } else if (now >= d->by_ns) {
-        fail(i, t.best > 1e299 ? "no object was detected by " + seconds(d->by_ns)
+        fail(i, std::isinf(t.best) ? "no object was detected by " + seconds(d->by_ns)
                                : "the closest detection was " + fmt(t.best) + " m from '" + d->body + "' (tolerance " +
                                      fmt(d->tolerance_m) + " m)");
       }
@@ -210,7 +210,7 @@ void AssertionMonitor::poll() {
         pass(i, "the obstacle map held a point " + fmt(t.best) + " m from (" + fmt(o->point.x()) + ", " + fmt(o->point.y()) + ") at " + seconds(now));
       } else if (now >= o->by_ns) {
         fail(i, "the obstacle map held no point within " + fmt(o->tolerance_m) + " m of (" + fmt(o->point.x()) + ", " +
-                    fmt(o->point.y()) + ") by " + seconds(o->by_ns) + (t.best < 1e299 ? " (closest " + fmt(t.best) + " m)" : ""));
+                    fmt(o->point.y()) + ") by " + seconds(o->by_ns) + (!std::isinf(t.best) ? " (closest " + fmt(t.best) + " m)" : ""));
       }
     } else if (const auto* v = std::get_if<Visible>(&check)) {
       if (now < v->at_ns) continue;
@@ -256,7 +256,7 @@ void AssertionMonitor::finish() {
       pass(i, "closest approach to '" + m->body + "' " + fmt(t.best) + " m");
     } else if (const auto* e = std::get_if<StopsBeforeEdge>(&check)) {
       const EdgeFrame f(*e, t.start.head<2>());
-      double nearest = 1e300;
+      double nearest = std::numeric_limits<double>::infinity();
       for (const auto& corner : world_.robot_footprint()) nearest = std::min(nearest, f.distance(corner));
       const double speed = world_.robot_state().linear_velocity.head<2>().norm();
       const std::string got = "nearest footprint corner " + fmt(nearest) + " m from the edge, speed " + fmt(speed) + " m/s";

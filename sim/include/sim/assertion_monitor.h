@@ -1,6 +1,7 @@
 #pragma once
 #include <Eigen/Geometry>
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -46,7 +47,7 @@ class AssertionMonitor {
   struct Tracked {
     const Assertion* assertion;
     bool decided = false;
-    double best = 1e300;  // running extreme (closest approach, min clearance, ...)
+    double best = std::numeric_limits<double>::infinity();  // running minimum (closest approach, clearance, ...)
     Eigen::Vector3d start = Eigen::Vector3d::Zero();  // where the robot or body started (m)
     double yaw_error_at_best = 0.0;                  // reaches_goal: heading error at the closest approach (rad)
     drivers::TimeNs met_ns = -1;
