@@ -1,7 +1,8 @@
 # The second paper's reference task (Figure 5, Table 3): find the box, plan
 # a viewpoint behind it and get there by the free side, never touching the
 # protruding bar only the stereo pair sees. Ten trials over seeds; the
-# summary has the success rate and the execution time (mean, stddev).
+# summary has the success rate and the execution time (mean, stddev), as
+# Table 3 row (b) (the load off the robot: commands without delay).
 name: paper_figure5_viewpoint
 family: paper
 world: package://nodsim_worlds/figure5_box.yaml
@@ -16,7 +17,7 @@ stack:
   viewpoint: {}
 trials:
   seeds: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]
-  min_success_rate: 0.6   # the paper: 60% on board, 80% distributed
+  min_success_rate: 0.8   # the paper's row (b): 80%
 assertions:
   - reaches_goal: {x: 2.3, y: 0.0, yaw: 3.14159265, tolerance: 0.4, yaw_tolerance: 0.65, within: 45.0}   # behind it, facing back
   - no_contact: {}

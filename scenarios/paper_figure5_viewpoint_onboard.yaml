@@ -1,0 +1,24 @@
+# The second paper's reference task (Figure 5) as Table 3's row (a): the
+# processing on board, modelled as 0.4 s of compute charged to every
+# command (they reach the base late). Compare paper_figure5_viewpoint
+# (row (b), no latency): the paper has 60% / 42.7 s against 80% / 30.7 s.
+name: paper_figure5_viewpoint_onboard
+family: paper
+world: package://nodsim_worlds/figure5_box.yaml
+robot: package://pioneer3dx/robot.yaml
+package_path: [../robots, ../worlds]
+seed: 1
+duration: 45.0
+start: {x: 0.0, y: 0.0, yaw: 0.0}
+task: {viewpoint: {}}
+end_on_goal: true
+stack:
+  viewpoint: {latency: 0.4}
+trials:
+  seeds: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]
+  min_success_rate: 0.6   # the paper's row (a): 60%
+assertions:
+  - reaches_goal: {x: 2.3, y: 0.0, yaw: 3.14159265, tolerance: 0.4, yaw_tolerance: 0.65, within: 45.0}   # behind it, facing back
+  - no_contact: {}
+  - detects: {body: target, tolerance: 0.15, by: 10.0}
+  - never_enters: {min: [1.45, -1.1], max: [1.75, -0.2]}   # under the bar: the blocked side
