@@ -188,8 +188,8 @@ void AssertionMonitor::poll() {
         t.met_ns = now;
         pass(i, "reached the goal at " + seconds(now) + " (" + fmt(d) + " m, " + fmt(dyaw) + " rad off)");
       } else if (now >= g->within_ns) {
-        fail(i, "the goal (" + fmt(g->goal.x_m) + ", " + fmt(g->goal.y_m) + ") was not reached by " + seconds(g->within_ns) +
-                    " (closest " + fmt(t.best) + " m with the heading " + fmt(t.yaw_error_at_best) + " rad off; tolerance " +
+        fail(i, "the goal (" + fmt(g->goal.x_m) + ", " + fmt(g->goal.y_m) + ") was not reached by the deadline (closest " +
+                    fmt(t.best) + " m with the heading " + fmt(t.yaw_error_at_best) + " rad off; tolerance " +
                     fmt(g->tolerance_m) + " m, " + fmt(g->yaw_tolerance_rad) + " rad)");
       }
     } else if (const auto* d = std::get_if<Detects>(&check)) {
@@ -199,9 +199,9 @@ void AssertionMonitor::poll() {
       if (t.best <= d->tolerance_m) {
         pass(i, "detected '" + d->body + "' " + fmt(t.best) + " m from its true centre by " + seconds(now));
       } else if (now >= d->by_ns) {
-        fail(i, std::isinf(t.best) ? "no object was detected by " + seconds(d->by_ns)
-                               : "the closest detection was " + fmt(t.best) + " m from '" + d->body + "' (tolerance " +
-                                     fmt(d->tolerance_m) + " m)");
+        fail(i, std::isinf(t.best) ? "no object was detected by the deadline"
+                               : "by the deadline the closest detection was " + fmt(t.best) + " m from '" + d->body +
+                                     "' (tolerance " + fmt(d->tolerance_m) + " m)");
       }
     } else if (const auto* o = std::get_if<ObstacleAt>(&check)) {
       if (!read_reports && now < o->by_ns) continue;
@@ -210,7 +210,7 @@ void AssertionMonitor::poll() {
         pass(i, "the obstacle map held a point " + fmt(t.best) + " m from (" + fmt(o->point.x()) + ", " + fmt(o->point.y()) + ") at " + seconds(now));
       } else if (now >= o->by_ns) {
         fail(i, "the obstacle map held no point within " + fmt(o->tolerance_m) + " m of (" + fmt(o->point.x()) + ", " +
-                    fmt(o->point.y()) + ") by " + seconds(o->by_ns) + (!std::isinf(t.best) ? " (closest " + fmt(t.best) + " m)" : ""));
+                    fmt(o->point.y()) + ") by the deadline" + (!std::isinf(t.best) ? " (closest " + fmt(t.best) + " m)" : ""));
       }
     } else if (const auto* v = std::get_if<Visible>(&check)) {
       if (now < v->at_ns) continue;
