@@ -275,5 +275,7 @@ int Renderer::visible_pixels(const sim::World& world, const CameraSpec& camera, 
 // LeakSanitizer (NODSIM_SANITIZE builds) reads this at start-up. OSMesa keeps
 // a small record per context and buffer until the process exits; that memory
 // is Mesa's, and without this every program that renders would fail there.
+#if defined(__SANITIZE_ADDRESS__)
 extern "C" const char* __lsan_default_suppressions();
 extern "C" const char* __lsan_default_suppressions() { return "leak:libOSMesa.so\n"; }
+#endif
