@@ -1,14 +1,9 @@
 #pragma once
-#include <cmath>
-#include <numbers>
+#include "drivers/pose2d.h"
 
 namespace nav {
 
-// An angle in [-pi, pi) (rad).
-inline double wrap_angle(double a) {
-  a = std::fmod(a + std::numbers::pi, 2.0 * std::numbers::pi);
-  if (a < 0.0) a += 2.0 * std::numbers::pi;
-  return a - std::numbers::pi;
-}
+// The planners' angle wrap, [-pi, pi): the project's one copy is drivers'.
+using drivers::wrap_angle;
 
 }  // namespace nav
