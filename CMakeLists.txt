@@ -20,13 +20,16 @@ include(cmake/Dependencies.cmake)
 enable_testing()
 
 # Dependency graph (no cycles; perception and nav never see sim):
-#   drivers, config  <- sim <- apps
-#   sim <- render <- apps (render never sees the stack; overlays are plain data)
+#   drivers, config  <- sim_world <- sim_sensors <- sim_scenario <- apps
+#   sim_world <- render <- apps (render never sees the stack nor the sensors
+#                                or scenarios; overlays are plain data)
 #   drivers, config  <- perception <- nav <- stack
 #   sim + stack <- apps, tests (the only places they meet)
+#   testing: shared by tests and benches only
 add_subdirectory(drivers)
 add_subdirectory(config)
 add_subdirectory(sim)
+add_subdirectory(testing)
 add_subdirectory(render)
 add_subdirectory(perception)
 add_subdirectory(nav)

@@ -12,7 +12,7 @@ add_library(nodsim_render
   src/golden.cpp)
 target_include_directories(nodsim_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(nodsim_render
-  PUBLIC nodsim_sim nodsim_drivers Eigen3::Eigen
+  PUBLIC nodsim_sim_world nodsim_drivers Eigen3::Eigen
   PRIVATE nodsim_osmesa PNG::PNG)
 nodsim_target_settings(nodsim_render)
 
@@ -24,10 +24,8 @@ nodsim_gtest(render_test
     test/golden_test.cpp
     test/png_test.cpp
     test/visuals_test.cpp
-    ${PROJECT_SOURCE_DIR}/sim/test/test_paths.cpp
-  LIBS nodsim_render nodsim_sim
+  LIBS nodsim_render nodsim_sim_sensors nodsim_testing
   LABELS "unit;render")
-target_include_directories(render_test PRIVATE ${PROJECT_SOURCE_DIR}/sim/test)
 
 # Rewrites the stored golden images from the current renderer (review the
 # new PNGs before committing them): cmake --build build --target update_goldens

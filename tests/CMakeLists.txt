@@ -18,46 +18,71 @@ add_test(NAME layering.render_never_includes_the_stack
 set_tests_properties(layering.stack_never_includes_sim layering.check_catches_a_violation
                      layering.render_never_includes_the_stack PROPERTIES LABELS "layering")
 
-# Link level, at configure time: a stack library that links sim fails the build.
-function(nodsim_forbid_link target forbidden)
-  if(NOT TARGET ${target})
-    return()
-  endif()
-  set(seen "")
-  set(queue ${target})
-  while(queue)
-    list(POP_FRONT queue current)
-    if(current IN_LIST seen OR NOT TARGET ${current})
-      continue()
-    endif()
-    list(APPEND seen ${current})
-    get_target_property(type ${current} TYPE)
-    set(props INTERFACE_LINK_LIBRARIES)
-    if(NOT type STREQUAL "INTERFACE_LIBRARY")
-      list(APPEND props LINK_LIBRARIES)
-    endif()
-    foreach(prop IN LISTS props)
-      get_target_property(deps ${current} ${prop})
-      if(deps)
-        foreach(dep IN LISTS deps)
-          if(dep STREQUAL forbidden)
-            message(FATAL_ERROR "${target} links ${forbidden} (through ${current}): the stack must not see the simulator")
-          endif()
-          list(APPEND queue ${dep})
-        endforeach()
-      endif()
-    endforeach()
-  endwhile()
-endfunction()
+# Source level inside sim/: the world includes neither the sensors nor the
+# scenario runner, and the sensors never include the scenario runner.
+set(layering ${CMAKE_CURRENT_SOURCE_DIR}/cmake/check_layering.cmake)
+add_test(NAME layering.world_never_includes_sensors_or_scenario
+         COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -DFOLDERS=sim/world
+                 "-DHEADERS_OF=sim/sensors/include;sim/scenario/include"
+                 "-DWHAT=the world library includes a sensors or scenario header" -P ${layering})
+add_test(NAME layering.world_check_catches_a_violation
+         COMMAND ${CMAKE_COMMAND} -DROOT=${fixtures}/arch_violation -DHEADERS_ROOT=${PROJECT_SOURCE_DIR} -DFOLDERS=sim/world
+                 "-DHEADERS_OF=sim/sensors/include;sim/scenario/include"
+                 "-DWHAT=the world library includes a sensors or scenario header" -P ${layering})
+add_test(NAME layering.sensors_never_include_scenario
+         COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -DFOLDERS=sim/sensors -DHEADERS_OF=sim/scenario/include
+                 "-DWHAT=the sensors library includes a scenario header" -P ${layering})
+add_test(NAME layering.sensors_check_catches_a_violation
+         COMMAND ${CMAKE_COMMAND} -DROOT=${fixtures}/arch_violation -DHEADERS_ROOT=${PROJECT_SOURCE_DIR} -DFOLDERS=sim/sensors
+                 -DHEADERS_OF=sim/scenario/include "-DWHAT=the sensors library includes a scenario header" -P ${layering})
+# The fixtures must fail for the reason the rule names, not for any error.
+set_tests_properties(layering.world_check_catches_a_violation PROPERTIES
+                     PASS_REGULAR_EXPRESSION "sensors or scenario header:.*uses_a_sensor.cpp: #include \"sim/ray_caster.h\"")
+set_tests_properties(layering.sensors_check_catches_a_violation PROPERTIES
+                     PASS_REGULAR_EXPRESSION "includes a scenario header:.*uses_the_runner.cpp: #include \"sim/runner.h\"")
+set_tests_properties(layering.world_never_includes_sensors_or_scenario layering.world_check_catches_a_violation
+                     layering.sensors_never_include_scenario layering.sensors_check_catches_a_violation
+                     PROPERTIES LABELS "layering")
+
+# Link level, on the graph of targets the build really has (written at
+# configure time): a stack library that links the simulator fails the
+# configure step at once, and every rule is a test, with a fixture graph
+# that proves the check bites.
+include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/link_rules.cmake)
+set(link_graph ${CMAKE_BINARY_DIR}/link_graph.cmake)
+nodsim_write_link_graph(${link_graph})
+include(${link_graph})
+set(sim_targets nodsim_sim nodsim_sim_world nodsim_sim_sensors nodsim_sim_scenario nodsim_bullet nodsim_testing)
+set(stack_rule_what "the stack must not see the simulator")
 foreach(stack_target nodsim_drivers nodsim_config nodsim_perception nodsim_nav nodsim_stack)
-  nodsim_forbid_link(${stack_target} nodsim_sim)
-  nodsim_forbid_link(${stack_target} nodsim_bullet)
-  nodsim_forbid_link(${stack_target} nodsim_render)
+  nodsim_find_forbidden_link(${stack_target} "${sim_targets};nodsim_render" path)
+  if(path)
+    message(FATAL_ERROR "${stack_rule_what}: ${path}")
+  endif()
 endforeach()
-# The renderer takes overlays as plain data and never links the stack.
-foreach(stack_target nodsim_perception nodsim_nav nodsim_stack)
-  nodsim_forbid_link(nodsim_render ${stack_target})
-endforeach()
+function(nodsim_link_test name target forbidden what)
+  add_test(NAME layering.${name}
+           COMMAND ${CMAKE_COMMAND} -DGRAPH=${link_graph} -DTARGET=${target} "-DFORBIDDEN=${forbidden}" "-DWHAT=${what}"
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/check_links.cmake)
+  set_tests_properties(layering.${name} PROPERTIES LABELS "layering")
+endfunction()
+nodsim_link_test(stack_never_links_sim nodsim_stack "${sim_targets};nodsim_render" "${stack_rule_what}")
+# The renderer links the world only: not the sensors, the scenario runner,
+# the stack, nor test support. Overlays and cameras come in as plain data.
+nodsim_link_test(render_links_world_only nodsim_render
+                 "nodsim_sim;nodsim_sim_sensors;nodsim_sim_scenario;nodsim_testing;nodsim_perception;nodsim_nav;nodsim_stack"
+                 "the renderer must link the world only")
+nodsim_link_test(sensors_never_link_scenario nodsim_sim_sensors "nodsim_sim;nodsim_sim_scenario;nodsim_testing"
+                 "the sensors must not link the scenario runner")
+nodsim_link_test(world_links_neither_sensors_nor_scenario nodsim_sim_world
+                 "nodsim_sim;nodsim_sim_sensors;nodsim_sim_scenario;nodsim_testing"
+                 "the world must link neither the sensors nor the scenario runner")
+add_test(NAME layering.link_check_catches_a_violation
+         COMMAND ${CMAKE_COMMAND} -DGRAPH=${fixtures}/link_violation/graph.cmake -DTARGET=nodsim_render
+                 "-DFORBIDDEN=nodsim_sim_sensors;nodsim_sim_scenario" "-DWHAT=the renderer must link the world only"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/check_links.cmake)
+set_tests_properties(layering.link_check_catches_a_violation PROPERTIES LABELS "layering" PASS_REGULAR_EXPRESSION
+                     "the renderer must link the world only:.*nodsim_render -> nodsim_render_helpers -> nodsim_sim_sensors")
 
 # --- CLI contract ---------------------------------------------------------
 function(nodsim_cli_test name exit regex)
@@ -141,14 +166,12 @@ set_tests_properties(cli.demo_twice_same_hash PROPERTIES LABELS "cli;determinism
 # The only place perception and sim meet: the tests that feed simulated
 # sensors to the real stack through the driver interfaces.
 nodsim_gtest(perception_in_sim_test
-  SOURCES perception_in_sim/maps_test.cpp perception_in_sim/objects_test.cpp ${PROJECT_SOURCE_DIR}/sim/test/test_paths.cpp
-  LIBS nodsim_sim nodsim_perception
+  SOURCES perception_in_sim/maps_test.cpp perception_in_sim/objects_test.cpp
+  LIBS nodsim_sim nodsim_perception nodsim_testing
   LABELS integration)
-target_include_directories(perception_in_sim_test PRIVATE ${PROJECT_SOURCE_DIR}/sim/test)
 
 # --- The stack in closed loop with the simulator ---------------------------
 nodsim_gtest(closed_loop_test
-  SOURCES closed_loop/reactive_test.cpp closed_loop/viewpoint_test.cpp ${PROJECT_SOURCE_DIR}/sim/test/test_paths.cpp
-  LIBS nodsim_sim nodsim_stack
+  SOURCES closed_loop/reactive_test.cpp closed_loop/viewpoint_test.cpp
+  LIBS nodsim_sim nodsim_stack nodsim_testing
   LABELS "integration;closed_loop")
-target_include_directories(closed_loop_test PRIVATE ${PROJECT_SOURCE_DIR}/sim/test)

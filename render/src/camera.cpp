@@ -62,7 +62,7 @@ const std::vector<std::string>& camera_names() {
   return names;
 }
 
-CameraSpec resolve_camera(const std::string& name, const sim::World& world, const sim::StereoConfig& stereo) {
+CameraSpec resolve_camera(const std::string& name, const sim::World& world, const sim::StereoGeometry& stereo) {
   CameraSpec c;
   c.name = name;
   const bool robot_camera = name == "chase" || name == "stereo_left" || name == "stereo_right";

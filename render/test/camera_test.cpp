@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "render_scenes.h"
+#include "sim/stereo_camera.h"
 
 namespace render {
 namespace {

@@ -3,7 +3,7 @@
 // or loaded from worlds/.
 #include <memory>
 
-#include "sensor_scenes.h"
+#include "testing/sensor_scenes.h"
 #include "sim/world.h"
 #include "sim/world_model.h"
 

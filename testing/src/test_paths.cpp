@@ -1,4 +1,4 @@
-#include "test_paths.h"
+#include "testing/test_paths.h"
 
 #include <gtest/gtest.h>
 

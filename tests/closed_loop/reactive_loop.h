@@ -6,7 +6,7 @@
 #include <set>
 #include <string>
 
-#include "sensor_scenes.h"
+#include "testing/sensor_scenes.h"
 #include "sim/scheduler.h"
 #include "sim/sim_sensors.h"
 #include "sim/world.h"

@@ -6,7 +6,7 @@
 
 #include "reactive_loop.h"
 #include "sim/world_model.h"
-#include "test_paths.h"
+#include "testing/test_paths.h"
 
 namespace nodsim_test {
 namespace {

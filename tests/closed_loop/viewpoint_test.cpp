@@ -7,12 +7,12 @@
 #include <numbers>
 #include <set>
 
-#include "sensor_scenes.h"
+#include "testing/sensor_scenes.h"
 #include "sim/scheduler.h"
 #include "sim/sim_sensors.h"
 #include "sim/world.h"
 #include "stack/viewpoint_stack.h"
-#include "test_paths.h"
+#include "testing/test_paths.h"
 
 namespace nodsim_test {
 namespace {

@@ -1,6 +1,26 @@
 # The stack never sees the simulator: no file under the stack's folders may
 # include a sim/ header or Bullet. -DROOT=folder -DFOLDERS="perception;nav;drivers"
 # [-DPATTERN=regex of forbidden include prefixes] [-DWHAT="what a violation means"]
+# [-DHEADERS_OF="folder;..."]: forbid instead every header that lives under
+# these folders (relative to HEADERS_ROOT, default ROOT), by its include path
+# below include/ (a library split: sim/world may not include a sensors header).
+if(DEFINED HEADERS_OF)
+  if(NOT DEFINED HEADERS_ROOT)
+    set(HEADERS_ROOT ${ROOT})
+  endif()
+  set(PATTERN "")
+  foreach(dir IN LISTS HEADERS_OF)
+    file(GLOB_RECURSE headers RELATIVE "${HEADERS_ROOT}/${dir}" "${HEADERS_ROOT}/${dir}/*.h")
+    if(NOT headers)
+      message(FATAL_ERROR "no headers under ${HEADERS_ROOT}/${dir}: the rule would check nothing")
+    endif()
+    foreach(h IN LISTS headers)
+      string(REPLACE "." "\\." h "${h}")
+      list(APPEND PATTERN "${h}[\">]")
+    endforeach()
+  endforeach()
+  list(JOIN PATTERN "|" PATTERN)
+endif()
 if(NOT DEFINED PATTERN)
   set(PATTERN "sim/|btBullet|Bullet|BulletCollision|BulletDynamics|LinearMath")
 endif()
@@ -10,6 +30,9 @@ endif()
 set(violations "")
 foreach(folder IN LISTS FOLDERS)
   file(GLOB_RECURSE sources "${ROOT}/${folder}/*.h" "${ROOT}/${folder}/*.hpp" "${ROOT}/${folder}/*.cpp" "${ROOT}/${folder}/*.cc")
+  if(NOT sources)
+    message(FATAL_ERROR "no sources under ${ROOT}/${folder}: the rule would check nothing")
+  endif()
   foreach(source IN LISTS sources)
     file(STRINGS "${source}" lines REGEX "^[ \t]*#[ \t]*include[ \t]*[<\"](${PATTERN})")
     foreach(line IN LISTS lines)

@@ -7,7 +7,7 @@
 
 #include "sim/world_model.h"
 #include "stack_loop.h"
-#include "test_paths.h"
+#include "testing/test_paths.h"
 
 namespace nodsim_test {
 namespace {

@@ -8,7 +8,7 @@
 
 #include "perception/cloud_fusion.h"
 #include "perception/object_detector.h"
-#include "sensor_scenes.h"
+#include "testing/sensor_scenes.h"
 #include "sim/scheduler.h"
 #include "sim/sim_sensors.h"
 #include "sim/world.h"

@@ -5,7 +5,7 @@
 #include <memory>
 
 #include "perception/virtual_maps.h"
-#include "sensor_scenes.h"
+#include "testing/sensor_scenes.h"
 #include "sim/scheduler.h"
 #include "sim/sim_sensors.h"
 #include "sim/world.h"

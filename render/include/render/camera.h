@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/stereo_camera.h"
+#include "sim/stereo_geometry.h"
 #include "sim/world.h"
 
 namespace render {
@@ -44,6 +44,6 @@ const std::vector<std::string>& camera_names();
 //   stereo_right
 // Throws std::invalid_argument for another name (listing the valid ones) or a
 // robot camera in a world without a robot.
-CameraSpec resolve_camera(const std::string& name, const sim::World& world, const sim::StereoConfig& stereo = {});
+CameraSpec resolve_camera(const std::string& name, const sim::World& world, const sim::StereoGeometry& stereo = {});
 
 }  // namespace render

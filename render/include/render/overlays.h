@@ -4,7 +4,7 @@
 #include <optional>
 #include <vector>
 
-#include "sim/runner.h"
+#include "sim/trajectory.h"
 
 namespace render {
 

@@ -6,7 +6,7 @@
 #include "config/load_error.h"
 #include "sim/runner.h"
 #include "sim/scenario.h"
-#include "test_paths.h"
+#include "testing/test_paths.h"
 
 namespace sim {
 namespace {

@@ -3,7 +3,7 @@
 
 #include "sim/runner.h"
 #include "sim/scenario.h"
-#include "test_paths.h"
+#include "testing/test_paths.h"
 
 namespace sim {
 namespace {

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "sensor_scenes.h"
+#include "testing/sensor_scenes.h"
 #include "sim/ray_caster.h"
 #include "sim/world.h"
 

@@ -5,9 +5,7 @@
 
 #include <numbers>
 
-#include "sensor_scenes.h"
-#include "sim/runner.h"
-#include "sim/scenario.h"
+#include "testing/sensor_scenes.h"
 
 namespace sim {
 namespace {

@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "sensor_scenes.h"
+#include "testing/sensor_scenes.h"
 #include "sim/ray_caster.h"
 #include "sim/world.h"
 

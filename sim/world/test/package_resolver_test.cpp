@@ -3,7 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "test_paths.h"
+#include "testing/test_paths.h"
 
 namespace fs = std::filesystem;
 

@@ -4,7 +4,7 @@
 
 #include "sim/robot_model.h"
 #include "sim/world_model.h"
-#include "test_paths.h"
+#include "testing/test_paths.h"
 
 namespace sim {
 namespace {

@@ -13,6 +13,7 @@
 #include "sim/stack_probe.h"
 #include "sim/scheduler.h"
 #include "sim/sim_sensors.h"
+#include "sim/trajectory.h"
 #include "sim/world.h"
 
 namespace sim {
@@ -39,12 +40,6 @@ struct RunOptions {
   // Snapshots (requested ones, and one at each failed assertion) and pixel
   // counts; empty hooks: no renderer, requested snapshots are skipped.
   std::function<SnapshotHooks(const World&)> make_snapshot_hooks;
-};
-
-struct TrajectorySample {
-  drivers::TimeNs stamp_ns = 0;  // (ns)
-  BodyState robot;               // true base_link state
-  drivers::Odometry odometry;    // what the wheels report
 };
 
 struct EventRecord {

@@ -5,18 +5,15 @@
 #include "drivers/stereo_frame.h"
 #include "sim/random_stream.h"
 #include "sim/ray_caster.h"
+#include "sim/stereo_geometry.h"
 #include "sim/world.h"
 
 namespace sim {
 
 // A rectified stereo pair with block matching (second paper, section 3:
 // two webcams 12 cm apart, a narrow field of view, sparse and noisy depth).
-struct StereoConfig {
-  std::string left_link = "stereo_left";    // URDF links of the two cameras (x forward)
-  std::string right_link = "stereo_right";  // the baseline is their distance
-  int width = 320;                          // pixels
-  int height = 240;                         // pixels
-  double hfov_deg = 20.0;                   // horizontal field of view (deg)
+// The geometry (links, image size, field of view) is StereoGeometry's.
+struct StereoConfig : StereoGeometry {
   drivers::TimeNs period_ns = 200'000'000;  // 5 Hz
   double disparity_sigma_px = 0.3;          // matching noise (pixels)
   int subpixel_steps = 16;                  // disparities come in 1/16 px steps

@@ -1,0 +1,21 @@
+# nodsim_sim_scenario: scenarios as data (loader, assertions), the
+# AssertionMonitor that judges them, the ScenarioRunner that runs the world,
+# the sensors and a stack in lockstep, and the StackProbe it reads the
+# stack's reports through.
+add_library(nodsim_sim_scenario
+  src/scenario_loader.cpp
+  src/assertion_loader.cpp
+  src/assertion_monitor.cpp
+  src/runner.cpp)
+target_include_directories(nodsim_sim_scenario PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(nodsim_sim_scenario
+  PUBLIC nodsim_sim_world nodsim_sim_sensors nodsim_drivers nodsim_config Eigen3::Eigen)
+nodsim_target_settings(nodsim_sim_scenario)
+
+nodsim_gtest(sim_scenario_test
+  SOURCES
+    test/bad_input_test.cpp
+    test/determinism_test.cpp
+    test/assertions_test.cpp
+  LIBS nodsim_sim_scenario nodsim_testing
+  LABELS unit)

@@ -1,0 +1,31 @@
+# nodsim_sim_world: the immutable models and their loaders (URDF via
+# urdfdom, meshes via assimp, world and robot YAML), the mutable Bullet
+# World, the lockstep Scheduler, state hashing and tessellation.
+add_library(nodsim_sim_world
+  src/package_resolver.cpp
+  src/triangle_mesh.cpp
+  src/geometry.cpp
+  src/mass_properties.cpp
+  src/urdf_loader.cpp
+  src/world_loader.cpp
+  src/robot_loader.cpp
+  src/world.cpp
+  src/scheduler.cpp
+  src/tessellation.cpp
+  src/bullet_triangle_reference.cpp)
+target_include_directories(nodsim_sim_world PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(nodsim_sim_world
+  PUBLIC nodsim_drivers nodsim_config Eigen3::Eigen yaml-cpp
+  PRIVATE nodsim_bullet nodsim_urdfdom assimp::assimp)
+nodsim_target_settings(nodsim_sim_world)
+
+nodsim_gtest(sim_world_test
+  SOURCES
+    test/package_resolver_test.cpp
+    test/urdf_loader_test.cpp
+    test/world_loader_test.cpp
+    test/scheduler_test.cpp
+    test/world_test.cpp
+    test/tessellation_test.cpp
+  LIBS nodsim_sim_world nodsim_testing
+  LABELS unit)
