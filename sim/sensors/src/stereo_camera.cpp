@@ -45,9 +45,17 @@ drivers::StereoFrame StereoCamera::capture(const World& world, const RayCaster& 
   const Eigen::Isometry3d base = world.robot_state().pose;
   const Eigen::Isometry3d left = base * left_optical_in_base_;
   const Eigen::Isometry3d right = base * right_optical_in_base_;
+  cast_left_pixels(left, caster, threads);
+  const std::vector<RayHit> left_hits = hits_;
+  cast_back_from_right(right, left_hits, caster, threads);
+  drivers::StereoFrame frame = empty_frame(world.time_ns());
+  match(right.inverse() * left, left_hits, &frame);
+  return frame;
+}
+
+void StereoCamera::cast_left_pixels(const Eigen::Isometry3d& left, const RayCaster& caster, int threads) {
   const auto w = static_cast<std::size_t>(config_.width), h = static_cast<std::size_t>(config_.height);
   const float max_range = static_cast<float>(fx_ * baseline_ / config_.min_disparity_px) * 1.5f;
-
   rays_.resize(w * h);
   hits_.resize(w * h);
   for (std::size_t v = 0; v < h; ++v) {
@@ -57,9 +65,12 @@ drivers::StereoFrame StereoCamera::capture(const World& world, const RayCaster& 
     }
   }
   caster.cast(rays_, hits_, threads);
-  std::vector<RayHit> left_hits = hits_;
+}
 
-  // Visibility from the right camera: cast back toward each point.
+// Visibility from the right camera: cast back toward each point the left
+// camera hit (rays_ still holds the left rays).
+void StereoCamera::cast_back_from_right(const Eigen::Isometry3d& right, const std::vector<RayHit>& left_hits,
+                                        const RayCaster& caster, int threads) {
   const Eigen::Vector3f right_origin = right.translation().cast<float>();
   for (std::size_t i = 0; i < rays_.size(); ++i) {
     const RayHit& hit = left_hits[i];
@@ -73,9 +84,13 @@ drivers::StereoFrame StereoCamera::capture(const World& world, const RayCaster& 
     rays_[i] = {right_origin, to_p / distance, std::max(0.0f, distance - static_cast<float>(config_.occlusion_tolerance_m))};
   }
   caster.cast(rays_, hits_, threads);
+}
 
+// A frame of this camera's size with no depth anywhere yet.
+drivers::StereoFrame StereoCamera::empty_frame(drivers::TimeNs stamp_ns) const {
+  const auto w = static_cast<std::size_t>(config_.width), h = static_cast<std::size_t>(config_.height);
   drivers::StereoFrame frame;
-  frame.stamp_ns = world.time_ns();
+  frame.stamp_ns = stamp_ns;
   frame.width = static_cast<std::uint32_t>(w);
   frame.height = static_cast<std::uint32_t>(h);
   frame.fx = frame.fy = fx_;
@@ -89,9 +104,17 @@ drivers::StereoFrame StereoCamera::capture(const World& world, const RayCaster& 
   frame.cloud.height = frame.height;
   const float nan = std::numeric_limits<float>::quiet_NaN();
   frame.cloud.points.assign(w * h, drivers::PointXYZRGB{nan, nan, nan, 0, 0, 0});
+  return frame;
+}
+
+// Block matching's result per pixel: a disparity with noise, quantized to
+// sub-pixel steps, where both cameras see the same textured point within
+// the search range (hits_ holds the right camera's visibility casts).
+void StereoCamera::match(const Eigen::Isometry3d& right_from_left, const std::vector<RayHit>& left_hits,
+                         drivers::StereoFrame* frame) {
+  const auto w = static_cast<std::size_t>(config_.width), h = static_cast<std::size_t>(config_.height);
   const double fb = fx_ * baseline_;
   const double step = 1.0 / config_.subpixel_steps;
-  const Eigen::Isometry3d right_from_left = right.inverse() * left;
   // Noise in pixel order, a fixed number of draws per pixel, after the
   // (parallel) casting: the same frame for any thread count.
   for (std::size_t v = 0; v < h; ++v) {
@@ -116,14 +139,13 @@ drivers::StereoFrame StereoCamera::capture(const World& world, const RayCaster& 
       d = std::round(d / step) * step;
       if (d < config_.min_disparity_px || d > config_.max_disparity_px) continue;
       const double z_measured = fb / d;
-      frame.disparity_px[i] = static_cast<float>(d);
+      frame->disparity_px[i] = static_cast<float>(d);
       const Eigen::Vector3d p = d_opt * z_measured;
       const auto& rgba = hit.material->rgba;
-      frame.cloud.points[i] = {static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z()),
-                               channel(rgba[0]), channel(rgba[1]), channel(rgba[2])};
+      frame->cloud.points[i] = {static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z()),
+                                channel(rgba[0]), channel(rgba[1]), channel(rgba[2])};
     }
   }
-  return frame;
 }
 
 }  // namespace sim

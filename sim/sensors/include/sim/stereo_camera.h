@@ -39,6 +39,12 @@ class StereoCamera {
   const StereoConfig& config() const { return config_; }
 
  private:
+  void cast_left_pixels(const Eigen::Isometry3d& left, const RayCaster& caster, int threads);
+  void cast_back_from_right(const Eigen::Isometry3d& right, const std::vector<RayHit>& left_hits, const RayCaster& caster,
+                            int threads);
+  drivers::StereoFrame empty_frame(drivers::TimeNs stamp_ns) const;
+  void match(const Eigen::Isometry3d& right_from_left, const std::vector<RayHit>& left_hits, drivers::StereoFrame* frame);
+
   StereoConfig config_;
   RandomStream noise_;
   double fx_ = 0, cx_ = 0, cy_ = 0, baseline_ = 0;
