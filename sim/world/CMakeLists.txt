@@ -10,6 +10,11 @@ add_library(nodsim_sim_world
   src/world_loader.cpp
   src/robot_loader.cpp
   src/world.cpp
+  src/world_bodies.cpp
+  src/world_build.cpp
+  src/world_drive.cpp
+  src/world_queries.cpp
+  src/world_visuals.cpp
   src/scheduler.cpp
   src/tessellation.cpp
   src/bullet_triangle_reference.cpp)
