@@ -3,6 +3,7 @@
 #include <string>
 
 #include "config/load_error.h"
+#include "drivers/pose2d.h"
 #include "world_impl.h"
 
 namespace sim {
@@ -115,9 +116,7 @@ void World::Impl::build_robot() {
   if (content.mass.mass_kg <= 0.0) {
     throw config::LoadError(a.source.string(), a.links[0].line, "robot", "the robot needs links with mass > 0");
   }
-  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-  pose.linear() = Eigen::AngleAxisd(start.pose.yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  pose.translation() = Eigen::Vector3d(start.pose.x_m, start.pose.y_m, 0.0);
+  Eigen::Isometry3d pose = drivers::to_isometry(start.pose);
   const int left_link = a.joints[static_cast<std::size_t>(robot->left_wheel)].child;
   const int right_link = a.joints[static_cast<std::size_t>(robot->right_wheel)].child;
   for (std::size_t i = 0; i < content.shapes.size(); ++i) {

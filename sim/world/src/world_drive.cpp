@@ -3,9 +3,9 @@
 // motion. Odometry is the exact motion since the start.
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 #include <stdexcept>
 
+#include "drivers/pose2d.h"
 #include "world_impl.h"
 
 namespace sim {
@@ -82,11 +82,9 @@ drivers::Odometry World::odometry() const {
   drivers::Odometry odom;
   odom.stamp_ns = i.time_ns;
   // The odom frame is the start pose, as on a robot whose odometry is reset at boot.
-  const double c = std::cos(i.start.pose.yaw_rad), sn = std::sin(i.start.pose.yaw_rad);
-  const double dx = s.pose.translation().x() - i.start.pose.x_m, dy = s.pose.translation().y() - i.start.pose.y_m;
-  odom.pose.x_m = c * dx + sn * dy;
-  odom.pose.y_m = -sn * dx + c * dy;
-  odom.pose.yaw_rad = std::remainder(std::atan2(s.pose.linear()(1, 0), s.pose.linear()(0, 0)) - i.start.pose.yaw_rad, 2 * std::numbers::pi);
+  const drivers::Pose2D now = drivers::from_isometry(s.pose);
+  odom.pose = drivers::relative(i.start.pose, now);
+  odom.pose.yaw_rad = drivers::angle_diff(now.yaw_rad, i.start.pose.yaw_rad);
   odom.linear_mps = (s.pose.linear().transpose() * s.linear_velocity).x();
   odom.angular_radps = s.angular_velocity.z();
   return odom;
