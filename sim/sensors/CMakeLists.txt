@@ -22,5 +22,5 @@ nodsim_gtest(sim_sensors_test
     test/lms_scanner_test.cpp
     test/stereo_camera_test.cpp
     test/sim_sensors_test.cpp
-  LIBS nodsim_sim_sensors nodsim_testing TBB::tbb
+  LIBS nodsim_sim_sensors nodsim_bullet_reference nodsim_testing TBB::tbb
   LABELS unit)

@@ -16,13 +16,22 @@ add_library(nodsim_sim_world
   src/world_queries.cpp
   src/world_visuals.cpp
   src/scheduler.cpp
-  src/tessellation.cpp
-  src/bullet_triangle_reference.cpp)
+  src/tessellation.cpp)
 target_include_directories(nodsim_sim_world PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(nodsim_sim_world
   PUBLIC nodsim_drivers nodsim_config Eigen3::Eigen yaml-cpp
   PRIVATE nodsim_bullet nodsim_urdfdom assimp::assimp)
 nodsim_target_settings(nodsim_sim_world)
+
+# nodsim_bullet_reference: plain Bullet ray tests over the world's triangles,
+# the reference the RayCaster is checked and benchmarked against. Tests and
+# benches only, so the simulator itself does not carry it.
+add_library(nodsim_bullet_reference bullet_reference/src/bullet_triangle_reference.cpp)
+target_include_directories(nodsim_bullet_reference
+  PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/bullet_reference/include
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)  # bullet_conversions.h
+target_link_libraries(nodsim_bullet_reference PUBLIC nodsim_sim_world Eigen3::Eigen PRIVATE nodsim_bullet)
+nodsim_target_settings(nodsim_bullet_reference)
 
 nodsim_gtest(sim_world_test
   SOURCES

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 
+#include "bullet_conversions.h"
 #include "sim/tessellation.h"
 
 namespace sim {
@@ -32,10 +33,7 @@ BulletTriangleReference::BulletTriangleReference(const World& world, const std::
     for (const auto& g : body.shapes) {
       const Triangles t = tessellate(*g.geometry);
       const Eigen::Isometry3d pose = body.pose * g.pose;
-      const auto v = [&](std::uint32_t i) {
-        const Eigen::Vector3d p = pose * t.vertices[i].cast<double>();
-        return btVector3(static_cast<btScalar>(p.x()), static_cast<btScalar>(p.y()), static_cast<btScalar>(p.z()));
-      };
+      const auto v = [&](std::uint32_t i) { return bt(Eigen::Vector3d(pose * t.vertices[i].cast<double>())); };
       for (const auto& tri : t.indices) mesh->addTriangle(v(tri[0]), v(tri[1]), v(tri[2]));
     }
     auto shape = std::make_unique<btBvhTriangleMeshShape>(mesh.get(), true);
@@ -54,16 +52,14 @@ BulletTriangleReference::~BulletTriangleReference() = default;
 
 BulletRayHit BulletTriangleReference::ray_test(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
                                                double max_range_m) const {
-  const Eigen::Vector3d end = origin + direction * max_range_m;
-  const btVector3 from(static_cast<btScalar>(origin.x()), static_cast<btScalar>(origin.y()), static_cast<btScalar>(origin.z()));
-  const btVector3 to(static_cast<btScalar>(end.x()), static_cast<btScalar>(end.y()), static_cast<btScalar>(end.z()));
+  const btVector3 from = bt(origin), to = bt(origin + direction * max_range_m);
   btCollisionWorld::ClosestRayResultCallback cb(from, to);
   impl_->world.rayTest(from, to, cb);
   BulletRayHit out;
   if (!cb.hasHit()) return out;
   out.hit = true;
   out.range_m = static_cast<double>(cb.m_closestHitFraction) * max_range_m;
-  out.normal = Eigen::Vector3d(cb.m_hitNormalWorld.x(), cb.m_hitNormalWorld.y(), cb.m_hitNormalWorld.z()).normalized();
+  out.normal = eig(cb.m_hitNormalWorld).normalized();
   for (std::size_t i = 0; i < impl_->objects.size(); ++i) {
     if (impl_->objects[i].get() == cb.m_collisionObject) out.body = impl_->names[i];
   }
