@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <map>
+
 #include "sim/robot_model.h"
 #include "sim/world_model.h"
 #include "testing/test_paths.h"
@@ -108,6 +111,47 @@ TEST(World, DrawerOpensToItsLimitOnAScriptedTargetAndCloses) {
   EXPECT_NEAR(world.joint_position("cabinet", "drawer_joint"), 0.0, 0.005);
   EXPECT_THROW(world.set_joint_target("cabinet", "no_such_joint", 0.1), std::invalid_argument);
   EXPECT_THROW(world.set_joint_target("no_such_model", "drawer_joint", 0.1), std::invalid_argument);
+}
+
+// visuals() places offsets gathered at construction: each must be, to the
+// bit, the body's pose now times its link's pose (the robot's with the
+// joints now) times the visual's offset, as if composed afresh.
+TEST(World, VisualsAreTheBodyPoseTimesTheirOffsetsToTheBit) {
+  const Fixture f = load("living_room.yaml");
+  World world(f.world, &f.robot, {{-2.0, -1.2, 0.3}, 0.0});
+  world.set_velocity_command(forward(0.3, 0.5));
+  run_for(&world, 0.3);
+  world.set_robot_joint_position("laser_tilt_joint", 0.4);
+  std::map<std::string, std::vector<PlacedVisual>> by_body;
+  for (const auto& v : world.visuals()) by_body[v.body].push_back(v);
+
+  const Articulation& a = *f.robot.articulation;
+  const Eigen::Isometry3d base = world.robot_state().pose;
+  std::size_t i = 0;
+  const auto& robot = by_body.at(world.robot_body_name());
+  for (const auto& link : a.links) {
+    const Eigen::Isometry3d in_base = world.robot_link_in_base(link.name);
+    for (const auto& v : link.visuals) {
+      ASSERT_LT(i, robot.size());
+      EXPECT_TRUE((robot[i].pose.matrix().array() == (base * in_base * v.pose).matrix().array()).all()) << link.name;
+      EXPECT_EQ(robot[i].geometry, &v.geometry);
+      EXPECT_EQ(robot[i].rgba, v.rgba);
+      ++i;
+    }
+  }
+  EXPECT_EQ(i, robot.size());
+
+  for (const auto& body : world.bodies()) {
+    const bool scene = std::any_of(f.world.bodies.begin(), f.world.bodies.end(),
+                                   [&](const BodyModel& b) { return b.name == body.name; });
+    if (!scene) continue;
+    const auto& visuals = by_body.at(body.name);
+    ASSERT_EQ(visuals.size(), body.shapes.size()) << body.name;
+    for (std::size_t k = 0; k < visuals.size(); ++k) {
+      EXPECT_TRUE((visuals[k].pose.matrix().array() == (body.pose * body.shapes[k].pose).matrix().array()).all());
+      EXPECT_EQ(visuals[k].rgba, body.shapes[k].material->rgba);
+    }
+  }
 }
 
 TEST(World, CansStandStillWhenNothingTouchesThem) {
