@@ -2,10 +2,28 @@
 # AssertionMonitor that judges them, the ScenarioRunner that runs the world,
 # the sensors and a stack in lockstep, and the StackProbe it reads the
 # stack's reports through.
+# An assertion kind is one file in src/judges/ (its loader and its judge)
+# and one row of the table in src/assertion_kinds.cpp.
 add_library(nodsim_sim_scenario
   src/scenario_loader.cpp
+  src/assertion_fields.cpp
+  src/assertion_kinds.cpp
   src/assertion_loader.cpp
   src/assertion_monitor.cpp
+  src/verdict.cpp
+  src/judges/no_contact.cpp
+  src/judges/touches.cpp
+  src/judges/min_clearance.cpp
+  src/judges/never_falls.cpp
+  src/judges/stops_before_edge.cpp
+  src/judges/passes_under.cpp
+  src/judges/reaches_goal.cpp
+  src/judges/detects.cpp
+  src/judges/obstacle_at.cpp
+  src/judges/visible.cpp
+  src/judges/final_pose_in.cpp
+  src/judges/never_enters.cpp
+  src/judges/moved.cpp
   src/runner.cpp)
 target_include_directories(nodsim_sim_scenario PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(nodsim_sim_scenario
@@ -17,5 +35,6 @@ nodsim_gtest(sim_scenario_test
     test/bad_input_test.cpp
     test/determinism_test.cpp
     test/assertions_test.cpp
+    test/assertion_kinds_test.cpp
   LIBS nodsim_sim_scenario nodsim_testing
   LABELS unit)

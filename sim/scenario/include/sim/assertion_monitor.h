@@ -1,36 +1,31 @@
 #pragma once
-#include <Eigen/Geometry>
-#include <functional>
-#include <limits>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "drivers/sim_time.h"
 #include "sim/assertions.h"
+#include "sim/judge.h"
 #include "sim/scenario.h"
+#include "sim/snapshot_hooks.h"
 #include "sim/stack_probe.h"
 #include "sim/world.h"
 
 namespace sim {
 
-// Pictures for assertions, supplied by whoever runs the scenario (the
-// renderer lives outside the simulator library).
-struct SnapshotHooks {
-  // Writes a snapshot of the world now from `camera`; returns the file name
-  // written, or "" when no renderer is attached.
-  std::function<std::string(const std::string& name, const std::string& camera)> snapshot;
-  // Pixels of `body` that `camera` sees now (object-ID pass); -1 when no renderer is attached.
-  std::function<int(const std::string& camera, const std::string& body)> visible_pixels;
-};
-
-// Judges a scenario's assertions while it runs, from ground truth (and the
-// stack's reports for detects / obstacle_at). Lifecycle: after_step() after
-// every physics step, poll() on the sim clock (10 ms), finish() once at the
-// end; then results(). A failure is decided at the sim time it happens and
-// triggers a snapshot of that moment.
+// Judges a scenario's assertions while it runs: one Judge per assertion,
+// made from its kind's row in assertion_kinds(). Lifecycle: the constructor
+// makes every judge (and may throw config::LoadError) and then initializes
+// them; after_step() after every physics step; poll() on the sim clock
+// (kPollPeriodNs); finish() once at the end (a last poll, then each judge's
+// on_finish); then results(). A failure is decided at the sim time it
+// happens and triggers a snapshot of that moment.
 class AssertionMonitor {
  public:
   AssertionMonitor(const Scenario& scenario, const World& world, const StackProbe* probe, SnapshotHooks hooks);
+  AssertionMonitor(const AssertionMonitor&) = delete;  // the judges hold references into it
+  AssertionMonitor& operator=(const AssertionMonitor&) = delete;
+  ~AssertionMonitor();
 
   void after_step(const std::vector<std::string>& contacts);
   void poll();
@@ -44,29 +39,15 @@ class AssertionMonitor {
   static constexpr drivers::TimeNs kPollPeriodNs = 10 * drivers::kNsPerMillisecond;
 
  private:
-  struct Tracked {
-    const Assertion* assertion;
-    bool decided = false;
-    double best = std::numeric_limits<double>::infinity();  // running minimum (closest approach, clearance, ...)
-    Eigen::Vector3d start = Eigen::Vector3d::Zero();  // where the robot or body started (m)
-    double yaw_error_at_best = 0.0;                  // reaches_goal: heading error at the closest approach (rad)
-    drivers::TimeNs met_ns = -1;
-  };
-  void pass(std::size_t i, const std::string& message);
-  void fail(std::size_t i, const std::string& message);
-  std::string where() const;
-  Eigen::Vector2d odom_to_world(const Eigen::Vector3d& p) const;
+  void update_goal_time(drivers::TimeNs now_ns);
 
-  const Scenario& scenario_;
-  const World& world_;
-  const StackProbe* probe_;
   SnapshotHooks hooks_;
-  double start_z_m_ = 0.0;
-  std::vector<Tracked> tracked_;
-  std::vector<AssertionResult> results_;
+  JudgeContext context_;
+  std::vector<AssertionResult> results_;   // in file order
+  std::vector<Verdict> verdicts_;          // one per result, deciding it
+  std::vector<std::unique_ptr<Judge>> judges_;
   drivers::TimeNs goal_time_ns_ = -1;
   drivers::TimeNs next_report_poll_ns_ = 0;
-  bool started_ = false;  // after the first physics step
 };
 
 }  // namespace sim

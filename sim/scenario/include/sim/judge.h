@@ -1,0 +1,85 @@
+#pragma once
+#include <Eigen/Geometry>
+#include <string>
+#include <vector>
+
+#include "drivers/sim_time.h"
+#include "sim/assertions.h"
+#include "sim/scenario.h"
+#include "sim/snapshot_hooks.h"
+#include "sim/stack_probe.h"
+#include "sim/world.h"
+
+namespace sim {
+
+// What every judge reads the run through; all of it read-only.
+struct JudgeContext {
+  const Scenario& scenario;
+  const World& world;
+  const StackProbe* probe;      // null: no stack attached
+  const SnapshotHooks& hooks;   // empty: no renderer
+};
+
+// What a judge sees after a physics step.
+struct StepInfo {
+  drivers::TimeNs now_ns;                     // sim time after the step (ns)
+  const std::vector<std::string>& contacts;   // bodies the robot touches now
+};
+
+// What a judge sees at a poll.
+struct PollInfo {
+  drivers::TimeNs now_ns = 0;                                     // (ns)
+  Eigen::Isometry3d robot_pose = Eigen::Isometry3d::Identity();  // base_link in the world (m)
+  bool read_reports = false;  // the stack's reports are due (they change at the stack's rates, not every poll)
+};
+
+// The one result of one assertion. The first pass() or fail() decides it;
+// later calls change nothing.
+class Verdict {
+ public:
+  Verdict(AssertionResult* result, const JudgeContext* context) : result_(result), context_(context) {}
+
+  bool decided() const { return decided_; }
+  void pass(const std::string& message);
+  // Appends when and where ("at t=... s, robot at ..."); with a renderer,
+  // takes a snapshot of the moment and names it in the message.
+  void fail(const std::string& message);
+  // A picture behind the decision (visible: what the camera saw); a
+  // failure's own snapshot replaces it.
+  void attach_snapshot(std::string file) { result_->snapshot = std::move(file); }
+
+ private:
+  std::string where() const;
+
+  AssertionResult* result_;
+  const JudgeContext* context_;
+  bool decided_ = false;
+};
+
+// Whether a judge is one of the goals end_on_goal and goal_time_ns wait for.
+enum class GoalState { kNotAGoal, kPending, kMet };
+
+// Judges one assertion while the scenario runs, from ground truth (and the
+// stack's reports for detects / obstacle_at). Lifecycle, in this order; a
+// decided judge is called no more:
+//   construction  (AssertionKind::make_judge) before the first step. Throws
+//                 config::LoadError when the run cannot be judged
+//                 (stops_before_edge: an edge the robot starts on).
+//   initialize()  once every judge exists; may decide at once (detects: the
+//                 stack reports no objects).
+//   on_step()     after every physics step, with the robot's contacts.
+//   on_poll()     on the sim clock every AssertionMonitor::kPollPeriodNs,
+//                 and once more at the end.
+//   on_finish()   at the end, after that last poll; must decide.
+// The defaults do nothing, except on_finish(), which fails as undecided.
+class Judge {
+ public:
+  virtual ~Judge() = default;
+  virtual void initialize(Verdict&) {}
+  virtual void on_step(const StepInfo&, Verdict&) {}
+  virtual void on_poll(const PollInfo&, Verdict&) {}
+  virtual void on_finish(Verdict& verdict) { verdict.fail("undecided at the end of the run"); }
+  virtual GoalState goal() const { return GoalState::kNotAGoal; }
+};
+
+}  // namespace sim

@@ -1,0 +1,17 @@
+#pragma once
+#include <functional>
+#include <string>
+
+namespace sim {
+
+// Pictures for assertions, supplied by whoever runs the scenario (the
+// renderer lives outside the simulator library).
+struct SnapshotHooks {
+  // Writes a snapshot of the world now from `camera`; returns the file name
+  // written, or "" when no renderer is attached.
+  std::function<std::string(const std::string& name, const std::string& camera)> snapshot;
+  // Pixels of `body` that `camera` sees now (object-ID pass); -1 when no renderer is attached.
+  std::function<int(const std::string& camera, const std::string& body)> visible_pixels;
+};
+
+}  // namespace sim

@@ -1,0 +1,44 @@
+// final_pose_in: at the end, base_link is inside a box (world, m).
+#include "../assertion_fields.h"
+#include "../judge_text.h"
+#include "sim/assertion_kinds.h"
+
+namespace sim {
+namespace {
+
+using text::fmt;
+
+class FinalPoseInJudge : public Judge {
+ public:
+  FinalPoseInJudge(const FinalPoseIn& check, const JudgeContext& context) : check_(check), world_(context.world) {}
+
+  void on_finish(Verdict& verdict) override {
+    const FinalPoseIn& r = check_;
+    const Eigen::Vector2d xy = world_.robot_state().pose.translation().head<2>();
+    const Eigen::AlignedBox2d box(r.min, r.max);
+    const std::string region = "[" + fmt(r.min.x()) + ", " + fmt(r.max.x()) + "] x [" + fmt(r.min.y()) + ", " + fmt(r.max.y()) + "]";
+    if (box.contains(xy)) verdict.pass("final pose inside " + region);
+    else verdict.fail("the final pose is outside " + region);
+  }
+
+ private:
+  const FinalPoseIn& check_;
+  const World& world_;
+};
+
+AssertionCheck load(const AssertionInput& in) {
+  in.value.allow_only({"min", "max"});
+  FinalPoseIn c{fields::point2(in.value["min"]), fields::point2(in.value["max"])};
+  if ((c.max.array() <= c.min.array()).any()) in.value["max"].fail("a corner above and right of 'min'");
+  return c;
+}
+
+std::unique_ptr<Judge> make(const Assertion& a, const JudgeContext& context) {
+  return std::make_unique<FinalPoseInJudge>(std::get<FinalPoseIn>(a.check), context);
+}
+
+}  // namespace
+
+AssertionKind final_pose_in_kind() { return {"final_pose_in", load, make}; }
+
+}  // namespace sim

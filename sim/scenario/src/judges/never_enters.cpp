@@ -1,0 +1,46 @@
+// never_enters: no corner of the robot's footprint, nor base_link, ever enters a box (world, m).
+#include "../assertion_fields.h"
+#include "../judge_text.h"
+#include "sim/assertion_kinds.h"
+
+namespace sim {
+namespace {
+
+using text::fmt;
+
+class NeverEntersJudge : public Judge {
+ public:
+  NeverEntersJudge(const NeverEnters& check, const JudgeContext& context) : check_(check), world_(context.world) {}
+
+  void on_poll(const PollInfo& poll, Verdict& verdict) override {
+    const NeverEnters& r = check_;
+    const Eigen::AlignedBox2d box(r.min, r.max);
+    bool inside = box.contains(Eigen::Vector2d(poll.robot_pose.translation().head<2>()));
+    for (const auto& corner : world_.robot_footprint()) inside = inside || box.contains(corner);
+    if (inside) {
+      verdict.fail("the robot entered [" + fmt(r.min.x()) + ", " + fmt(r.max.x()) + "] x [" + fmt(r.min.y()) + ", " + fmt(r.max.y()) + "]");
+    }
+  }
+  void on_finish(Verdict& verdict) override { verdict.pass("the robot never entered the region"); }
+
+ private:
+  const NeverEnters& check_;
+  const World& world_;
+};
+
+AssertionCheck load(const AssertionInput& in) {
+  in.value.allow_only({"min", "max"});
+  NeverEnters c{fields::point2(in.value["min"]), fields::point2(in.value["max"])};
+  if ((c.max.array() <= c.min.array()).any()) in.value["max"].fail("a corner above and right of 'min'");
+  return c;
+}
+
+std::unique_ptr<Judge> make(const Assertion& a, const JudgeContext& context) {
+  return std::make_unique<NeverEntersJudge>(std::get<NeverEnters>(a.check), context);
+}
+
+}  // namespace
+
+AssertionKind never_enters_kind() { return {"never_enters", load, make}; }
+
+}  // namespace sim

@@ -1,0 +1,63 @@
+// reaches_goal: base_link comes within tolerance (and yaw_tolerance) of the goal by `within`.
+#include <cmath>
+#include <limits>
+
+#include "../assertion_fields.h"
+#include "../judge_text.h"
+#include "sim/assertion_kinds.h"
+
+namespace sim {
+namespace {
+
+using text::fmt;
+
+class ReachesGoalJudge : public Judge {
+ public:
+  explicit ReachesGoalJudge(const ReachesGoal& check) : check_(check) {}
+
+  void on_poll(const PollInfo& poll, Verdict& verdict) override {
+    const ReachesGoal& g = check_;
+    const double d = (poll.robot_pose.translation().head<2>() - Eigen::Vector2d(g.goal.x_m, g.goal.y_m)).norm();
+    const double dyaw = std::fabs(drivers::angle_diff(drivers::yaw_of(poll.robot_pose), g.goal.yaw_rad));
+    if (d < closest_m_) {
+      closest_m_ = d;
+      yaw_error_at_closest_rad_ = dyaw;
+    }
+    if (d <= g.tolerance_m && dyaw <= g.yaw_tolerance_rad) {
+      met_ = true;
+      verdict.pass("reached the goal at " + text::seconds(poll.now_ns) + " (" + fmt(d) + " m, " + fmt(dyaw) + " rad off)");
+    } else if (poll.now_ns >= g.within_ns) {
+      verdict.fail("the goal (" + fmt(g.goal.x_m) + ", " + fmt(g.goal.y_m) + ") was not reached by the deadline (closest " +
+                   fmt(closest_m_) + " m with the heading " + fmt(yaw_error_at_closest_rad_) + " rad off; tolerance " +
+                   fmt(g.tolerance_m) + " m, " + fmt(g.yaw_tolerance_rad) + " rad)");
+    }
+  }
+  GoalState goal() const override { return met_ ? GoalState::kMet : GoalState::kPending; }
+
+ private:
+  const ReachesGoal& check_;
+  double closest_m_ = std::numeric_limits<double>::infinity();  // closest approach so far (m)
+  double yaw_error_at_closest_rad_ = 0.0;                       // heading error there (rad)
+  bool met_ = false;
+};
+
+AssertionCheck load(const AssertionInput& in) {
+  const config::YamlNode& n = in.value;
+  n.allow_only({"x", "y", "yaw", "tolerance", "yaw_tolerance", "within"});
+  ReachesGoal c;
+  c.goal.x_m = n["x"].number(-fields::kMaxCoord, fields::kMaxCoord, "m");
+  c.goal.y_m = n["y"].number(-fields::kMaxCoord, fields::kMaxCoord, "m");
+  c.goal.yaw_rad = n.number_or("yaw", 0.0, -10.0, 10.0, "rad");
+  c.tolerance_m = n.number_or("tolerance", c.tolerance_m, 0.001, 10.0, "m");
+  c.yaw_tolerance_rad = n.has("yaw") ? n.number_or("yaw_tolerance", 0.5, 0.001, 4.0, "rad") : c.yaw_tolerance_rad;
+  c.within_ns = n.has("within") ? fields::time_of(n["within"], in.duration_ns) : in.duration_ns;
+  return c;
+}
+
+std::unique_ptr<Judge> make(const Assertion& a, const JudgeContext&) { return std::make_unique<ReachesGoalJudge>(std::get<ReachesGoal>(a.check)); }
+
+}  // namespace
+
+AssertionKind reaches_goal_kind() { return {"reaches_goal", load, make}; }
+
+}  // namespace sim

@@ -1,0 +1,111 @@
+// The table of assertion kinds: every kind loads from YAML and is judged,
+// and the messages that list the kinds list exactly the table's.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <map>
+#include <set>
+
+#include "config/load_error.h"
+#include "sim/assertion_kinds.h"
+#include "sim/runner.h"
+#include "sim/scenario.h"
+#include "testing/test_paths.h"
+
+namespace sim {
+namespace {
+
+using ::testing::HasSubstr;
+
+constexpr const char* kWorld = R"(name: lane
+floor: {size: [8, 8]}
+bodies:
+  - {name: box, static: true, pose: {xyz: [1.5, 0, 0.2]}, shapes: [{box: [0.3, 1.0, 0.4]}]}
+  - {name: can, mass: 0.35, pose: {xyz: [0.5, 1.0, 0.0605]}, shapes: [{cylinder: {radius: 0.033, length: 0.12}}]}
+)";
+
+// One valid entry per kind; a kind added to the table without one here fails EveryKindLoadsAndIsJudged.
+const std::map<std::string, std::string>& samples() {
+  static const std::map<std::string, std::string> s = {
+      {"no_contact", "{with: [box]}"},
+      {"touches", "{any_of: box}"},
+      {"min_clearance", "{to: box, distance: 0.1}"},
+      {"never_falls", "{}"},
+      {"stops_before_edge", "{from: [1.35, -1], to: [1.35, 1], min: 0.05, max: 0.5}"},
+      {"passes_under", "{body: box}"},
+      {"reaches_goal", "{x: 1, y: 0, within: 0.3}"},
+      {"detects", "{body: can, by: 0.3}"},
+      {"obstacle_at", "{x: 1.35, y: 0, by: 0.3}"},
+      {"visible", "{body: box, camera: chase, at: 0.2}"},
+      {"not_visible", "{body: can, camera: top}"},
+      {"final_pose_in", "{min: [0, -1], max: [2, 1]}"},
+      {"never_enters", "{min: [2, -1], max: [3, 1]}"},
+      {"moved", "{body: can}"},
+  };
+  return s;
+}
+
+class AssertionKinds : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = test::scratch_dir("assertion_kinds");
+    test::write_file(dir_, "w.yaml", kWorld);
+  }
+  std::filesystem::path write(const std::string& assertions) {
+    return test::write_file(dir_, "s.yaml",
+                            "name: lane\nworld: w.yaml\nrobot: package://pioneer3dx/robot.yaml\nseed: 1\nduration: 0.3\n"
+                            "task: {velocity: {linear: 0.3}}\nassertions:\n" + assertions);
+  }
+  std::string error(const std::string& assertions) {
+    try {
+      load_scenario(write(assertions), test::repo_resolver());
+    } catch (const config::LoadError& e) {
+      return e.what();
+    }
+    ADD_FAILURE() << "expected a config::LoadError for\n" << assertions;
+    return "";
+  }
+  std::filesystem::path dir_;
+};
+
+TEST_F(AssertionKinds, TheTableListsEachKindOnceInTheMessagesOrder) {
+  std::vector<std::string> names;
+  for (const auto& k : assertion_kinds()) names.emplace_back(k.name);
+  EXPECT_EQ(std::set<std::string>(names.begin(), names.end()).size(), names.size());
+  // The CLI's tests and the scenario summaries hold this list.
+  EXPECT_EQ(assertion_kind_names(),
+            "no_contact, touches, min_clearance, never_falls, stops_before_edge, passes_under, reaches_goal, detects, "
+            "obstacle_at, visible, not_visible, final_pose_in, never_enters, moved");
+  for (const auto& k : assertion_kinds()) {
+    EXPECT_EQ(find_assertion_kind(k.name), &k);
+    EXPECT_NE(k.load, nullptr);
+    EXPECT_NE(k.make_judge, nullptr);
+  }
+  EXPECT_EQ(find_assertion_kind("no_such_check"), nullptr);
+}
+
+TEST_F(AssertionKinds, TheUnknownKindMessageListsExactlyTheTablesKinds) {
+  EXPECT_THAT(error("  - no_such_check: {}\n"), HasSubstr("a known assertion (" + assertion_kind_names() + "), got 'no_such_check'"));
+  EXPECT_THAT(error("  - {no_contact: {}, never_falls: {}}\n"), HasSubstr("one assertion: a mapping with one key (" + assertion_kind_names() + ")"));
+}
+
+// Each kind alone, loaded and run: its judge decides by the end (nothing is left undecided).
+TEST_F(AssertionKinds, EveryKindLoadsAndIsJudged) {
+  for (const auto& k : assertion_kinds()) {
+    const std::string name(k.name);
+    SCOPED_TRACE(name);
+    ASSERT_EQ(samples().count(name), 1u) << "add a sample for the new kind";
+    const Scenario s = load_scenario(write("  - " + name + ": " + samples().at(name) + "\n"), test::repo_resolver());
+    ASSERT_EQ(s.assertions.size(), 1u);
+    EXPECT_EQ(s.assertions[0].kind, name);
+    EXPECT_EQ(s.assertions[0].line, 8);
+    const RunResult r = run_scenario(s);
+    ASSERT_EQ(r.assertions.size(), 1u);
+    EXPECT_EQ(r.assertions[0].kind, name);
+    EXPECT_FALSE(r.assertions[0].message.empty());
+    EXPECT_THAT(r.assertions[0].message, ::testing::Not(HasSubstr("undecided")));
+  }
+}
+
+}  // namespace
+}  // namespace sim
