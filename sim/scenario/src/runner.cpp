@@ -42,123 +42,187 @@ ScenarioRunner::ScenarioRunner(const Scenario& scenario, const RunOptions& optio
 
 ScenarioRunner::~ScenarioRunner() = default;
 
-const RunResult& ScenarioRunner::run() {
-  World& world = *world_;
-  RunResult& result = result_;
-  const RunOptions& options = options_;
-  const Scenario& scenario = scenario_;
-  result = RunResult{};
-  result.seed = seed_;
-  Scheduler scheduler;
+namespace {
+
+// One run of a scenario: the scheduler's clients, registered in a fixed
+// order (clients due at the same time tick in that order), then the clock
+// run to the end, then the result collected. Only physics and the scripted
+// events write to the world; the recorders, the monitor, the stack status
+// and the snapshot hooks read it through a const view.
+class RunSession {
+ public:
+  RunSession(const Scenario& scenario, const RunOptions& options, World* world, SimSensors* sensors, RunResult* result)
+      : scenario_(scenario), options_(options), world_(*world), view_(*world), sensors_(sensors), result_(*result) {}
+  RunSession(const RunSession&) = delete;  // the clients hold references into it
+  RunSession& operator=(const RunSession&) = delete;
+
+  void run() {
+    add_physics();
+    attach_stack();
+    add_readers();
+    add_events();
+    add_timed_snapshots();
+    run_clock();
+    collect();
+  }
+
+ private:
   // Bodies an event is moving at a set velocity, until their end time.
   struct ActiveMove {
     const MoveEvent* move;
     drivers::TimeNs until_ns;
   };
-  std::vector<ActiveMove> moves;
-  std::unique_ptr<AssertionMonitor> monitor;
+
   // Physics first: any client ticking at t sees the world stepped to t.
-  scheduler.add_periodic("physics", scenario.step_ns, scenario.step_ns, [&](const Tick& tick) {
-    for (const auto& m : moves) {
-      if (tick.now_ns <= m.until_ns) {
-        world.set_body_velocity(m.move->body, {m.move->velocity_mps.x(), m.move->velocity_mps.y(), 0.0}, Eigen::Vector3d::Zero());
+  void add_physics() {
+    scheduler_.add_periodic("physics", scenario_.step_ns, scenario_.step_ns, [this](const Tick& tick) {
+      for (const auto& m : moves_) {
+        if (tick.now_ns <= m.until_ns) {
+          world_.set_body_velocity(m.move->body, {m.move->velocity_mps.x(), m.move->velocity_mps.y(), 0.0}, Eigen::Vector3d::Zero());
+        }
       }
-    }
-    world.step();
-    if (options.record_step_hashes) result.step_hashes.push_back(world.state_hash());
-    std::vector<std::string> contacts = world.robot_contacts();
-    for (const auto& b : contacts) {
-      if (std::find(result.touched.begin(), result.touched.end(), b) == result.touched.end()) result.touched.push_back(b);
-    }
-    if (monitor) monitor->after_step(contacts);
-  });
-  if (sensors_) sensors_->register_clients(&scheduler, scenario.step_ns);
-  StackAttachment stack;
-  if (sensors_ && options.attach_stack) stack = options.attach_stack(&scheduler, sensors_.get(), world);
-  DesiredCommandSink desired = stack.desired;
-  if (!desired) desired = [&world](const drivers::VelocityCommand& c) { world.set_velocity_command(c); };
-  SnapshotHooks hooks;
-  if (options.make_snapshot_hooks) hooks = options.make_snapshot_hooks(world);
-  const auto take_snapshot = [&](const SnapshotRequest& r, drivers::TimeNs now) {
-    const std::string file = hooks.snapshot ? hooks.snapshot(r.name, r.camera) : std::string();
-    result.snapshots.push_back({now, r.name, file});
-  };
-  if (world.has_robot()) {
-    desired(initial_command(scenario));
-    scheduler.add_periodic("trajectory", options.trajectory_period_ns, 0, [&](const Tick& tick) {
-      result.trajectory.push_back({tick.now_ns, world.robot_state(), world.odometry()});
-    });
-    if (!scenario.assertions.empty()) {
-      monitor = std::make_unique<AssertionMonitor>(scenario, world, stack.probe, hooks);
-      scheduler.add_periodic("assertions", AssertionMonitor::kPollPeriodNs, AssertionMonitor::kPollPeriodNs,
-                             [&](const Tick&) { monitor->poll(); });
-    }
-  }
-  if (stack.probe != nullptr) {
-    scheduler.add_periodic("stack_status", 100 * drivers::kNsPerMillisecond, 0, [&result, probe = stack.probe, last = std::string()](const Tick& tick) mutable {
-      std::string now = probe->status();
-      if (now == last) return;
-      result.events.push_back({tick.now_ns, "stack: " + now});
-      last = std::move(now);
-    });
-  }
-  for (const auto& event : scenario.events) {
-    scheduler.add_once("event", event.at_ns, [&, e = &event](const Tick& tick) {
-      if (const auto* j = std::get_if<SetJointEvent>(&e->action)) {
-        world.set_joint_target(j->model, j->joint, j->position);
-      } else if (const auto* c = std::get_if<CommandEvent>(&e->action)) {
-        if (world.has_robot()) desired(c->command);
-      } else if (const auto* p = std::get_if<PlaceEvent>(&e->action)) {
-        world.set_body_pose(p->body, p->pose);
-      } else {
-        const auto& m = std::get<MoveEvent>(e->action);
-        moves.push_back({&m, tick.now_ns + m.duration_ns});
+      world_.step();
+      if (options_.record_step_hashes) result_.step_hashes.push_back(world_.state_hash());
+      std::vector<std::string> contacts = world_.robot_contacts();
+      for (const auto& b : contacts) {
+        if (std::find(result_.touched.begin(), result_.touched.end(), b) == result_.touched.end()) result_.touched.push_back(b);
       }
-      result.events.push_back({tick.now_ns, describe(*e)});
-      for (const auto& r : scenario.snapshots) {
-        if (!r.on_event.empty() && r.on_event == e->name) take_snapshot(r, tick.now_ns);
-      }
+      if (monitor_) monitor_->after_step(contacts);
     });
-  }
-  for (const auto& r : scenario.snapshots) {
-    if (r.at_ns >= 0) scheduler.add_once("snapshot", r.at_ns, [&, req = &r](const Tick& tick) { take_snapshot(*req, tick.now_ns); });
-  }
-  if (monitor && scenario.end_on_goal) {
-    // Chunks change nothing: every client ticks at its own exact times.
-    while (scheduler.now_ns() < scenario.duration_ns && monitor->goal_time_ns() < 0) {
-      scheduler.run_until(std::min(scenario.duration_ns, scheduler.now_ns() + 100 * drivers::kNsPerMillisecond));
-    }
-  } else {
-    scheduler.run_until(scenario.duration_ns);
   }
 
-  result.sim_time_ns = world.time_ns();
-  result.steps = world.steps();
-  result.final_hash = world.state_hash();
-  if (sensors_) {
-    result.sensor_hash = sensors_->output_hash();
-    result.laser_scans = sensors_->scans_produced();
-    result.stereo_frames = sensors_->frames_produced();
+  // The sensors' clients, then the stack's; velocity commands go where the stack says.
+  void attach_stack() {
+    if (sensors_) sensors_->register_clients(&scheduler_, scenario_.step_ns);
+    if (sensors_ && options_.attach_stack) stack_ = options_.attach_stack(&scheduler_, sensors_, view_);
+    desired_ = stack_.desired;
+    if (!desired_) desired_ = [this](const drivers::VelocityCommand& c) { world_.set_velocity_command(c); };
+    if (options_.make_snapshot_hooks) hooks_ = options_.make_snapshot_hooks(view_);
   }
-  if (monitor) {
-    monitor->finish();
-    result.assertions = monitor->results();
-    result.goal_time_ns = monitor->goal_time_ns();
-    for (const auto& a : result.assertions) {
-      if (a.passed) continue;
-      result.passed = false;
-      result.failures.push_back(a.kind + " (" + scenario.source.filename().string() + ":" + std::to_string(a.line) + "): " + a.message);
+
+  // The initial command, then the clients that only read the world:
+  // trajectory, assertions, the stack's status.
+  void add_readers() {
+    const World& view = view_;
+    if (view.has_robot()) {
+      desired_(initial_command(scenario_));
+      scheduler_.add_periodic("trajectory", options_.trajectory_period_ns, 0, [this, &view](const Tick& tick) {
+        result_.trajectory.push_back({tick.now_ns, view.robot_state(), view.odometry()});
+      });
+      if (!scenario_.assertions.empty()) {
+        monitor_ = std::make_unique<AssertionMonitor>(scenario_, view, stack_.probe, hooks_);
+        scheduler_.add_periodic("assertions", AssertionMonitor::kPollPeriodNs, AssertionMonitor::kPollPeriodNs,
+                                [this](const Tick&) { monitor_->poll(); });
+      }
+    }
+    if (stack_.probe != nullptr) {
+      scheduler_.add_periodic("stack_status", 100 * drivers::kNsPerMillisecond, 0,
+                              [&result = result_, probe = stack_.probe, last = std::string()](const Tick& tick) mutable {
+                                std::string now = probe->status();
+                                if (now == last) return;
+                                result.events.push_back({tick.now_ns, "stack: " + now});
+                                last = std::move(now);
+                              });
     }
   }
-  for (const auto& name : world.body_names()) {
-    const BodyState s = world.body_state(name);
-    if (!s.pose.matrix().allFinite() || !s.linear_velocity.allFinite() || !s.angular_velocity.allFinite()) {
-      result.passed = false;
-      result.failures.push_back("physics diverged: body '" + name + "' has a non-finite state at t=" +
-                                std::to_string(drivers::ns_to_seconds(result.sim_time_ns)) + " s");
+
+  void take_snapshot(const SnapshotRequest& r, drivers::TimeNs now) {
+    const std::string file = hooks_.snapshot ? hooks_.snapshot(r.name, r.camera) : std::string();
+    result_.snapshots.push_back({now, r.name, file});
+  }
+
+  // Each scripted event at its time, logged, with the snapshots that fire on it.
+  void add_events() {
+    for (const auto& event : scenario_.events) {
+      scheduler_.add_once("event", event.at_ns, [this, e = &event](const Tick& tick) {
+        if (const auto* j = std::get_if<SetJointEvent>(&e->action)) {
+          world_.set_joint_target(j->model, j->joint, j->position);
+        } else if (const auto* c = std::get_if<CommandEvent>(&e->action)) {
+          if (world_.has_robot()) desired_(c->command);
+        } else if (const auto* p = std::get_if<PlaceEvent>(&e->action)) {
+          world_.set_body_pose(p->body, p->pose);
+        } else {
+          const auto& m = std::get<MoveEvent>(e->action);
+          moves_.push_back({&m, tick.now_ns + m.duration_ns});
+        }
+        result_.events.push_back({tick.now_ns, describe(*e)});
+        for (const auto& r : scenario_.snapshots) {
+          if (!r.on_event.empty() && r.on_event == e->name) take_snapshot(r, tick.now_ns);
+        }
+      });
     }
   }
-  return result;
+
+  void add_timed_snapshots() {
+    for (const auto& r : scenario_.snapshots) {
+      if (r.at_ns >= 0) scheduler_.add_once("snapshot", r.at_ns, [this, req = &r](const Tick& tick) { take_snapshot(*req, tick.now_ns); });
+    }
+  }
+
+  void run_clock() {
+    if (monitor_ && scenario_.end_on_goal) {
+      // Chunks change nothing: every client ticks at its own exact times.
+      while (scheduler_.now_ns() < scenario_.duration_ns && monitor_->goal_time_ns() < 0) {
+        scheduler_.run_until(std::min(scenario_.duration_ns, scheduler_.now_ns() + 100 * drivers::kNsPerMillisecond));
+      }
+    } else {
+      scheduler_.run_until(scenario_.duration_ns);
+    }
+  }
+
+  // Clock, hashes and counts, the assertions' verdicts, then a check that physics stayed finite.
+  void collect() {
+    RunResult& result = result_;
+    result.sim_time_ns = view_.time_ns();
+    result.steps = view_.steps();
+    result.final_hash = view_.state_hash();
+    if (sensors_) {
+      result.sensor_hash = sensors_->output_hash();
+      result.laser_scans = sensors_->scans_produced();
+      result.stereo_frames = sensors_->frames_produced();
+    }
+    if (monitor_) {
+      monitor_->finish();
+      result.assertions = monitor_->results();
+      result.goal_time_ns = monitor_->goal_time_ns();
+      for (const auto& a : result.assertions) {
+        if (a.passed) continue;
+        result.passed = false;
+        result.failures.push_back(a.kind + " (" + scenario_.source.filename().string() + ":" + std::to_string(a.line) + "): " + a.message);
+      }
+    }
+    for (const auto& name : view_.body_names()) {
+      const BodyState s = view_.body_state(name);
+      if (!s.pose.matrix().allFinite() || !s.linear_velocity.allFinite() || !s.angular_velocity.allFinite()) {
+        result.passed = false;
+        result.failures.push_back("physics diverged: body '" + name + "' has a non-finite state at t=" +
+                                  std::to_string(drivers::ns_to_seconds(result.sim_time_ns)) + " s");
+      }
+    }
+  }
+
+  const Scenario& scenario_;
+  const RunOptions& options_;
+  World& world_;       // written by physics and the scripted events only
+  const World& view_;  // what every other client reads
+  SimSensors* sensors_;
+  RunResult& result_;
+  Scheduler scheduler_;
+  std::vector<ActiveMove> moves_;
+  StackAttachment stack_;
+  DesiredCommandSink desired_;
+  SnapshotHooks hooks_;
+  std::unique_ptr<AssertionMonitor> monitor_;
+};
+
+}  // namespace
+
+const RunResult& ScenarioRunner::run() {
+  result_ = RunResult{};
+  result_.seed = seed_;
+  RunSession session(scenario_, options_, world_.get(), sensors_.get(), &result_);
+  session.run();
+  return result_;
 }
 
 RunResult run_scenario(const Scenario& scenario, const RunOptions& options) {
