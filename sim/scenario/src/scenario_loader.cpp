@@ -120,22 +120,20 @@ SnapshotRequest load_snapshot(const config::YamlNode& node, const Scenario& scen
   return r;
 }
 
-}  // namespace
-
-Scenario load_scenario(const fs::path& file, const PackageResolver& base_resolver) {
-  const config::YamlNode root = config::YamlNode::load_file(file);
-  root.allow_only({"name", "family", "description", "world", "robot", "package_path", "seed", "duration", "physics_step",
-                   "start", "task", "events", "floors", "sensors", "stack", "snapshots", "assertions", "trials", "end_on_goal"});
-  Scenario s;
-  s.source = file;
-  s.name = root["name"].string();
-  s.family = root.string_or("family", "");
+// name, family, description.
+void load_header(const config::YamlNode& root, Scenario* s) {
+  s->name = root["name"].string();
+  s->family = root.string_or("family", "");
   if (root.has("family")) {
     const std::set<std::string> families = {"tables", "drawers", "cans", "stairs", "paper", "demo"};
-    if (!families.count(s.family)) root["family"].fail("one of tables, drawers, cans, stairs, paper, demo, got '" + s.family + "'");
+    if (!families.count(s->family)) root["family"].fail("one of tables, drawers, cans, stairs, paper, demo, got '" + s->family + "'");
   }
-  s.description = root.string_or("description", "");
-  PackageResolver resolver = base_resolver;
+  s->description = root.string_or("description", "");
+}
+
+// `base` with the file's package_path roots (relative to the file) searched after its own.
+PackageResolver resolver_for(const config::YamlNode& root, const PackageResolver& base) {
+  PackageResolver resolver = base;
   if (const auto roots = root.optional("package_path")) {
     for (std::size_t i = 0; i < roots->size(); ++i) {
       const auto entry = roots->at(i);
@@ -145,82 +143,135 @@ Scenario load_scenario(const fs::path& file, const PackageResolver& base_resolve
       resolver.add_root(dir);
     }
   }
+  return resolver;
+}
+
+// The world and robot files the scenario names.
+void load_models(const config::YamlNode& root, const fs::path& file, const PackageResolver& resolver, Scenario* s) {
   const auto ref = [&](const char* key) {
     const auto node = root[key];
     return resolver.resolve(node.string(), {file.string(), node.line(), node.path()});
   };
-  s.world = std::make_shared<const WorldModel>(load_world(ref("world"), resolver));
-  if (root.has("robot")) s.robot = std::make_shared<const RobotModel>(load_robot(ref("robot"), resolver));
-  s.seed = static_cast<std::uint64_t>(root["seed"].integer(0, std::numeric_limits<std::int64_t>::max()));
-  s.duration_ns = drivers::seconds_to_ns(root["duration"].number(1e-3, kMaxDuration, "s"));
-  if (const auto step = root.optional("physics_step")) s.step_ns = drivers::seconds_to_ns(step->number(1e-5, 0.02, "s"));
+  s->world = std::make_shared<const WorldModel>(load_world(ref("world"), resolver));
+  if (root.has("robot")) s->robot = std::make_shared<const RobotModel>(load_robot(ref("robot"), resolver));
+}
+
+// seed, duration, physics_step, start.
+void load_timing_and_start(const config::YamlNode& root, Scenario* s) {
+  s->seed = static_cast<std::uint64_t>(root["seed"].integer(0, std::numeric_limits<std::int64_t>::max()));
+  s->duration_ns = drivers::seconds_to_ns(root["duration"].number(1e-3, kMaxDuration, "s"));
+  if (const auto step = root.optional("physics_step")) s->step_ns = drivers::seconds_to_ns(step->number(1e-5, 0.02, "s"));
   if (const auto start = root.optional("start")) {
     start->allow_only({"x", "y", "yaw", "z"});
-    s.start.x_m = start->number_or("x", 0.0, -1e4, 1e4, "m");
-    s.start.y_m = start->number_or("y", 0.0, -1e4, 1e4, "m");
-    s.start.yaw_rad = start->number_or("yaw", 0.0, -10.0, 10.0, "rad");
-    s.start_floor_z_m = start->number_or("z", 0.0, -100.0, 100.0, "m");
+    s->start.x_m = start->number_or("x", 0.0, -1e4, 1e4, "m");
+    s->start.y_m = start->number_or("y", 0.0, -1e4, 1e4, "m");
+    s->start.yaw_rad = start->number_or("yaw", 0.0, -10.0, 10.0, "rad");
+    s->start_floor_z_m = start->number_or("z", 0.0, -100.0, 100.0, "m");
   }
+}
+
+// task, sensors, stack: what the robot is asked and what runs it.
+void load_robot_software(const config::YamlNode& root, Scenario* s) {
   if (const auto t = root.optional("task")) {
-    s.task = load_task(*t);
-    if (!std::holds_alternative<VelocityTask>(s.task) && !root.has("stack")) t->fail("a velocity task (goal and viewpoint tasks need a 'stack')");
+    s->task = load_task(*t);
+    if (!std::holds_alternative<VelocityTask>(s->task) && !root.has("stack")) t->fail("a velocity task (goal and viewpoint tasks need a 'stack')");
   }
-  if (const auto sensors = root.optional("sensors")) s.sensors = load_sensors(*sensors);
-  s.stack = root.optional("stack");
-  if (s.stack && !s.robot) s.stack->fail("no stack without a robot (add 'robot')");
-  if (const auto events = root.optional("events")) {
-    for (std::size_t i = 0; i < events->size(); ++i) {
-      const auto node = events->at(i);
-      s.events.push_back(load_event(node, s));
-      if (s.events.back().at_ns > s.duration_ns) node["at"].fail("a time within the scenario's duration");
-      const std::string& name = s.events.back().name;
-      for (std::size_t k = 0; !name.empty() && k + 1 < s.events.size(); ++k) {
-        if (s.events[k].name == name) node["name"].fail("a name no other event has ('" + name + "' is taken)");
-      }
+  if (const auto sensors = root.optional("sensors")) s->sensors = load_sensors(*sensors);
+  s->stack = root.optional("stack");
+  if (s->stack && !s->robot) s->stack->fail("no stack without a robot (add 'robot')");
+}
+
+// Events within the duration, names unique.
+void load_events(const config::YamlNode& root, Scenario* s) {
+  const auto events = root.optional("events");
+  if (!events) return;
+  for (std::size_t i = 0; i < events->size(); ++i) {
+    const auto node = events->at(i);
+    s->events.push_back(load_event(node, *s));
+    if (s->events.back().at_ns > s->duration_ns) node["at"].fail("a time within the scenario's duration");
+    const std::string& name = s->events.back().name;
+    for (std::size_t k = 0; !name.empty() && k + 1 < s->events.size(); ++k) {
+      if (s->events[k].name == name) node["name"].fail("a name no other event has ('" + name + "' is taken)");
     }
   }
-  const std::vector<std::string> bodies = scene_body_names(*s.world);
+}
+
+// The bodies listed, or by default every body whose name ends in "floor".
+void load_floors(const config::YamlNode& root, const std::vector<std::string>& bodies, Scenario* s) {
   if (const auto floors = root.optional("floors")) {
     for (std::size_t i = 0; i < floors->size(); ++i) {
       const auto f = floors->at(i);
       if (std::find(bodies.begin(), bodies.end(), f.string()) == bodies.end()) f.fail("the name of a body in the world, got '" + f.string() + "'");
-      s.floors.push_back(f.string());
+      s->floors.push_back(f.string());
     }
   } else {
     for (const auto& b : bodies) {
-      if (b.size() >= 5 && b.compare(b.size() - 5, 5, "floor") == 0) s.floors.push_back(b);
+      if (b.size() >= 5 && b.compare(b.size() - 5, 5, "floor") == 0) s->floors.push_back(b);
     }
   }
-  if (const auto snaps = root.optional("snapshots")) {
-    for (std::size_t i = 0; i < snaps->size(); ++i) {
-      s.snapshots.push_back(load_snapshot(snaps->at(i), s));
-      for (std::size_t k = 0; k + 1 < s.snapshots.size(); ++k) {
-        if (s.snapshots[k].name == s.snapshots.back().name) snaps->at(i)["name"].fail("a name no other snapshot has");
-      }
+}
+
+void load_snapshots(const config::YamlNode& root, Scenario* s) {
+  const auto snaps = root.optional("snapshots");
+  if (!snaps) return;
+  for (std::size_t i = 0; i < snaps->size(); ++i) {
+    s->snapshots.push_back(load_snapshot(snaps->at(i), *s));
+    for (std::size_t k = 0; k + 1 < s->snapshots.size(); ++k) {
+      if (s->snapshots[k].name == s->snapshots.back().name) snaps->at(i)["name"].fail("a name no other snapshot has");
     }
   }
+}
+
+// assertions, and end_on_goal, which needs a reaches_goal among them.
+void load_assertions(const config::YamlNode& root, const std::vector<std::string>& bodies, Scenario* s) {
   if (const auto list = root.optional("assertions")) {
-    if (!s.robot) list->fail("no assertions without a robot (add 'robot')");
-    for (std::size_t i = 0; i < list->size(); ++i) s.assertions.push_back(load_assertion(list->at(i), bodies, s.duration_ns));
+    if (!s->robot) list->fail("no assertions without a robot (add 'robot')");
+    for (std::size_t i = 0; i < list->size(); ++i) s->assertions.push_back(load_assertion(list->at(i), bodies, s->duration_ns));
   }
-  s.end_on_goal = root.boolean_or("end_on_goal", false);
-  if (s.end_on_goal && std::none_of(s.assertions.begin(), s.assertions.end(), [](const Assertion& a) {
+  s->end_on_goal = root.boolean_or("end_on_goal", false);
+  if (s->end_on_goal && std::none_of(s->assertions.begin(), s->assertions.end(), [](const Assertion& a) {
         return std::holds_alternative<ReachesGoal>(a.check);
       })) {
     root["end_on_goal"].fail("a reaches_goal assertion to end on");
   }
-  if (const auto trials = root.optional("trials")) {
-    trials->allow_only({"seeds", "min_success_rate"});
-    Trials t;
-    const auto seeds = (*trials)["seeds"];
-    if (seeds.size() < 1 || seeds.size() > 1000) seeds.fail("a list of 1 to 1000 seeds");
-    for (std::size_t i = 0; i < seeds.size(); ++i) {
-      t.seeds.push_back(static_cast<std::uint64_t>(seeds.at(i).integer(0, std::numeric_limits<std::int64_t>::max())));
-    }
-    t.min_success_rate = trials->number_or("min_success_rate", 1.0, 0.0, 1.0, "fraction in [0, 1]");
-    if (s.assertions.empty()) trials->fail("assertions to judge each trial by");
-    s.trials = t;
+}
+
+void load_trials(const config::YamlNode& root, Scenario* s) {
+  const auto trials = root.optional("trials");
+  if (!trials) return;
+  trials->allow_only({"seeds", "min_success_rate"});
+  Trials t;
+  const auto seeds = (*trials)["seeds"];
+  if (seeds.size() < 1 || seeds.size() > 1000) seeds.fail("a list of 1 to 1000 seeds");
+  for (std::size_t i = 0; i < seeds.size(); ++i) {
+    t.seeds.push_back(static_cast<std::uint64_t>(seeds.at(i).integer(0, std::numeric_limits<std::int64_t>::max())));
   }
+  t.min_success_rate = trials->number_or("min_success_rate", 1.0, 0.0, 1.0, "fraction in [0, 1]");
+  if (s->assertions.empty()) trials->fail("assertions to judge each trial by");
+  s->trials = t;
+}
+
+}  // namespace
+
+// The sections load in this order, so that a file with several errors
+// always reports the same one first.
+Scenario load_scenario(const fs::path& file, const PackageResolver& base_resolver) {
+  const config::YamlNode root = config::YamlNode::load_file(file);
+  root.allow_only({"name", "family", "description", "world", "robot", "package_path", "seed", "duration", "physics_step",
+                   "start", "task", "events", "floors", "sensors", "stack", "snapshots", "assertions", "trials", "end_on_goal"});
+  Scenario s;
+  s.source = file;
+  load_header(root, &s);
+  const PackageResolver resolver = resolver_for(root, base_resolver);
+  load_models(root, file, resolver, &s);
+  load_timing_and_start(root, &s);
+  load_robot_software(root, &s);
+  load_events(root, &s);
+  const std::vector<std::string> bodies = scene_body_names(*s.world);
+  load_floors(root, bodies, &s);
+  load_snapshots(root, &s);
+  load_assertions(root, bodies, &s);
+  load_trials(root, &s);
   return s;
 }
 
