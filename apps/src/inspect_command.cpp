@@ -2,9 +2,9 @@
 #include <iostream>
 #include <set>
 
-#include "commands.h"
-#include "exit_codes.h"
-#include "package_roots.h"
+#include "apps/commands.h"
+#include "apps/exit_codes.h"
+#include "apps/package_roots.h"
 #include "sim/articulation.h"
 #include "config/load_error.h"
 #include "sim/robot_model.h"

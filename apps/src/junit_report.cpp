@@ -1,8 +1,8 @@
-#include "junit_report.h"
+#include "apps/junit_report.h"
 
 #include <sstream>
 
-#include "output_files.h"
+#include "apps/output_files.h"
 
 namespace apps {
 

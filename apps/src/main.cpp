@@ -2,8 +2,8 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
-#include "commands.h"
-#include "exit_codes.h"
+#include "apps/commands.h"
+#include "apps/exit_codes.h"
 #include "config/load_error.h"
 
 int main(int argc, char** argv) {

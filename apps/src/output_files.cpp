@@ -1,4 +1,4 @@
-#include "output_files.h"
+#include "apps/output_files.h"
 
 #include <fstream>
 #include <stdexcept>

@@ -1,4 +1,4 @@
-#include "package_roots.h"
+#include "apps/package_roots.h"
 
 #include <cstdlib>
 

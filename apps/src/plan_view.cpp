@@ -1,4 +1,4 @@
-#include "plan_view.h"
+#include "apps/plan_view.h"
 
 #include <png.h>
 

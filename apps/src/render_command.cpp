@@ -4,11 +4,11 @@
 #include <cmath>
 #include <iostream>
 
-#include "commands.h"
-#include "exit_codes.h"
-#include "package_roots.h"
-#include "stack_attachment.h"
-#include "stack_overlays.h"
+#include "apps/commands.h"
+#include "apps/exit_codes.h"
+#include "apps/package_roots.h"
+#include "apps/stack_attachment.h"
+#include "apps/stack_overlays.h"
 #include "config/load_error.h"
 #include "render/camera.h"
 #include "render/png_io.h"

@@ -1,4 +1,4 @@
-#include "snapshot_hooks.h"
+#include "apps/snapshot_hooks.h"
 
 #include <memory>
 
@@ -6,7 +6,7 @@
 #include "render/camera.h"
 #include "render/png_io.h"
 #include "render/renderer.h"
-#include "stack_overlays.h"
+#include "apps/stack_overlays.h"
 
 namespace apps {
 namespace {

@@ -1,6 +1,6 @@
-#include "stack_attachment.h"
+#include "apps/stack_attachment.h"
 
-#include <cmath>
+#include "drivers/pose2d.h"
 
 namespace apps {
 namespace {
@@ -33,9 +33,9 @@ class ViewpointProbe : public sim::StackProbe {
   std::vector<Eigen::Vector3d> detected_objects() const override {
     std::vector<Eigen::Vector3d> out;
     const drivers::Pose2D& at = stack_->objects_pose();
-    const double c = std::cos(at.yaw_rad), s = std::sin(at.yaw_rad);
     for (const auto& o : stack_->objects()) {
-      out.emplace_back(at.x_m + c * o.centroid.x() - s * o.centroid.y(), at.y_m + s * o.centroid.x() + c * o.centroid.y(), o.centroid.z());
+      const Eigen::Vector2d xy = drivers::apply(at, o.centroid.head<2>());
+      out.emplace_back(xy.x(), xy.y(), o.centroid.z());
     }
     return out;
   }
@@ -52,13 +52,6 @@ class ViewpointProbe : public sim::StackProbe {
  private:
   const stack::ViewpointStack* stack_;
 };
-
-// The task's world-frame goal in the odometry frame, which starts at the start pose.
-drivers::Pose2D to_odom(const drivers::Pose2D& goal, const drivers::Pose2D& start) {
-  const double c = std::cos(start.yaw_rad), s = std::sin(start.yaw_rad);
-  const double dx = goal.x_m - start.x_m, dy = goal.y_m - start.y_m;
-  return {c * dx + s * dy, -s * dx + c * dy, goal.yaw_rad - start.yaw_rad};
-}
 
 }  // namespace
 
@@ -82,7 +75,8 @@ sim::AttachStack attach_stack(const sim::Scenario& scenario, AttachedStack* hold
   stack::ViewpointStackConfig config = stack::load_viewpoint_stack_config(v);
   if (const auto* g = std::get_if<sim::GoalTask>(&scenario.task)) {
     if (config.goal) v["goal"].fail("no goal here: the scenario's task names it");
-    config.goal = to_odom(g->goal, scenario.start);
+    // The odometry frame starts at the start pose.
+    config.goal = drivers::relative(scenario.start, g->goal);
   } else if (std::holds_alternative<sim::VelocityTask>(scenario.task) && !config.goal) {
     v.fail("a goal or viewpoint task (task: {goal: {...}} or task: {viewpoint: {}})");
   }

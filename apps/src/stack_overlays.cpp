@@ -1,6 +1,8 @@
-#include "stack_overlays.h"
+#include "apps/stack_overlays.h"
 
 #include <cmath>
+
+#include "drivers/pose2d.h"
 
 namespace apps {
 namespace {
@@ -34,9 +36,7 @@ void add_reactive(const stack::ReactiveStack& s, const sim::World& world, render
 
 void add_viewpoint(const stack::ViewpointStack& s, const sim::Scenario& scenario, render::Overlays* out) {
   // The odometry frame starts at the start pose.
-  Eigen::Isometry3d odom = Eigen::Isometry3d::Identity();
-  odom.linear() = Eigen::AngleAxisd(scenario.start.yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  odom.translation() = Eigen::Vector3d(scenario.start.x_m, scenario.start.y_m, scenario.start_floor_z_m);
+  const Eigen::Isometry3d odom = drivers::to_isometry(scenario.start, scenario.start_floor_z_m);
   const auto in_world = [&odom](const drivers::Pose2D& p, double z) { return odom * Eigen::Vector3d(p.x_m, p.y_m, z); };
 
   const nav::LocalCostmap& map = s.costmap();

@@ -6,7 +6,7 @@
 #include "sim/runner.h"
 #include "sim/scenario.h"
 #include "sim/world.h"
-#include "stack_attachment.h"
+#include "apps/stack_attachment.h"
 
 namespace apps {
 
