@@ -2,62 +2,50 @@
 // The first paper's reactive stack in closed loop with the simulator: sim
 // sensors -> perception -> behaviours -> velocity and servo commands -> sim,
 // every millisecond in lockstep.
+#include <algorithm>
 #include <memory>
 #include <set>
 #include <string>
 
-#include "testing/sensor_scenes.h"
-#include "sim/scheduler.h"
-#include "sim/sim_sensors.h"
-#include "sim/world.h"
 #include "stack/reactive_stack.h"
+#include "testing/closed_loop.h"
 
 namespace nodsim_test {
 
+inline sim::test::ClosedLoopOptions reactive_options(const sim::RobotPlacement& start, std::uint64_t seed,
+                                                     std::set<std::string> floors) {
+  sim::test::ClosedLoopOptions options;
+  options.start = start;
+  options.sensors.stereo_enabled = false;  // the first paper's robot has only the laser
+  options.seed = seed;
+  options.floors = std::move(floors);
+  return options;
+}
+
 struct ReactiveLoop {
-  sim::WorldModel model;
-  sim::RobotModel robot = sim::test::pioneer();
-  std::unique_ptr<sim::World> world;
-  std::unique_ptr<sim::SimSensors> sensors;
+  sim::test::ClosedLoop loop;
   std::unique_ptr<stack::ReactiveStack> stack;
-  sim::Scheduler scheduler;
-  std::set<std::string> touched;   // bodies the robot touched (floors excluded)
-  std::set<std::string> floors;    // bodies it may stand on
-  double min_z = 0.0;              // lowest base height seen (m)
+  double min_z = 0.0;  // lowest base height seen (m)
 
   ReactiveLoop(sim::WorldModel w, const sim::RobotPlacement& start, bool three_d, std::uint64_t seed = 1,
                std::set<std::string> floor_bodies = {"floor"})
-      : model(std::move(w)), floors(std::move(floor_bodies)) {
-    world = std::make_unique<sim::World>(model, &robot, start);
-    sim::SensorsConfig sensors_config;
-    sensors_config.stereo_enabled = false;  // the first paper's robot has only the laser
-    scheduler.add_periodic("physics", world->step_ns(), world->step_ns(), [this](const sim::Tick&) {
-      world->step();
-      for (const auto& b : world->robot_contacts()) {
-        if (!floors.count(b)) touched.insert(b);
-      }
-      min_z = std::min(min_z, world->robot_state().pose.translation().z());
-    });
-    sensors = std::make_unique<sim::SimSensors>(world.get(), sensors_config, seed, 2);
-    sensors->register_clients(&scheduler, world->step_ns());
+      : loop(std::move(w), reactive_options(start, seed, std::move(floor_bodies))) {
+    loop.on_step([this](const sim::World& world) { min_z = std::min(min_z, world.robot_state().pose.translation().z()); });
     stack::ReactiveStackConfig config;
     config.three_d = three_d;
-    stack = std::make_unique<stack::ReactiveStack>(config, &sensors->laser(), &sensors->base());
-    scheduler.add_periodic("stack", world->step_ns(), 0, [this](const sim::Tick& t) { stack->tick(t.now_ns); });
+    stack = std::make_unique<stack::ReactiveStack>(config, &loop.sensors().laser(), &loop.sensors().base());
+    loop.add_stack([s = stack.get()](drivers::TimeNs now_ns) { s->tick(now_ns); });
   }
 
-  void go(double v, double w = 0.0) { stack->set_desired({scheduler.now_ns(), "base_link", v, w}); }
-  // Runs until `done` holds (checked every 100 ms) or `seconds` pass; true if it held.
+  void go(double v, double w = 0.0) { stack->set_desired({loop.now_ns(), "base_link", v, w}); }
   template <class Done>
   bool run_until(double seconds, Done done) {
-    const drivers::TimeNs end = scheduler.now_ns() + drivers::seconds_to_ns(seconds);
-    while (scheduler.now_ns() < end) {
-      scheduler.run_until(scheduler.now_ns() + 100'000'000);
-      if (done()) return true;
-    }
-    return false;
+    return loop.run_until(seconds, done);
   }
-  Eigen::Vector3d position() const { return world->robot_state().pose.translation(); }
+  // Bodies the robot touched (floors excluded).
+  const std::set<std::string>& touched() const { return loop.touched(); }
+  Eigen::Vector3d position() const { return loop.position(); }
+  sim::World& world() { return loop.world(); }
 };
 
 }  // namespace nodsim_test

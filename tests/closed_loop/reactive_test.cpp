@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "reactive_loop.h"
+#include "testing/sensor_scenes.h"
 #include "sim/world_model.h"
 #include "testing/test_paths.h"
 
@@ -31,7 +32,7 @@ sim::WorldModel figure8_arena() {
 }
 
 bool touched_a_can(const ReactiveLoop& loop) {
-  for (const auto& b : loop.touched) {
+  for (const auto& b : loop.touched()) {
     if (b.rfind("can_", 0) == 0) return true;
   }
   return false;
@@ -43,7 +44,7 @@ TEST(Figure8, With3DPerceptionTheRobotTouchesNoCanAndLeavesThroughTheExit) {
   const bool out = loop.run_until(90.0, [&] { return loop.position().y() > 2.8; });
   EXPECT_TRUE(out) << "stuck at " << loop.position().transpose();
   EXPECT_FALSE(touched_a_can(loop));
-  for (const auto& b : loop.touched) ADD_FAILURE() << "touched " << b;
+  for (const auto& b : loop.touched()) ADD_FAILURE() << "touched " << b;
 }
 
 TEST(Figure8, With2DPerceptionTheRobotHitsTheCans) {
@@ -58,7 +59,7 @@ TEST(Tables, TheRobotPassesUnderTheHighTable) {
   loop.go(0.3);
   const bool through = loop.run_until(20.0, [&] { return loop.position().x() > 1.5; });
   EXPECT_TRUE(through) << "at " << loop.position().transpose();
-  EXPECT_FALSE(loop.touched.count("high_table"));
+  EXPECT_FALSE(loop.touched().count("high_table"));
 }
 
 TEST(Tables, TheRobotDoesNotEnterUnderTheLowCouchTable) {
@@ -71,7 +72,7 @@ TEST(Tables, TheRobotDoesNotEnterUnderTheLowCouchTable) {
     closest = std::min(closest, 0.7 - loop.position().y());  // the table's near edge is at y = 0.7
     return false;
   });
-  EXPECT_FALSE(loop.touched.count("couch_table"));
+  EXPECT_FALSE(loop.touched().count("couch_table"));
   EXPECT_GT(closest, 0.23);  // the front (0.23 m ahead of base_link) never reached under the top
 }
 
@@ -80,7 +81,7 @@ TEST(Stairs, TheRobotStopsBeforeTheDescendingStair) {
   loop.go(0.3);
   double closest_front_to_edge = 1e9;
   loop.run_until(12.0, [&] {
-    const Eigen::Isometry3d pose = loop.world->robot_state().pose;
+    const Eigen::Isometry3d pose = loop.world().robot_state().pose;
     // The robot's front corners' distance to the edge at x = 3.0.
     for (const double side : {-0.19, 0.19}) {
       const Eigen::Vector3d corner = pose * Eigen::Vector3d(0.23, side, 0.0);
@@ -98,10 +99,10 @@ TEST(Drawers, ADrawerOpenedInFrontOfTheDrivingRobotIsAvoided) {
   ReactiveLoop loop(w, {{0.6, 0.0, 0.0}, 0.0}, true);
   loop.go(0.3);
   loop.run_until(2.0, [] { return false; });  // driving toward the closed drawer
-  loop.world->set_joint_target("cabinet", "drawer_joint", 0.40);
+  loop.world().set_joint_target("cabinet", "drawer_joint", 0.40);
   loop.run_until(10.0, [] { return false; });
-  EXPECT_FALSE(loop.touched.count("cabinet/drawer"));
-  EXPECT_FALSE(loop.touched.count("cabinet/carcass"));
+  EXPECT_FALSE(loop.touched().count("cabinet/drawer"));
+  EXPECT_FALSE(loop.touched().count("cabinet/carcass"));
 }
 
 }  // namespace

@@ -7,54 +7,42 @@
 #include <numbers>
 #include <set>
 
-#include "testing/sensor_scenes.h"
-#include "sim/scheduler.h"
-#include "sim/sim_sensors.h"
-#include "sim/world.h"
 #include "stack/viewpoint_stack.h"
-#include "testing/test_paths.h"
+#include "testing/closed_loop.h"
+#include "testing/sensor_scenes.h"
 
 namespace nodsim_test {
 namespace {
 
+sim::test::ClosedLoopOptions seeded(std::uint64_t seed) {
+  sim::test::ClosedLoopOptions options;
+  options.seed = seed;
+  return options;
+}
+
 struct ViewpointLoop {
-  sim::WorldModel model;
-  sim::RobotModel robot = sim::test::pioneer();
-  std::unique_ptr<sim::World> world;
-  std::unique_ptr<sim::SimSensors> sensors;
+  sim::test::ClosedLoop loop;
   std::unique_ptr<stack::ViewpointStack> stack;
-  sim::Scheduler scheduler;
-  std::set<std::string> touched;
   double side_passed = 0.0;  // the robot's y where it went by the target's depth (m)
 
-  ViewpointLoop(sim::WorldModel w, const stack::ViewpointStackConfig& config, std::uint64_t seed = 1) : model(std::move(w)) {
-    world = std::make_unique<sim::World>(model, &robot, sim::RobotPlacement{});
-    scheduler.add_periodic("physics", world->step_ns(), world->step_ns(), [this](const sim::Tick&) {
-      world->step();
-      for (const auto& b : world->robot_contacts()) {
-        if (b != "floor") touched.insert(b);
-      }
-      const Eigen::Vector3d p = world->robot_state().pose.translation();
+  ViewpointLoop(sim::WorldModel w, const stack::ViewpointStackConfig& config, std::uint64_t seed = 1)
+      : loop(std::move(w), seeded(seed)) {
+    loop.on_step([this](const sim::World& world) {
+      const Eigen::Vector3d p = world.robot_state().pose.translation();
       if (std::fabs(p.x() - 1.6) < 0.15 && std::fabs(p.y()) > std::fabs(side_passed)) side_passed = p.y();
     });
-    sensors = std::make_unique<sim::SimSensors>(world.get(), sim::SensorsConfig{}, seed, 2);
-    sensors->register_clients(&scheduler, world->step_ns());
-    stack = std::make_unique<stack::ViewpointStack>(config, &sensors->laser(), &sensors->stereo(), &sensors->base());
-    scheduler.add_periodic("stack", world->step_ns(), 0, [this](const sim::Tick& t) { stack->tick(t.now_ns); });
+    sim::SimSensors& sensors = loop.sensors();
+    stack = std::make_unique<stack::ViewpointStack>(config, &sensors.laser(), &sensors.stereo(), &sensors.base());
+    loop.add_stack([s = stack.get()](drivers::TimeNs now_ns) { s->tick(now_ns); });
   }
   bool run_until_done(double seconds) {
-    const drivers::TimeNs end = drivers::seconds_to_ns(seconds);
-    while (scheduler.now_ns() < end) {
-      scheduler.run_until(scheduler.now_ns() + 100'000'000);
+    return loop.run_until(seconds, [this] {
       const auto s = stack->state();
-      if (s == stack::ViewpointStack::State::kReached || s == stack::ViewpointStack::State::kUnreachable) return true;
-    }
-    return false;
+      return s == stack::ViewpointStack::State::kReached || s == stack::ViewpointStack::State::kUnreachable;
+    });
   }
-  drivers::Pose2D pose() const {
-    const Eigen::Isometry3d p = world->robot_state().pose;
-    return {p.translation().x(), p.translation().y(), std::atan2(p.linear()(1, 0), p.linear()(0, 0))};
-  }
+  drivers::Pose2D pose() const { return loop.pose(); }
+  const std::set<std::string>& touched() const { return loop.touched(); }
 };
 
 // The second paper's Figure 5: a box to look behind, with a bar protruding
@@ -77,9 +65,9 @@ TEST(Figure5, TheRobotReachesTheBackOfTheObjectFromTheFreeSide) {
   EXPECT_GT(p.x_m, 1.6 + 0.15);  // behind the target
   EXPECT_GT(std::fabs(std::remainder(p.yaw_rad, 2 * std::numbers::pi)), 2.5);  // facing back toward the start
   EXPECT_GT(loop.side_passed, 0.3);  // by the free (left) side: the bar is on the right
-  EXPECT_FALSE(loop.touched.count("bar"));
-  EXPECT_FALSE(loop.touched.count("bar_post"));
-  EXPECT_FALSE(loop.touched.count("target"));
+  EXPECT_FALSE(loop.touched().count("bar"));
+  EXPECT_FALSE(loop.touched().count("bar_post"));
+  EXPECT_FALSE(loop.touched().count("target"));
 }
 
 TEST(Goal, AnUnreachableGoalIsReportedAndTheRobotStops) {
@@ -94,7 +82,7 @@ TEST(Goal, AnUnreachableGoalIsReportedAndTheRobotStops) {
   ViewpointLoop loop(w, config);
   ASSERT_TRUE(loop.run_until_done(40.0));
   EXPECT_EQ(loop.stack->state(), stack::ViewpointStack::State::kUnreachable);
-  EXPECT_TRUE(loop.touched.empty());
+  EXPECT_TRUE(loop.touched().empty());
 }
 
 }  // namespace

@@ -29,7 +29,7 @@ TEST(VirtualMapsInSim, CansAreInTheObstacleMapButNotInTheStructureMap) {
   MapsLoop loop(w, {}, sim::SensorsConfig{}, VirtualMapsConfig{});
   loop.run_for(1.5);
   for (const char* can : {"red_can", "blue_can"}) {
-    const Eigen::Vector3d c = loop.in_base(loop.world->body_state(can).pose.translation());
+    const Eigen::Vector3d c = loop.in_base(loop.world().body_state(can).pose.translation());
     const MapPoint& obstacle = loop.toward(loop.maps.obstacles(), c);
     ASSERT_FALSE(obstacle.dummy) << can;
     EXPECT_NEAR(obstacle.d_m, std::hypot(c.x(), c.y()) - 0.033, 0.03) << can;
@@ -102,7 +102,7 @@ TEST(VirtualMapsInSim, ADescendingStairIsAnArtificialObstacleAtItsEdge) {
   loop.run_for(4.0);
   loop.drive(0.0, 0.0);
   loop.run_for(0.5);
-  const double edge = 3.0 - loop.world->robot_state().pose.translation().x();
+  const double edge = 3.0 - loop.world().robot_state().pose.translation().x();
   const MapPoint& p = loop.maps.obstacles().at(loop.maps.obstacles().bin_of(0.0));
   ASSERT_FALSE(p.dummy);
   EXPECT_NEAR(p.x_m, edge, 0.05);
@@ -118,7 +118,7 @@ TEST(VirtualMapsInSim, WallsAppearInTheStructureMap) {
     const MapPoint& p = loop.maps.structure().at(loop.maps.structure().bin_of(deg * kDeg));
     ++bins;
     if (p.dummy) continue;
-    const Eigen::Vector3d q = loop.world->robot_state().pose * Eigen::Vector3d(p.x_m, p.y_m, p.z_m);
+    const Eigen::Vector3d q = loop.world().robot_state().pose * Eigen::Vector3d(p.x_m, p.y_m, p.z_m);
     on_wall += std::fabs(q.x() - 4.0) < 0.05 || std::fabs(q.y() + 2.5) < 0.05;
   }
   EXPECT_GE(on_wall, bins * 9 / 10);

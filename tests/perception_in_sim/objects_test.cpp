@@ -8,10 +8,9 @@
 
 #include "perception/cloud_fusion.h"
 #include "perception/object_detector.h"
-#include "testing/sensor_scenes.h"
-#include "sim/scheduler.h"
-#include "sim/sim_sensors.h"
 #include "sim/world.h"
+#include "testing/closed_loop.h"
+#include "testing/sensor_scenes.h"
 
 namespace {
 
@@ -38,17 +37,17 @@ SceneRun run_can_scene(const Eigen::Vector2d& can_xy, std::uint64_t seed, driver
                        const perception::DetectorConfig& detector = {}) {
   sim::WorldModel model = sim::test::empty_room();
   sim::test::add_cylinder(&model, "can", {can_xy.x(), can_xy.y(), kCanLength / 2}, kCanRadius, kCanLength, "grey", true);
-  const sim::RobotModel robot = sim::test::pioneer();
-  sim::World world(model, &robot, sim::RobotPlacement{});
-  sim::Scheduler scheduler;
-  scheduler.add_periodic("physics", world.step_ns(), world.step_ns(), [&](const sim::Tick&) { world.step(); });
-  sim::SimSensors sensors(&world, sim::SensorsConfig{}, seed, 1);
-  sensors.register_clients(&scheduler, world.step_ns());
+  sim::test::ClosedLoopOptions options;
+  options.seed = seed;
+  options.threads = 1;
+  sim::test::ClosedLoop loop(std::move(model), options);
+  sim::SimSensors& sensors = loop.sensors();
 
   perception::CloudFusion fusion(perception::FusionConfig{}, pioneer_camera(), pioneer_laser());
   std::vector<perception::TimedScan> scans;
   SceneRun run;
-  scheduler.add_periodic("stack", world.step_ns(), world.step_ns(), [&](const sim::Tick&) {
+  // First tick one step in, at the first physics step.
+  loop.add_stack([&](drivers::TimeNs) {
     // A scan is read within one physics step of its completion; the base's
     // latest odometry reading stands for the pose at the scan (the robot
     // stands still here).
@@ -63,8 +62,9 @@ SceneRun run_can_scene(const Eigen::Vector2d& can_xy, std::uint64_t seed, driver
       run.max_stored = std::max(run.max_stored, fusion.stored_clouds());
       ++run.cycles;
     }
-  });
-  scheduler.run_until(duration_ns);
+  }, loop.world().step_ns());
+  loop.run_for_ns(duration_ns);
+  const sim::World& world = loop.world();
   run.can = (world.robot_state().pose.inverse() * world.body_state("can").pose).translation();
   return run;
 }
