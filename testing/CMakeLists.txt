@@ -7,3 +7,5 @@ target_include_directories(nodsim_testing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/inc
 target_link_libraries(nodsim_testing PUBLIC nodsim_sim_world nodsim_sim_sensors GTest::gtest)
 target_compile_definitions(nodsim_testing PRIVATE NODSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 nodsim_target_settings(nodsim_testing)
+
+nodsim_gtest(testing_test SOURCES test/closed_loop_test.cpp LIBS nodsim_testing LABELS unit)

@@ -14,6 +14,8 @@ ClosedLoop::ClosedLoop(WorldModel model, const ClosedLoopOptions& options)
   sensors_->register_clients(&scheduler_, world_->step_ns());
 }
 
+ClosedLoop::ClosedLoop(WorldModel model) : ClosedLoop(std::move(model), ClosedLoopOptions()) {}
+
 void ClosedLoop::step_physics() {
   world_->step();
   for (const auto& b : world_->robot_contacts()) {

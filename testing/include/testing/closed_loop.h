@@ -44,7 +44,8 @@ class ClosedLoop {
   using StackTick = std::function<void(drivers::TimeNs now_ns)>;
 
   // The Pioneer in `model`, its sensors registered behind the physics.
-  explicit ClosedLoop(WorldModel model, const ClosedLoopOptions& options = {});
+  ClosedLoop(WorldModel model, const ClosedLoopOptions& options);
+  explicit ClosedLoop(WorldModel model);  // with the default options
   ClosedLoop(const ClosedLoop&) = delete;
   ClosedLoop& operator=(const ClosedLoop&) = delete;
 
