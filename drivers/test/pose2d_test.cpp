@@ -77,5 +77,16 @@ TEST(Pose2D, IsometryRoundTrip) {
   EXPECT_NEAR(yaw_of(t), yaw_of(Eigen::Matrix3d(t.linear())), 0.0);
 }
 
+TEST(Pose2D, CachedApplyIsApplyToTheBit) {
+  for (const double yaw : {0.0, 0.3, -2.7, 3.1, 1e3}) {
+    const Pose2D p{0.4, -1.2, yaw};
+    const CachedPose2D f(p);
+    for (const Eigen::Vector2d& q : {Eigen::Vector2d(1.0, 0.5), Eigen::Vector2d(-0.23, 0.19), Eigen::Vector2d(7e-3, -4.1)}) {
+      EXPECT_EQ(f.apply(q).x(), apply(p, q).x());
+      EXPECT_EQ(f.apply(q).y(), apply(p, q).y());
+    }
+  }
+}
+
 }  // namespace
 }  // namespace drivers

@@ -1,4 +1,3 @@
-#include "nav/angles.h"
 #include "nav/dwa_planner.h"
 
 #include <algorithm>
@@ -7,6 +6,8 @@
 #include <numbers>
 #include <stdexcept>
 #include <string>
+
+#include "drivers/pose2d.h"
 
 namespace nav {
 namespace {
@@ -158,7 +159,7 @@ double DwaPlanner::heading_error_to_path(const drivers::Pose2D& pose) const {
   const double dx = path_[i].x_m - pose.x_m;
   const double dy = path_[i].y_m - pose.y_m;
   if (std::hypot(dx, dy) < 1e-6) return 0.0;
-  return wrap_angle(std::atan2(dy, dx) - pose.yaw_rad);
+  return drivers::wrap_angle(std::atan2(dy, dx) - pose.yaw_rad);
 }
 
 bool DwaPlanner::rotate_command(const LocalCostmap& costmap, const drivers::Pose2D& pose, double v, double w,
@@ -208,7 +209,7 @@ DwaResult DwaPlanner::compute(const LocalCostmap& costmap, const drivers::Pose2D
   result.command.frame = "base_link";
   const bool goal_changed = !have_goal_ || std::fabs(goal.x_m - goal_.x_m) > 1e-6 ||
                             std::fabs(goal.y_m - goal_.y_m) > 1e-6 ||
-                            std::fabs(wrap_angle(goal.yaw_rad - goal_.yaw_rad)) > 1e-6;
+                            std::fabs(drivers::wrap_angle(goal.yaw_rad - goal_.yaw_rad)) > 1e-6;
   if (goal_changed) {
     reset();
     have_goal_ = true;
@@ -223,7 +224,7 @@ DwaResult DwaPlanner::compute(const LocalCostmap& costmap, const drivers::Pose2D
   // 1. At the goal position: turn to the goal heading, then stop.
   if (std::hypot(goal.x_m - pose.x_m, goal.y_m - pose.y_m) <= config_.xy_goal_tolerance_m) xy_latched_ = true;
   if (xy_latched_) {
-    const double yaw_error = wrap_angle(goal.yaw_rad - pose.yaw_rad);
+    const double yaw_error = drivers::wrap_angle(goal.yaw_rad - pose.yaw_rad);
     if (std::fabs(yaw_error) <= config_.yaw_goal_tolerance_rad) {
       brake(v, w, &result.command);
       result.status = DwaResult::Status::kReached;

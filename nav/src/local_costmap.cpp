@@ -79,11 +79,10 @@ std::vector<Eigen::Vector2d> rectangle(double x0, double x1, double y0, double y
 }
 
 std::vector<Eigen::Vector2d> transform_polygon(const std::vector<Eigen::Vector2d>& poly, const drivers::Pose2D& pose) {
-  const double c = std::cos(pose.yaw_rad);
-  const double s = std::sin(pose.yaw_rad);
+  const drivers::CachedPose2D frame(pose);
   std::vector<Eigen::Vector2d> out;
   out.reserve(poly.size());
-  for (const auto& p : poly) out.emplace_back(pose.x_m + c * p.x() - s * p.y(), pose.y_m + s * p.x() + c * p.y());
+  for (const auto& p : poly) out.push_back(frame.apply(p));
   return out;
 }
 
@@ -397,12 +396,13 @@ void LocalCostmap::update(const std::vector<Eigen::Vector3f>& points_base, const
     }
   }
 
-  const double c = std::cos(odom_pose.yaw_rad);
-  const double s = std::sin(odom_pose.yaw_rad);
+  const drivers::CachedPose2D base_in_odom(odom_pose);
   const double ox = static_cast<double>(sensor_origin_base.x());
   const double oy = static_cast<double>(sensor_origin_base.y());
   const double oz = static_cast<double>(sensor_origin_base.z());
-  const Eigen::Vector2d origin(odom_pose.x_m + c * ox - s * oy, odom_pose.y_m + s * ox + c * oy);
+  // The rays start at the sensor's place on the plane; its height only
+  // enters the range.
+  const Eigen::Vector2d origin = base_in_odom.apply({ox, oy});
   int origin_ix = 0;
   int origin_iy = 0;
   const bool can_clear = world_to_cell(origin.x(), origin.y(), &origin_ix, &origin_iy);
@@ -426,7 +426,7 @@ void LocalCostmap::update(const std::vector<Eigen::Vector3f>& points_base, const
       in_some_band = in_some_band || (pz >= band.min_height_m && pz < band.max_height_m);
     }
     if (!in_some_band) continue;
-    const Eigen::Vector2d w(odom_pose.x_m + c * px - s * py, odom_pose.y_m + s * px + c * py);
+    const Eigen::Vector2d w = base_in_odom.apply({px, py});
     const double r2 = (px - ox) * (px - ox) + (py - oy) * (py - oy) + (pz - oz) * (pz - oz);
     int ix = -1;
     int iy = -1;
@@ -592,12 +592,8 @@ bool LocalCostmap::exact_collision_test(std::size_t layer_index, const drivers::
     large.resize(n);
     poly = large.data();
   }
-  const double c = std::cos(pose.yaw_rad);
-  const double s = std::sin(pose.yaw_rad);
-  for (std::size_t k = 0; k < n; ++k) {
-    const Eigen::Vector2d v = footprint[k] + padding_m * layer.miter[k];
-    poly[k] = Eigen::Vector2d(pose.x_m + c * v.x() - s * v.y(), pose.y_m + s * v.x() + c * v.y());
-  }
+  const drivers::CachedPose2D base_in_odom(pose);
+  for (std::size_t k = 0; k < n; ++k) poly[k] = base_in_odom.apply(footprint[k] + padding_m * layer.miter[k]);
   return polygon_hits_lethal(layer, poly, n);
 }
 

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "nav/angles.h"
+#include "drivers/pose2d.h"
 
 namespace nav {
 
@@ -52,17 +52,15 @@ drivers::Pose2D viewpoint_goal_in_robot_frame(const perception::DetectedObject& 
 
 drivers::Pose2D viewpoint_goal(const perception::DetectedObject& object, const drivers::Pose2D& odom_pose,
                                const ViewpointConfig& config) {
-  const drivers::Pose2D local = viewpoint_goal_in_robot_frame(object, config);
-  const double c = std::cos(odom_pose.yaw_rad);
-  const double s = std::sin(odom_pose.yaw_rad);
-  return {odom_pose.x_m + c * local.x_m - s * local.y_m, odom_pose.y_m + s * local.x_m + c * local.y_m,
-          wrap_angle(odom_pose.yaw_rad + local.yaw_rad)};
+  drivers::Pose2D goal = drivers::compose(odom_pose, viewpoint_goal_in_robot_frame(object, config));
+  goal.yaw_rad = drivers::wrap_angle(goal.yaw_rad);
+  return goal;
 }
 
 bool viewpoint_should_replan(const drivers::Pose2D& current_goal, const drivers::Pose2D& new_goal,
                              const ViewpointConfig& config) {
   const double moved = std::hypot(new_goal.x_m - current_goal.x_m, new_goal.y_m - current_goal.y_m);
-  const double turned = std::fabs(wrap_angle(new_goal.yaw_rad - current_goal.yaw_rad));
+  const double turned = std::fabs(drivers::wrap_angle(new_goal.yaw_rad - current_goal.yaw_rad));
   return moved > config.replan_distance_m || turned > config.replan_yaw_rad;
 }
 

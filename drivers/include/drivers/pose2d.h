@@ -73,4 +73,21 @@ inline Eigen::Isometry3d to_isometry(const Pose2D& p, double z_m = 0.0) {
 // The planar part of a 3D pose: its x, y and yaw_of.
 inline Pose2D from_isometry(const Eigen::Isometry3d& t) { return {t.translation().x(), t.translation().y(), yaw_of(t)}; }
 
+// A pose with the cos and sin of its yaw computed once, for applying it to
+// many points (a cloud, a polygon's vertices) without a sin and cos per point.
+// A class, not an aggregate, so that braces never pick it for apply().
+class CachedPose2D {
+ public:
+  explicit CachedPose2D(const Pose2D& p) : pose_(p), c_(std::cos(p.yaw_rad)), s_(std::sin(p.yaw_rad)) {}
+  const Pose2D& pose() const { return pose_; }
+  // apply(pose(), q), to the bit: the same arithmetic in the same order.
+  Eigen::Vector2d apply(const Eigen::Vector2d& q) const {
+    return {pose_.x_m + c_ * q.x() - s_ * q.y(), pose_.y_m + s_ * q.x() + c_ * q.y()};
+  }
+
+ private:
+  Pose2D pose_;
+  double c_, s_;  // std::cos and std::sin of pose_.yaw_rad
+};
+
 }  // namespace drivers
