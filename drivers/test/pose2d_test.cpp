@@ -88,5 +88,13 @@ TEST(Pose2D, CachedApplyIsApplyToTheBit) {
   }
 }
 
+TEST(Pose2D, HeadingIsTheRotatedXAxis) {
+  const Pose2D p{0.0, 0.0, 2.2};
+  const Eigen::Vector2d h = heading(p.yaw_rad), x = apply(p, {1.0, 0.0});
+  EXPECT_EQ(h.x(), x.x());
+  EXPECT_EQ(h.y(), x.y());
+  EXPECT_DOUBLE_EQ(h.norm(), 1.0);
+}
+
 }  // namespace
 }  // namespace drivers

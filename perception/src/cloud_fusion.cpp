@@ -47,13 +47,6 @@ Eigen::Isometry3d pioneer_stereo_left_optical_in_base() {
   return t;
 }
 
-Eigen::Isometry3d pose_to_isometry(const drivers::Pose2D& pose) {
-  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-  t.linear() = Eigen::AngleAxisd(pose.yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  t.translation() = Eigen::Vector3d(pose.x_m, pose.y_m, 0.0);
-  return t;
-}
-
 FusionConfig load_fusion_config(const config::YamlNode& n) {
   n.allow_only({"k", "voxel_leaf", "sor_enabled", "sor_mean_k", "sor_stddev", "near_cut", "far_cut",
                 "laser_priority_radius", "icp_max_iterations", "icp_max_correspondence", "icp_planar", "icp_min_height",
@@ -185,9 +178,9 @@ Cloud::Ptr CloudFusion::laser_to_base(const std::vector<TimedScan>& scans, const
   // is moved by the odometry shift between its time and the frame's (the
   // software synchronization), so P_L is in base_link at the frame's time.
   Cloud::Ptr out(new Cloud);
-  const Eigen::Isometry3d odom_to_current = pose_to_isometry(odom_at_frame).inverse();
+  const Eigen::Isometry3d odom_to_current = drivers::to_isometry(odom_at_frame).inverse();
   for (const TimedScan& s : scans) {
-    const Eigen::Isometry3d shift = odom_to_current * pose_to_isometry(s.odom);
+    const Eigen::Isometry3d shift = odom_to_current * drivers::to_isometry(s.odom);
     for (const ScanPoint& q : project_scan(s.scan, laser_)) {  // equation (3) of the first paper
       if (q.max_range) continue;                                // no return: nothing is there
       const Eigen::Vector3d p = shift * q.p;
@@ -335,7 +328,7 @@ const Cloud& CloudFusion::cycle(const drivers::StereoFrame& frame, const std::ve
 
   // Lines 10-22: the past clouds of V, each moved by odometry into the
   // current frame as ICP's initial guess, registered, checked and added.
-  const Eigen::Isometry3d current_in_odom = pose_to_isometry(odom_at_frame);
+  const Eigen::Isometry3d current_in_odom = drivers::to_isometry(odom_at_frame);
   output_ = *fused;
   if (!fifo_.empty()) {
     const RegistrationTarget target = prepare_target(voxels);

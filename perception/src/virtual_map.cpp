@@ -7,14 +7,9 @@
 namespace perception {
 
 PoseShift pose_shift(const drivers::Pose2D& previous, const drivers::Pose2D& current) {
-  // The transform from the previous base frame into the current one.
-  const double c = std::cos(current.yaw_rad), s = std::sin(current.yaw_rad);
-  const double tx = previous.x_m - current.x_m, ty = previous.y_m - current.y_m;
-  PoseShift out;
-  out.dtheta_rad = std::remainder(previous.yaw_rad - current.yaw_rad, 2 * std::numbers::pi);
-  out.dx_m = c * tx + s * ty;
-  out.dy_m = -s * tx + c * ty;
-  return out;
+  // The previous base frame seen from the current one, its yaw wrapped.
+  const drivers::Pose2D d = drivers::relative(current, previous);
+  return {d.x_m, d.y_m, drivers::angle_diff(previous.yaw_rad, current.yaw_rad)};
 }
 
 VirtualMap::VirtualMap(MapType type, const MapConfig& config)
@@ -62,12 +57,13 @@ void VirtualMap::insert(const Eigen::Vector3d& p, double d, double theta) {
 void VirtualMap::transform(const PoseShift& shift) {
   if (shift.is_zero()) return;  // standing still: steps 1 and 2 are skipped (section 4.4)
   scratch_ = dummies_;
-  const double c = std::cos(shift.dtheta_rad), s = std::sin(shift.dtheta_rad);
+  const ShiftTransform move(shift);
   for (const MapPoint& p : points_) {
     if (!survives(p)) continue;
     MapPoint q = p;
-    q.x_m = c * p.x_m - s * p.y_m + shift.dx_m;  // equation (4)
-    q.y_m = s * p.x_m + c * p.y_m + shift.dy_m;
+    const Eigen::Vector2d xy = move.apply(p.x_m, p.y_m);  // equation (4)
+    q.x_m = xy.x();
+    q.y_m = xy.y();
     q.d_m = std::sqrt(q.x_m * q.x_m + q.y_m * q.y_m);  // not std::hypot: metres need no overflow guard, and it is slow
     q.theta_rad = std::atan2(q.y_m, q.x_m);
     ++q.transformations;

@@ -13,8 +13,11 @@ void VirtualMaps::update(const drivers::LaserScan& scan, const drivers::Pose2D& 
     obstacles_.transform(shift);
     structure_.transform(shift);
     // The previous scan serves the floor neighbourhood, so it moves too.
-    const double c = std::cos(shift.dtheta_rad), s = std::sin(shift.dtheta_rad);
-    for (auto& q : previous_) q.p = Eigen::Vector3d(c * q.p.x() - s * q.p.y() + shift.dx_m, s * q.p.x() + c * q.p.y() + shift.dy_m, q.p.z());
+    const ShiftTransform move(shift);
+    for (auto& q : previous_) {
+      const Eigen::Vector2d xy = move.apply(q.p.x(), q.p.y());
+      q.p = Eigen::Vector3d(xy.x(), xy.y(), q.p.z());
+    }
   }
   project_scan(scan, config_.mount, &beams_, &current_);
   classify_floor(current_, previous_, config_.floor, &classes_);

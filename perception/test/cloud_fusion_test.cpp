@@ -99,7 +99,7 @@ drivers::LaserScan scan_of(const std::vector<float>& ranges, double pitch_rad = 
   return s;
 }
 
-Eigen::Isometry3d planar(double x, double y, double yaw) { return pose_to_isometry({x, y, yaw}); }
+Eigen::Isometry3d planar(double x, double y, double yaw) { return drivers::to_isometry({x, y, yaw}); }
 
 TEST(CloudFusion, ThePioneerCameraMountIsTheUrdfLinkInOpticalAxes) {
   const Eigen::Isometry3d t = CameraMount{}.optical_in_base;

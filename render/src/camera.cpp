@@ -5,6 +5,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "drivers/pose2d.h"
 #include "sim/tessellation.h"
 
 namespace render {
@@ -82,9 +83,9 @@ CameraSpec resolve_camera(const std::string& name, const sim::World& world, cons
   } else if (name == "chase") {
     // Follows the heading only, so a rocking base does not shake the view.
     const Eigen::Isometry3d base = world.robot_state().pose;
-    const double yaw = std::atan2(base.linear()(1, 0), base.linear()(0, 0));
+    const Eigen::Vector2d heading = drivers::heading(drivers::yaw_of(base));
     const Eigen::Vector3d p = base.translation();
-    const Eigen::Vector3d ahead(std::cos(yaw), std::sin(yaw), 0.0);
+    const Eigen::Vector3d ahead(heading.x(), heading.y(), 0.0);
     Eigen::Vector3d eye = p - 1.6 * ahead + Eigen::Vector3d(0, 0, 1.3);
     // Like a spring arm: a wall between the robot and the camera would fill
     // the view, so the camera moves in to just before it.

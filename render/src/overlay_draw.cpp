@@ -6,6 +6,8 @@
 #include <numbers>
 #include <vector>
 
+#include "drivers/pose2d.h"
+
 namespace render {
 namespace {
 
@@ -93,7 +95,8 @@ void draw_goal(const GoalPose& goal) {
   }
   glEnd();
   const Eigen::Vector3d o(goal.x_m, goal.y_m, kZ);
-  const Eigen::Vector3d ahead(std::cos(goal.yaw_rad), std::sin(goal.yaw_rad), 0.0);
+  const Eigen::Vector2d heading = drivers::heading(goal.yaw_rad);
+  const Eigen::Vector3d ahead(heading.x(), heading.y(), 0.0);
   const Eigen::Vector3d side(-ahead.y(), ahead.x(), 0.0);
   const Eigen::Vector3d tip = o + kLength * ahead;
   glBegin(GL_LINES);

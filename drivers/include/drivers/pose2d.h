@@ -90,4 +90,7 @@ class CachedPose2D {
   double c_, s_;  // std::cos and std::sin of pose_.yaw_rad
 };
 
+// The unit vector along a heading: (cos, sin) of yaw.
+inline Eigen::Vector2d heading(double yaw_rad) { return {std::cos(yaw_rad), std::sin(yaw_rad)}; }
+
 }  // namespace drivers

@@ -39,6 +39,21 @@ struct PoseShift {
 };
 PoseShift pose_shift(const drivers::Pose2D& previous, const drivers::Pose2D& current);
 
+// Equation (4) for many points, cos and sin of dtheta computed once. The
+// rotation comes first and the shift is added last (c x - s y + dx): not
+// drivers::apply's order (x + c x - s y), and the maps' bits depend on it.
+class ShiftTransform {
+ public:
+  explicit ShiftTransform(const PoseShift& shift)
+      : dx_m_(shift.dx_m), dy_m_(shift.dy_m), c_(std::cos(shift.dtheta_rad)), s_(std::sin(shift.dtheta_rad)) {}
+  // An old base-frame point (x, y) in the new base frame (m).
+  Eigen::Vector2d apply(double x_m, double y_m) const { return {c_ * x_m - s_ * y_m + dx_m_, s_ * x_m + c_ * y_m + dy_m_}; }
+
+ private:
+  double dx_m_, dy_m_;
+  double c_, s_;  // std::cos and std::sin of dtheta
+};
+
 // An egocentric virtual map laid out like a laser scan: N = Theta / Delta
 // theta directions, bin 0 at -Theta/2, each holding one point (section 4.1).
 class VirtualMap {
