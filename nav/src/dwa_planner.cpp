@@ -202,11 +202,11 @@ bool DwaPlanner::rotate_command(const LocalCostmap& costmap, const drivers::Pose
   return true;
 }
 
-DwaResult DwaPlanner::compute(const LocalCostmap& costmap, const drivers::Pose2D& pose, double v, double w,
-                              const drivers::Pose2D& goal, drivers::TimeNs now) {
-  DwaResult result;
-  result.command.stamp_ns = now;
-  result.command.frame = "base_link";
+bool DwaPlanner::timed_out(drivers::TimeNs now) const {
+  return now - last_admissible_ >= drivers::seconds_to_ns(config_.unreachable_timeout_s);
+}
+
+void DwaPlanner::track_goal(const drivers::Pose2D& goal, drivers::TimeNs now) {
   const bool goal_changed = !have_goal_ || std::fabs(goal.x_m - goal_.x_m) > 1e-6 ||
                             std::fabs(goal.y_m - goal_.y_m) > 1e-6 ||
                             std::fabs(drivers::wrap_angle(goal.yaw_rad - goal_.yaw_rad)) > 1e-6;
@@ -216,32 +216,234 @@ DwaResult DwaPlanner::compute(const LocalCostmap& costmap, const drivers::Pose2D
     goal_ = goal;
     last_admissible_ = now;
   }
-  const auto timed_out = [&] {
-    return now - last_admissible_ >= drivers::seconds_to_ns(config_.unreachable_timeout_s);
-  };
+}
+
+void DwaPlanner::turn_to_goal_heading(const LocalCostmap& costmap, const drivers::Pose2D& pose, double v, double w,
+                                      const drivers::Pose2D& goal, drivers::TimeNs now, DwaResult* result) {
+  const double yaw_error = drivers::wrap_angle(goal.yaw_rad - pose.yaw_rad);
+  if (std::fabs(yaw_error) <= config_.yaw_goal_tolerance_rad) {
+    brake(v, w, &result->command);
+    result->status = DwaResult::Status::kReached;
+    last_admissible_ = now;
+    return;
+  }
+  // The short way round, else the long way.
+  for (const double angle : {yaw_error, yaw_error - sign_of(yaw_error) * 2.0 * std::numbers::pi}) {
+    ++result->sampled;
+    if (rotate_command(costmap, pose, v, w, angle, &result->command)) {
+      result->admissible = 1;
+      last_admissible_ = now;
+      return;
+    }
+  }
+  brake(v, w, &result->command);
+  if (timed_out(now)) result->status = DwaResult::Status::kUnreachable;
+}
+
+bool DwaPlanner::rotate_to_path(const LocalCostmap& costmap, const drivers::Pose2D& pose, double v, double w,
+                                double heading_error, drivers::TimeNs now, DwaResult* result) {
+  rotating_to_path_ = std::fabs(heading_error) >
+                      (rotating_to_path_ ? config_.rotate_to_path_done_rad : config_.rotate_to_path_threshold_rad);
+  if (!rotating_to_path_) return false;
+  result->sampled = 1;
+  if (rotate_command(costmap, pose, v, w, heading_error, &result->command)) {
+    result->admissible = 1;
+    if (!forward_blocked_) last_admissible_ = now;
+    if (timed_out(now)) {
+      brake(v, w, &result->command);
+      result->status = DwaResult::Status::kUnreachable;
+    }
+    return true;
+  }
+  rotating_to_path_ = false;  // blocked: let the sampled arcs find a way
+  return false;
+}
+
+std::vector<double> DwaPlanner::angular_samples(double w) const {
+  const double dt = config_.controller_period_s;
+  double w_lo = 0.0, w_hi = 0.0;
+  dynamic_window(w, -config_.max_rotational_vel_radps, config_.max_rotational_vel_radps,
+                 config_.acc_lim_th_radps2 * dt, &w_lo, &w_hi);
+  const int nw = config_.vth_samples;
+  std::vector<double> ws(static_cast<std::size_t>(nw));
+  for (int j = 0; j < nw; ++j) ws[j] = nw == 1 ? 0.5 * (w_lo + w_hi) : w_lo + (w_hi - w_lo) * j / (nw - 1);
+  if (w_lo <= 0.0 && w_hi >= 0.0) {
+    std::size_t nearest = 0;
+    for (std::size_t j = 1; j < ws.size(); ++j) {
+      if (std::fabs(ws[j]) < std::fabs(ws[nearest])) nearest = j;
+    }
+    ws[nearest] = 0.0;
+  }
+  return ws;
+}
+
+// Nearest point of the path stretch [robot_index_, last_segment] to (x, y):
+// its distance and arc length.
+void DwaPlanner::project_on_path(std::size_t last_segment, double x, double y, double* dist, double* along) const {
+  const double rx = path_[robot_index_].x_m - x;
+  const double ry = path_[robot_index_].y_m - y;
+  double best2 = rx * rx + ry * ry;
+  *along = path_s_[robot_index_];
+  for (std::size_t s = robot_index_; s < last_segment; ++s) {
+    const double ax = path_[s].x_m;
+    const double ay = path_[s].y_m;
+    const double bx = path_[s + 1].x_m - ax;
+    const double by = path_[s + 1].y_m - ay;
+    const double len2 = bx * bx + by * by;
+    const double t = len2 > 0.0 ? std::clamp(((x - ax) * bx + (y - ay) * by) / len2, 0.0, 1.0) : 0.0;
+    const double dx = ax + t * bx - x;
+    const double dy = ay + t * by - y;
+    const double d2 = dx * dx + dy * dy;
+    if (d2 < best2) {
+      best2 = d2;
+      *along = path_s_[s] + t * (path_s_[s + 1] - path_s_[s]);
+    }
+  }
+  *dist = std::sqrt(best2);
+}
+
+// Line 4: constant (vs, wsamp) for `steps` steps of h, midpoint rule on the
+// arc. False when it collides; else what line 8 scores.
+bool DwaPlanner::simulate_arc(const LocalCostmap& costmap, const drivers::Pose2D& pose, double vs, double wsamp,
+                              const ArcSampling& sampling, ArcOutcome* out) const {
+  const int steps = sampling.steps;
+  const double h = sampling.h;
+  double x = pose.x_m;
+  double y = pose.y_m;
+  double th = pose.yaw_rad;
+  std::uint8_t occ = 0;
+  bool tight = false;  // closer than footprint_padding to an obstacle somewhere
+  double path_dist = 0.0;
+  double along = 0.0;
+  // The mid-step heading turns by w h each step: rotate its unit vector.
+  double hc = std::cos(th + 0.5 * wsamp * h);
+  double hs = std::sin(th + 0.5 * wsamp * h);
+  const double rc = std::cos(wsamp * h);
+  const double rs = std::sin(wsamp * h);
+  for (int k = 0; k < steps; ++k) {
+    x += vs * h * hc;
+    y += vs * h * hs;
+    th += wsamp * h;
+    const double nc = hc * rc - hs * rs;
+    hs = hs * rc + hc * rs;
+    hc = nc;
+    const drivers::Pose2D p{x, y, th};
+    if (!tight && costmap.footprint_in_collision(p, config_.footprint_padding_m)) tight = true;
+    if (tight && costmap.footprint_in_collision(p)) return false;
+    const std::uint8_t c = costmap.cost_at(x, y);
+    if (c != kCostNoInformation) occ = std::max(occ, c);
+    if ((k + 1) % sampling.stride == 0 || k + 1 == steps) {
+      double d = 0.0;
+      project_on_path(sampling.last_segment, x, y, &d, &along);
+      path_dist = std::max(path_dist, d);
+    }
+  }
+  out->occ = occ;
+  out->tight = tight;
+  out->path_dist = path_dist;
+  out->along = along;
+  return true;
+}
+
+bool DwaPlanner::sample_arcs(const LocalCostmap& costmap, const drivers::Pose2D& pose, double v, double w,
+                             drivers::TimeNs now, DwaResult* result) {
+  const double dt = config_.controller_period_s;
+  double v_lo = 0.0, v_hi = 0.0;
+  dynamic_window(v, config_.min_vel_x_mps, config_.max_vel_x_mps, config_.acc_lim_x_mps2 * dt, &v_lo, &v_hi);
+  const std::vector<double> ws = angular_samples(w);
+  const int nv = config_.vx_samples;
+  ArcSampling sampling;
+  sampling.steps = std::max(1, static_cast<int>(std::lround(config_.sim_time_s / config_.sim_granularity_s)));
+  sampling.h = config_.sim_time_s / sampling.steps;
+  const double res = costmap.resolution_m();
+  // The stretch of path a trajectory may end near.
+  const double s_hi = path_s_[robot_index_] + config_.max_vel_x_mps * config_.sim_time_s + config_.path_lookahead_m;
+  sampling.last_segment = robot_index_;
+  while (sampling.last_segment + 1 < path_.size() && path_s_[sampling.last_segment] < s_hi) ++sampling.last_segment;
+  const double s_end = path_s_.back();
+  // The path distance is checked every ~0.2 s of the trajectory, not only at
+  // its end (base_local_planner): an arc must not cut a corner the path goes
+  // around, which with a rectangular footprint ends boxed in at the corner.
+  sampling.stride = std::max(1, static_cast<int>(std::lround(0.2 / sampling.h)));
+
+  double best_score = std::numeric_limits<double>::infinity();
+  double best_v = 0.0;
+  double best_w = 0.0;
+  for (int i = 0; i < nv; ++i) {
+    const double vs = nv == 1 ? v_hi : v_hi - (v_hi - v_lo) * i / (nv - 1);
+    for (const double wsamp : ws) {
+      ++result->sampled;
+      ArcOutcome arc;
+      if (!simulate_arc(costmap, pose, vs, wsamp, sampling, &arc)) continue;  // lines 5-6
+      ++result->admissible;
+      // Line 8: off the path, left to go along it (from the end), obstacle
+      // proximity, speed.
+      const double score = config_.path_distance_bias * arc.path_dist / res +
+                           config_.goal_distance_bias * (s_end - arc.along) / res +
+                           config_.occdist_scale * static_cast<double>(arc.occ) +
+                           config_.speed_bias * (1.0 - vs / config_.max_vel_x_mps) + (arc.tight ? kTightPenalty : 0.0);
+      if (score < best_score) {  // line 9; strict: the first of equals wins
+        best_score = score;
+        best_v = vs;
+        best_w = wsamp;
+      }
+    }
+  }
+
+  forward_blocked_ = result->admissible == 0;
+  if (result->admissible == 0) return false;
+  result->command.linear_mps = best_v;
+  result->command.angular_radps = best_w;
+  last_admissible_ = now;
+  keep_best_arc(pose, best_v, best_w, sampling);
+  return true;
+}
+
+void DwaPlanner::keep_best_arc(const drivers::Pose2D& pose, double best_v, double best_w, const ArcSampling& sampling) {
+  const double h = sampling.h;
+  double x = pose.x_m;
+  double y = pose.y_m;
+  double th = pose.yaw_rad;
+  best_trajectory_.reserve(static_cast<std::size_t>(sampling.steps));
+  for (int k = 0; k < sampling.steps; ++k) {
+    const double mid = th + 0.5 * best_w * h;
+    x += best_v * h * std::cos(mid);
+    y += best_v * h * std::sin(mid);
+    th += best_w * h;
+    best_trajectory_.push_back({x, y, th});
+  }
+}
+
+void DwaPlanner::escape_in_place(const LocalCostmap& costmap, const drivers::Pose2D& pose, double v, double w,
+                                 double heading_error, drivers::TimeNs now, DwaResult* result) {
+  const double escape = sign_of(heading_error) * std::max(std::fabs(heading_error), config_.rotate_to_path_threshold_rad);
+  for (const double angle : {escape, -escape, 0.5 * escape, -0.5 * escape, 0.25 * escape, -0.25 * escape}) {
+    ++result->sampled;
+    if (rotate_command(costmap, pose, v, w, angle, &result->command)) {
+      ++result->admissible;
+      if (timed_out(now)) {
+        brake(v, w, &result->command);
+        result->status = DwaResult::Status::kUnreachable;
+      }
+      return;
+    }
+  }
+  brake(v, w, &result->command);
+  if (timed_out(now)) result->status = DwaResult::Status::kUnreachable;
+}
+
+DwaResult DwaPlanner::compute(const LocalCostmap& costmap, const drivers::Pose2D& pose, double v, double w,
+                              const drivers::Pose2D& goal, drivers::TimeNs now) {
+  DwaResult result;
+  result.command.stamp_ns = now;
+  result.command.frame = "base_link";
+  track_goal(goal, now);
   best_trajectory_.clear();
 
   // 1. At the goal position: turn to the goal heading, then stop.
   if (std::hypot(goal.x_m - pose.x_m, goal.y_m - pose.y_m) <= config_.xy_goal_tolerance_m) xy_latched_ = true;
   if (xy_latched_) {
-    const double yaw_error = drivers::wrap_angle(goal.yaw_rad - pose.yaw_rad);
-    if (std::fabs(yaw_error) <= config_.yaw_goal_tolerance_rad) {
-      brake(v, w, &result.command);
-      result.status = DwaResult::Status::kReached;
-      last_admissible_ = now;
-      return result;
-    }
-    // The short way round, else the long way.
-    for (const double angle : {yaw_error, yaw_error - sign_of(yaw_error) * 2.0 * std::numbers::pi}) {
-      ++result.sampled;
-      if (rotate_command(costmap, pose, v, w, angle, &result.command)) {
-        result.admissible = 1;
-        last_admissible_ = now;
-        return result;
-      }
-    }
-    brake(v, w, &result.command);
-    if (timed_out()) result.status = DwaResult::Status::kUnreachable;
+    turn_to_goal_heading(costmap, pose, v, w, goal, now, &result);
     return result;
   }
 
@@ -259,169 +461,14 @@ DwaResult DwaPlanner::compute(const LocalCostmap& costmap, const drivers::Pose2D
 
   // 3. A path behind or beside the robot: turn in place first.
   const double heading_error = heading_error_to_path(pose);
-  rotating_to_path_ = std::fabs(heading_error) >
-                      (rotating_to_path_ ? config_.rotate_to_path_done_rad : config_.rotate_to_path_threshold_rad);
-  if (rotating_to_path_) {
-    result.sampled = 1;
-    if (rotate_command(costmap, pose, v, w, heading_error, &result.command)) {
-      result.admissible = 1;
-      if (!forward_blocked_) last_admissible_ = now;
-      if (timed_out()) {
-        brake(v, w, &result.command);
-        result.status = DwaResult::Status::kUnreachable;
-      }
-      return result;
-    }
-    rotating_to_path_ = false;  // blocked: let the sampled arcs find a way
-  }
+  if (rotate_to_path(costmap, pose, v, w, heading_error, now, &result)) return result;
 
   // 4. Algorithm 3, lines 2-9.
-  const double dt = config_.controller_period_s;
-  double v_lo = 0.0, v_hi = 0.0, w_lo = 0.0, w_hi = 0.0;
-  dynamic_window(v, config_.min_vel_x_mps, config_.max_vel_x_mps, config_.acc_lim_x_mps2 * dt, &v_lo, &v_hi);
-  dynamic_window(w, -config_.max_rotational_vel_radps, config_.max_rotational_vel_radps,
-                 config_.acc_lim_th_radps2 * dt, &w_lo, &w_hi);
-  const int nv = config_.vx_samples;
-  const int nw = config_.vth_samples;
-  std::vector<double> ws(static_cast<std::size_t>(nw));
-  for (int j = 0; j < nw; ++j) ws[j] = nw == 1 ? 0.5 * (w_lo + w_hi) : w_lo + (w_hi - w_lo) * j / (nw - 1);
-  if (w_lo <= 0.0 && w_hi >= 0.0) {
-    std::size_t nearest = 0;
-    for (std::size_t j = 1; j < ws.size(); ++j) {
-      if (std::fabs(ws[j]) < std::fabs(ws[nearest])) nearest = j;
-    }
-    ws[nearest] = 0.0;
-  }
-  const int steps = std::max(1, static_cast<int>(std::lround(config_.sim_time_s / config_.sim_granularity_s)));
-  const double h = config_.sim_time_s / steps;
-  const double res = costmap.resolution_m();
-  // The stretch of path a trajectory may end near.
-  const double s_hi = path_s_[robot_index_] + config_.max_vel_x_mps * config_.sim_time_s + config_.path_lookahead_m;
-  std::size_t last_segment = robot_index_;
-  while (last_segment + 1 < path_.size() && path_s_[last_segment] < s_hi) ++last_segment;
-  const double s_end = path_s_.back();
-
-  // Nearest point of the path stretch to (x, y): its distance and arc length.
-  auto project = [&](double x, double y, double* dist, double* along) {
-    const double rx = path_[robot_index_].x_m - x;
-    const double ry = path_[robot_index_].y_m - y;
-    double best2 = rx * rx + ry * ry;
-    *along = path_s_[robot_index_];
-    for (std::size_t s = robot_index_; s < last_segment; ++s) {
-      const double ax = path_[s].x_m;
-      const double ay = path_[s].y_m;
-      const double bx = path_[s + 1].x_m - ax;
-      const double by = path_[s + 1].y_m - ay;
-      const double len2 = bx * bx + by * by;
-      const double t = len2 > 0.0 ? std::clamp(((x - ax) * bx + (y - ay) * by) / len2, 0.0, 1.0) : 0.0;
-      const double dx = ax + t * bx - x;
-      const double dy = ay + t * by - y;
-      const double d2 = dx * dx + dy * dy;
-      if (d2 < best2) {
-        best2 = d2;
-        *along = path_s_[s] + t * (path_s_[s + 1] - path_s_[s]);
-      }
-    }
-    *dist = std::sqrt(best2);
-  };
-  // The path distance is checked every ~0.2 s of the trajectory, not only at
-  // its end (base_local_planner): an arc must not cut a corner the path goes
-  // around, which with a rectangular footprint ends boxed in at the corner.
-  const int stride = std::max(1, static_cast<int>(std::lround(0.2 / h)));
-
-  double best_score = std::numeric_limits<double>::infinity();
-  double best_v = 0.0;
-  double best_w = 0.0;
-  for (int i = 0; i < nv; ++i) {
-    const double vs = nv == 1 ? v_hi : v_hi - (v_hi - v_lo) * i / (nv - 1);
-    for (const double wsamp : ws) {
-      ++result.sampled;
-      // Line 4: constant (v, w), midpoint rule on the arc.
-      double x = pose.x_m;
-      double y = pose.y_m;
-      double th = pose.yaw_rad;
-      std::uint8_t occ = 0;
-      bool collides = false;
-      bool tight = false;  // closer than footprint_padding to an obstacle somewhere
-      double path_dist = 0.0;
-      double along = 0.0;
-      // The mid-step heading turns by w h each step: rotate its unit vector.
-      double hc = std::cos(th + 0.5 * wsamp * h);
-      double hs = std::sin(th + 0.5 * wsamp * h);
-      const double rc = std::cos(wsamp * h);
-      const double rs = std::sin(wsamp * h);
-      for (int k = 0; k < steps; ++k) {
-        x += vs * h * hc;
-        y += vs * h * hs;
-        th += wsamp * h;
-        const double nc = hc * rc - hs * rs;
-        hs = hs * rc + hc * rs;
-        hc = nc;
-        const drivers::Pose2D p{x, y, th};
-        if (!tight && costmap.footprint_in_collision(p, config_.footprint_padding_m)) tight = true;
-        if (tight && costmap.footprint_in_collision(p)) {
-          collides = true;
-          break;
-        }
-        const std::uint8_t c = costmap.cost_at(x, y);
-        if (c != kCostNoInformation) occ = std::max(occ, c);
-        if ((k + 1) % stride == 0 || k + 1 == steps) {
-          double d = 0.0;
-          project(x, y, &d, &along);
-          path_dist = std::max(path_dist, d);
-        }
-      }
-      if (collides) continue;  // lines 5-6
-      ++result.admissible;
-      // Line 8: off the path, left to go along it (from the end), obstacle
-      // proximity, speed.
-      const double score = config_.path_distance_bias * path_dist / res +
-                           config_.goal_distance_bias * (s_end - along) / res +
-                           config_.occdist_scale * static_cast<double>(occ) +
-                           config_.speed_bias * (1.0 - vs / config_.max_vel_x_mps) + (tight ? kTightPenalty : 0.0);
-      if (score < best_score) {  // line 9; strict: the first of equals wins
-        best_score = score;
-        best_v = vs;
-        best_w = wsamp;
-      }
-    }
-  }
-
-  forward_blocked_ = result.admissible == 0;
-  if (result.admissible > 0) {
-    result.command.linear_mps = best_v;
-    result.command.angular_radps = best_w;
-    last_admissible_ = now;
-    double x = pose.x_m;
-    double y = pose.y_m;
-    double th = pose.yaw_rad;
-    best_trajectory_.reserve(static_cast<std::size_t>(steps));
-    for (int k = 0; k < steps; ++k) {
-      const double mid = th + 0.5 * best_w * h;
-      x += best_v * h * std::cos(mid);
-      y += best_v * h * std::sin(mid);
-      th += best_w * h;
-      best_trajectory_.push_back({x, y, th});
-    }
-    return result;
-  }
+  if (sample_arcs(costmap, pose, v, w, now, &result)) return result;
 
   // 5. Boxed in ahead: turn in place, toward the path's side first, by
   // smaller angles when the larger ones collide; or stop.
-  const double escape = sign_of(heading_error) * std::max(std::fabs(heading_error), config_.rotate_to_path_threshold_rad);
-  for (const double angle : {escape, -escape, 0.5 * escape, -0.5 * escape, 0.25 * escape, -0.25 * escape}) {
-    ++result.sampled;
-    if (rotate_command(costmap, pose, v, w, angle, &result.command)) {
-      ++result.admissible;
-      if (timed_out()) {
-        brake(v, w, &result.command);
-        result.status = DwaResult::Status::kUnreachable;
-      }
-      return result;
-    }
-  }
-  brake(v, w, &result.command);
-  if (timed_out()) result.status = DwaResult::Status::kUnreachable;
+  escape_in_place(costmap, pose, v, w, heading_error, now, &result);
   return result;
 }
 

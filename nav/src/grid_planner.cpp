@@ -37,6 +37,11 @@ bool cell_free(const LocalCostmap& costmap, double x, double y) {
   return costmap.world_to_cell(x, y, &ix, &iy) && costmap.combined_cost(ix, iy) < kCostInscribed;
 }
 
+// Turns `from` to face `to` (unchanged where they coincide).
+void face(drivers::Pose2D* from, const drivers::Pose2D& to) {
+  if (to.x_m != from->x_m || to.y_m != from->y_m) from->yaw_rad = std::atan2(to.y_m - from->y_m, to.x_m - from->x_m);
+}
+
 }  // namespace
 
 GridPlannerConfig load_grid_planner_config(const config::YamlNode& node) {
@@ -113,13 +118,8 @@ std::vector<drivers::Pose2D> GridPlanner::plan(const LocalCostmap& costmap, cons
   if (!costmap.world_to_cell(target.x_m, target.y_m, &gx, &gy)) return {};
 
   const std::vector<std::uint8_t>& cost = costmap.combined_costs();
-  const int nx = costmap.size_x();
-  const int ny = costmap.size_y();
   const auto start_cell = static_cast<std::int32_t>(costmap.index(sx, sy));
   const auto goal_cell = static_cast<std::int32_t>(costmap.index(gx, gy));
-  auto face = [](drivers::Pose2D* from, const drivers::Pose2D& to) {
-    if (to.x_m != from->x_m || to.y_m != from->y_m) from->yaw_rad = std::atan2(to.y_m - from->y_m, to.x_m - from->x_m);
-  };
   if (start_cell == goal_cell) {
     drivers::Pose2D s = start;
     face(&s, target);
@@ -127,10 +127,18 @@ std::vector<drivers::Pose2D> GridPlanner::plan(const LocalCostmap& costmap, cons
   }
   if (cost[goal_cell] >= kCostInscribed) return {};
 
-  const std::size_t cells = cost.size();
+  fill_step_factors(costmap);
+  if (!search(costmap, sx, sy, gx, gy)) return {};
+  return trace_path(costmap, start, target, goal_cell);
+}
+
+void GridPlanner::fill_step_factors(const LocalCostmap& costmap) {
+  const std::vector<std::uint8_t>& cost = costmap.combined_costs();
+  const int nx = costmap.size_x();
+  const int ny = costmap.size_y();
   const double w = config_.inflation_cost_weight;
   const double escape = (1.0 + w + config_.clearance_cost_weight) * config_.escape_cost_factor;
-  step_factor_.resize(cells);
+  step_factor_.resize(cost.size());
   for (int y = 0; y < ny; ++y) {
     for (int x = 0; x < nx; ++x) {
       const std::size_t i = costmap.index(x, y);
@@ -148,6 +156,15 @@ std::vector<drivers::Pose2D> GridPlanner::plan(const LocalCostmap& costmap, cons
       step_factor_[i] = 1.0 + w * static_cast<double>(cost[i]) / 252.0 + config_.clearance_cost_weight * clearance;
     }
   }
+}
+
+bool GridPlanner::search(const LocalCostmap& costmap, int sx, int sy, int gx, int gy) {
+  const std::vector<std::uint8_t>& cost = costmap.combined_costs();
+  const int nx = costmap.size_x();
+  const int ny = costmap.size_y();
+  const auto start_cell = static_cast<std::int32_t>(costmap.index(sx, sy));
+  const auto goal_cell = static_cast<std::int32_t>(costmap.index(gx, gy));
+  const std::size_t cells = cost.size();
   g_.assign(cells, std::numeric_limits<double>::infinity());
   parent_.assign(cells, -1);
   closed_.assign(cells, 0);
@@ -192,8 +209,12 @@ std::vector<drivers::Pose2D> GridPlanner::plan(const LocalCostmap& costmap, cons
       }
     }
   }
-  if (closed_[goal_cell] == 0) return {};
+  return closed_[goal_cell] != 0;
+}
 
+std::vector<drivers::Pose2D> GridPlanner::trace_path(const LocalCostmap& costmap, const drivers::Pose2D& start,
+                                                     const drivers::Pose2D& target, std::int32_t goal_cell) const {
+  const int nx = costmap.size_x();
   std::vector<std::int32_t> chain;
   for (std::int32_t c = goal_cell; c != -1; c = parent_[c]) chain.push_back(c);
   std::reverse(chain.begin(), chain.end());

@@ -153,6 +153,35 @@ class DwaPlanner {
   bool rotate_command(const LocalCostmap& costmap, const drivers::Pose2D& pose, double v, double w, double angle,
                       drivers::VelocityCommand* command);
   void brake(double v, double w, drivers::VelocityCommand* command) const;
+  bool timed_out(drivers::TimeNs now) const;  // no admissible motion for unreachable_timeout
+  void track_goal(const drivers::Pose2D& goal, drivers::TimeNs now);  // a new goal resets
+  // The steps of compute(), numbered as in the header comment.
+  void turn_to_goal_heading(const LocalCostmap& costmap, const drivers::Pose2D& pose, double v, double w,
+                            const drivers::Pose2D& goal, drivers::TimeNs now, DwaResult* result);  // 1
+  bool rotate_to_path(const LocalCostmap& costmap, const drivers::Pose2D& pose, double v, double w,
+                      double heading_error, drivers::TimeNs now, DwaResult* result);  // 3: true if decided
+  bool sample_arcs(const LocalCostmap& costmap, const drivers::Pose2D& pose, double v, double w, drivers::TimeNs now,
+                   DwaResult* result);  // 4: true if an arc is admissible
+  void escape_in_place(const LocalCostmap& costmap, const drivers::Pose2D& pose, double v, double w,
+                       double heading_error, drivers::TimeNs now, DwaResult* result);  // 5
+  // Step 4's parts.
+  struct ArcSampling {
+    int steps = 1;                  // simulation steps per arc
+    double h = 0.0;                 // their length (s)
+    int stride = 1;                 // steps between path-distance checks
+    std::size_t last_segment = 0;   // the path stretch an arc may end near ends here
+  };
+  struct ArcOutcome {
+    std::uint8_t occ = 0;    // highest combined cost under the arc
+    bool tight = false;      // closer than footprint_padding somewhere
+    double path_dist = 0.0;  // largest distance from the path stretch (m)
+    double along = 0.0;      // arc length of the path point nearest the end (m)
+  };
+  std::vector<double> angular_samples(double w) const;
+  void project_on_path(std::size_t last_segment, double x, double y, double* dist, double* along) const;
+  bool simulate_arc(const LocalCostmap& costmap, const drivers::Pose2D& pose, double vs, double wsamp,
+                    const ArcSampling& sampling, ArcOutcome* out) const;
+  void keep_best_arc(const drivers::Pose2D& pose, double best_v, double best_w, const ArcSampling& sampling);
 
   DwaConfig config_;
   GridPlanner planner_;

@@ -80,6 +80,12 @@ class GridPlanner {
   const GridPlannerConfig& config() const { return config_; }
 
  private:
+  void fill_step_factors(const LocalCostmap& costmap);                // step_factor_ per cell
+  bool search(const LocalCostmap& costmap, int sx, int sy, int gx, int gy);  // A*: reached the goal?
+  // The found cells as poses, from the exact start to the exact target.
+  std::vector<drivers::Pose2D> trace_path(const LocalCostmap& costmap, const drivers::Pose2D& start,
+                                          const drivers::Pose2D& target, std::int32_t goal_cell) const;
+
   GridPlannerConfig config_;
   bool last_goal_clamped_ = false;
   std::size_t last_expanded_ = 0;
