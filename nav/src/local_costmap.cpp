@@ -396,6 +396,31 @@ void LocalCostmap::update(const std::vector<Eigen::Vector3f>& points_base, const
     }
   }
 
+  int origin_ix = 0;
+  int origin_iy = 0;
+  mark_and_collect_rays(points_base, sensor_origin_base, odom_pose, &origin_ix, &origin_iy);
+
+  // Clear first, then mark (costmap_2d's updateBounds order), so that a ray
+  // passing through an obstacle seen in the same cloud does not erase it.
+  for (Layer& layer : layers_) {
+    for (const std::int32_t e : layer.ray_ends) {
+      clear_ray(&layer, origin_ix, origin_iy, e % size_x_, e / size_x_);
+      layer.ray_end[static_cast<std::size_t>(e)] = 0;
+    }
+    layer.ray_ends.clear();
+  }
+  for (const auto& [li, cell] : marks_) layers_[li].last_seen[static_cast<std::size_t>(cell)] = stamp_ns;
+  if (config_.footprint_clearing) {
+    for (std::size_t li = 0; li < layers_.size(); ++li) clear_footprint(&layers_[li], config_.layers[li], odom_pose);
+  }
+  recompute_costs();
+  last_update_ns_ = stamp_ns;
+}
+
+void LocalCostmap::mark_and_collect_rays(const std::vector<Eigen::Vector3f>& points_base,
+                                         const Eigen::Vector3f& sensor_origin_base, const drivers::Pose2D& odom_pose,
+                                         int* origin_ix, int* origin_iy) {
+  const double res = config_.resolution_m;
   const drivers::CachedPose2D base_in_odom(odom_pose);
   const double ox = static_cast<double>(sensor_origin_base.x());
   const double oy = static_cast<double>(sensor_origin_base.y());
@@ -403,9 +428,7 @@ void LocalCostmap::update(const std::vector<Eigen::Vector3f>& points_base, const
   // The rays start at the sensor's place on the plane; its height only
   // enters the range.
   const Eigen::Vector2d origin = base_in_odom.apply({ox, oy});
-  int origin_ix = 0;
-  int origin_iy = 0;
-  const bool can_clear = world_to_cell(origin.x(), origin.y(), &origin_ix, &origin_iy);
+  const bool can_clear = world_to_cell(origin.x(), origin.y(), origin_ix, origin_iy);
   const double wx0 = origin_x_m() + kEdgeEps;
   const double wx1 = origin_x_m() + size_x_ * res - kEdgeEps;
   const double wy0 = origin_y_m() + kEdgeEps;
@@ -458,22 +481,6 @@ void LocalCostmap::update(const std::vector<Eigen::Vector3f>& points_base, const
       }
     }
   }
-
-  // Clear first, then mark (costmap_2d's updateBounds order), so that a ray
-  // passing through an obstacle seen in the same cloud does not erase it.
-  for (Layer& layer : layers_) {
-    for (const std::int32_t e : layer.ray_ends) {
-      clear_ray(&layer, origin_ix, origin_iy, e % size_x_, e / size_x_);
-      layer.ray_end[static_cast<std::size_t>(e)] = 0;
-    }
-    layer.ray_ends.clear();
-  }
-  for (const auto& [li, cell] : marks_) layers_[li].last_seen[static_cast<std::size_t>(cell)] = stamp_ns;
-  if (config_.footprint_clearing) {
-    for (std::size_t li = 0; li < layers_.size(); ++li) clear_footprint(&layers_[li], config_.layers[li], odom_pose);
-  }
-  recompute_costs();
-  last_update_ns_ = stamp_ns;
 }
 
 void LocalCostmap::inflate(Layer* layer) {

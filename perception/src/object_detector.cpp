@@ -145,28 +145,18 @@ std::optional<Circle> fit_free_circle(const PointCloud::Ptr& mantle, const Detec
   return circle;
 }
 
-// The upright-cylinder completion of the header.
-std::optional<Circle> fit_upright_cylinder(const PointCloud& cluster, double top_z, double closest_distance,
-                                           const DetectorConfig& c) {
-  PointCloud::Ptr mantle(new PointCloud);
-  for (const auto& p : cluster) {
-    if (static_cast<double>(p.z) < top_z - c.circle_top_band_m) mantle->push_back(p);
-  }
-  if (mantle->size() < 5) return std::nullopt;  // too few to tell a circle from noise
+// The silhouette of a cylinder's mantle: across the line of sight u, v.
+struct Silhouette {
+  Eigen::Vector2d u, v;   // along and across the line of sight to the mantle's mean
+  std::vector<double> b;  // each point's coordinate along v, sorted (m)
+  double g = 0.0;         // lateral sampling step (m)
+};
 
-  // The silhouette: the mantle across the line of sight, b, and along it, a.
-  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
-  for (const auto& p : *mantle) mean += Eigen::Vector2d(p.x, p.y);
-  mean /= static_cast<double>(mantle->size());
-  if (mean.norm() < 1e-6) return std::nullopt;
-  const Eigen::Vector2d u = mean.normalized(), v(-u.y(), u.x());
-  std::vector<double> b;
-  b.reserve(mantle->size());
-  for (const auto& p : *mantle) b.push_back(Eigen::Vector2d(p.x, p.y).dot(v));
-  std::sort(b.begin(), b.end());
-  // Lateral sampling step g: the gap between the columns the sensor's beams
-  // or pixels put on the object (points closer than circle_inlier are one
-  // column: repeated scans of one beam, or a densely sampled surface).
+// Lateral sampling step g of sorted b: the gap between the columns the
+// sensor's beams or pixels put on the object (points closer than
+// circle_inlier are one column: repeated scans of one beam, or a densely
+// sampled surface).
+double lateral_step(const std::vector<double>& b, const DetectorConfig& c) {
   std::vector<double> column_centres;
   for (std::size_t i = 0; i < b.size();) {
     std::size_t j = i + 1;
@@ -182,68 +172,85 @@ std::optional<Circle> fit_upright_cylinder(const PointCloud& cluster, double top
     std::nth_element(gaps.begin(), gaps.begin() + static_cast<std::ptrdiff_t>(gaps.size() / 2), gaps.end());
     g = gaps[gaps.size() / 2];
   }
-  const bool coarse = g > c.circle_inlier_m;
+  return g;
+}
 
-  // A convex object is seen from outside: its axis is farther away than its
-  // nearest visible point. A circle bulging toward the robot is a concave
-  // surface (a corner, the inside of a bowl), not a cylinder.
-  const auto behind = [&](const Circle& circle) { return circle.centre.norm() > closest_distance; };
+// The mantle across the line of sight, b, and along it, a; none when the
+// mantle's mean is at the sensor.
+std::optional<Silhouette> silhouette_of(const PointCloud& mantle, const DetectorConfig& c) {
+  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+  for (const auto& p : mantle) mean += Eigen::Vector2d(p.x, p.y);
+  mean /= static_cast<double>(mantle.size());
+  if (mean.norm() < 1e-6) return std::nullopt;
+  Silhouette s;
+  s.u = mean.normalized();
+  s.v = Eigen::Vector2d(-s.u.y(), s.u.x());
+  s.b.reserve(mantle.size());
+  for (const auto& p : mantle) s.b.push_back(Eigen::Vector2d(p.x, p.y).dot(s.v));
+  std::sort(s.b.begin(), s.b.end());
+  s.g = lateral_step(s.b, c);
+  return s;
+}
 
-  // Fine lateral sampling: the free circle decides.
-  if (!coarse) {
-    std::optional<Circle> free = fit_free_circle(mantle, c);
-    if (free && !behind(*free)) free.reset();
-    return free;
-  }
+struct CircleHypothesis {
+  Circle circle;
+  double rss;  // depth_residual_sum_of_squares
+};
 
-  // Coarse sampling (a laser's beams, centimetres apart): between
-  // neighbouring beams the mantle's sagitta is about the range noise, so the
-  // points alone do not determine the radius (the free fit's comes out
-  // anywhere from 2 to 7 cm for a 3.3 cm can). The silhouette bounds it: the
-  // true edges lie up to one step g beyond the outermost columns, e_l and e_r
-  // in [0, g], so r = (extent + e_l + e_r) / 2 and the lateral centre
-  // b_c = (b_min - e_l + b_max + e_r) / 2. Over that uniform prior the depth
-  // profile weighs each (e_l, e_r) by its Gaussian likelihood (the axis's
-  // depth given r, b_c in closed form: each point puts it
-  // sqrt(r^2 - (b - b_c)^2) behind itself), with the noise estimated from
-  // the best hypothesis; the circle is the posterior mean. With an
-  // uninformative profile that is the silhouette's middle, with a clear one
-  // the profile's fit.
+// The silhouette's circles on a grid of edge offsets e_l, e_r in [0, g] (see
+// fit_coarse_circle), within the radius range.
+std::vector<CircleHypothesis> silhouette_hypotheses(const PointCloud& mantle, const Silhouette& s, const DetectorConfig& c) {
   constexpr int kSteps = 16;
-  struct Hypothesis {
-    Circle circle;
-    double rss;
-  };
-  std::vector<Hypothesis> hypotheses;
+  const std::vector<double>& b = s.b;
+  const double g = s.g;
+  std::vector<CircleHypothesis> hypotheses;
   hypotheses.reserve((kSteps + 1) * (kSteps + 1));
   const double extent = b.back() - b.front();
   for (int i = 0; i <= kSteps; ++i) {
     for (int j = 0; j <= kSteps; ++j) {
       const double e_l = g * i / kSteps, e_r = g * j / kSteps;
-      Hypothesis h;
+      CircleHypothesis h;
       h.circle.from_silhouette = true;
       h.circle.radius = 0.5 * (extent + e_l + e_r);
       if (h.circle.radius < c.circle_min_radius_m || h.circle.radius > c.circle_max_radius_m) continue;
       const double b_c = 0.5 * (b.front() - e_l + b.back() + e_r);
       double a_c = 0.0;
-      for (const auto& p : *mantle) {
+      for (const auto& p : mantle) {
         const Eigen::Vector2d q(p.x, p.y);
-        const double db = q.dot(v) - b_c;
-        a_c += q.dot(u) + std::sqrt(std::max(0.0, h.circle.radius * h.circle.radius - db * db));
+        const double db = q.dot(s.v) - b_c;
+        a_c += q.dot(s.u) + std::sqrt(std::max(0.0, h.circle.radius * h.circle.radius - db * db));
       }
-      a_c /= static_cast<double>(mantle->size());
-      h.circle.centre = a_c * u + b_c * v;
-      h.rss = depth_residual_sum_of_squares(*mantle, h.circle, u, v);
+      a_c /= static_cast<double>(mantle.size());
+      h.circle.centre = a_c * s.u + b_c * s.v;
+      h.rss = depth_residual_sum_of_squares(mantle, h.circle, s.u, s.v);
       hypotheses.push_back(h);
     }
   }
+  return hypotheses;
+}
+
+// Coarse sampling (a laser's beams, centimetres apart): between
+// neighbouring beams the mantle's sagitta is about the range noise, so the
+// points alone do not determine the radius (the free fit's comes out
+// anywhere from 2 to 7 cm for a 3.3 cm can). The silhouette bounds it: the
+// true edges lie up to one step g beyond the outermost columns, e_l and e_r
+// in [0, g], so r = (extent + e_l + e_r) / 2 and the lateral centre
+// b_c = (b_min - e_l + b_max + e_r) / 2. Over that uniform prior the depth
+// profile weighs each (e_l, e_r) by its Gaussian likelihood (the axis's
+// depth given r, b_c in closed form: each point puts it
+// sqrt(r^2 - (b - b_c)^2) behind itself), with the noise estimated from
+// the best hypothesis; the circle is the posterior mean. With an
+// uninformative profile that is the silhouette's middle, with a clear one
+// the profile's fit. None when it does not fit the mantle.
+std::optional<Circle> fit_coarse_circle(const PointCloud& mantle, const Silhouette& s, const DetectorConfig& c) {
+  const std::vector<CircleHypothesis> hypotheses = silhouette_hypotheses(mantle, s, c);
   if (hypotheses.empty()) return std::nullopt;
   double best = std::numeric_limits<double>::infinity();
   for (const auto& h : hypotheses) best = std::min(best, h.rss);
   // Noise from the best hypothesis (2 fitted parameters and the axis's
   // depth), at least 1 mm so that exact data do not make the weights a spike
   // on the grid.
-  const double variance = std::max(best / static_cast<double>(mantle->size() - 3), 1e-6);
+  const double variance = std::max(best / static_cast<double>(mantle.size() - 3), 1e-6);
   Circle circle;
   circle.from_silhouette = true;
   double weight_sum = 0.0;
@@ -256,14 +263,42 @@ std::optional<Circle> fit_upright_cylinder(const PointCloud& cluster, double top
   circle.centre /= weight_sum;
   circle.radius /= weight_sum;
   std::size_t fitting = 0;
-  for (const auto& p : *mantle) {
-    if (std::fabs(depth_residual(p, circle, u, v)) <= c.circle_silhouette_tolerance_m) ++fitting;
+  for (const auto& p : mantle) {
+    if (std::fabs(depth_residual(p, circle, s.u, s.v)) <= c.circle_silhouette_tolerance_m) ++fitting;
   }
   // Not a compact round-ish object otherwise: an edge, a corner, two objects.
-  if (static_cast<double>(fitting) < c.circle_min_inlier_fraction * static_cast<double>(mantle->size())) {
+  if (static_cast<double>(fitting) < c.circle_min_inlier_fraction * static_cast<double>(mantle.size())) {
     return std::nullopt;
   }
-  if (!behind(circle)) return std::nullopt;
+  return circle;
+}
+
+// The upright-cylinder completion of the header.
+std::optional<Circle> fit_upright_cylinder(const PointCloud& cluster, double top_z, double closest_distance,
+                                           const DetectorConfig& c) {
+  PointCloud::Ptr mantle(new PointCloud);
+  for (const auto& p : cluster) {
+    if (static_cast<double>(p.z) < top_z - c.circle_top_band_m) mantle->push_back(p);
+  }
+  if (mantle->size() < 5) return std::nullopt;  // too few to tell a circle from noise
+
+  const std::optional<Silhouette> silhouette = silhouette_of(*mantle, c);
+  if (!silhouette) return std::nullopt;
+  const bool coarse = silhouette->g > c.circle_inlier_m;
+
+  // A convex object is seen from outside: its axis is farther away than its
+  // nearest visible point. A circle bulging toward the robot is a concave
+  // surface (a corner, the inside of a bowl), not a cylinder.
+  const auto behind = [&](const Circle& circle) { return circle.centre.norm() > closest_distance; };
+
+  // Fine lateral sampling: the free circle decides.
+  if (!coarse) {
+    std::optional<Circle> free = fit_free_circle(mantle, c);
+    if (free && !behind(*free)) free.reset();
+    return free;
+  }
+  std::optional<Circle> circle = fit_coarse_circle(*mantle, *silhouette, c);
+  if (circle && !behind(*circle)) return std::nullopt;
   return circle;
 }
 
@@ -309,18 +344,16 @@ DetectorConfig load_detector_config(const config::YamlNode& n) {
   return c;
 }
 
-std::vector<DetectedObject> detect_objects(const pcl::PointCloud<pcl::PointXYZRGB>& input, const DetectorConfig& c) {
-  std::vector<DetectedObject> objects;
-  Floor floor;
-  const PointCloud::Ptr above = remove_floor(borrow(input), c, &floor);
-  if (above->empty()) return objects;
+namespace {
 
-  // Step 2: "clusters of unconnected points are extracted ... using the
-  // euclidean cluster extraction method". k accumulated clouds repeat the
-  // same surfaces k times and a stereo surface has a point every few
-  // millimetres, so the extraction runs on one mean point per voxel (its
-  // radius queries, not the points, are the cost); each cluster is then
-  // measured on all of its points, the point-count range included.
+// Step 2: "clusters of unconnected points are extracted ... using the
+// euclidean cluster extraction method". k accumulated clouds repeat the
+// same surfaces k times and a stereo surface has a point every few
+// millimetres, so the extraction runs on one mean point per voxel (its
+// radius queries, not the points, are the cost); each cluster is then
+// measured on all of its points, the point-count range included. Returns
+// each cluster's indices into `above`.
+std::vector<pcl::Indices> cluster_members(const PointCloud::Ptr& above, const DetectorConfig& c) {
   std::optional<detail::SparseVoxels> voxels;
   PointCloud::ConstPtr nodes = above;
   if (c.voxel_leaf_m > 0.0) {
@@ -349,52 +382,67 @@ std::vector<DetectedObject> detect_objects(const pcl::PointCloud<pcl::PointXYZRG
     const int l = label[voxels ? voxels->voxel_of()[i] : i];
     if (l >= 0) members[static_cast<std::size_t>(l)].push_back(static_cast<pcl::index_t>(i));
   }
+  return members;
+}
+
+// Steps 3 and 4 for one cluster: its object, completed, if its size fits.
+std::optional<DetectedObject> measure_cluster(const PointCloud& cluster, const Floor& floor, const DetectorConfig& c) {
+  // Step 3 (lines 6-20): the cluster's closest point and its box.
+  Point lo, hi;
+  pcl::getMinMax3D(cluster, lo, hi);
+  DetectedObject o;
+  o.min = lo.getVector3fMap().cast<double>();
+  o.max = hi.getVector3fMap().cast<double>();
+  if (((o.max - o.min).array() > c.max_size_m.array()).any()) {
+    return std::nullopt;  // larger than any object already (walls, furniture): skip the fit
+  }
+  Eigen::Vector4f centroid = Eigen::Vector4f::Zero();
+  pcl::compute3DCentroid(cluster, centroid);
+  o.centroid = centroid.head<3>().cast<double>();
+  o.points = cluster.size();
+  o.closest_distance_m = std::numeric_limits<double>::infinity();
+  for (const auto& p : cluster) {
+    o.closest_distance_m = std::min(o.closest_distance_m, std::hypot(static_cast<double>(p.x), static_cast<double>(p.y)));
+  }
+
+  // Completions (header comment).
+  if (c.extend_to_floor && floor.known) {
+    const double floor_z = floor.height_at(o.centroid.x(), o.centroid.y());
+    if (o.min.z() <= floor_z + c.floor_tolerance_m + c.cluster_tolerance_m) o.min.z() = floor_z;
+  }
+  if (c.complete_upright_cylinders) {
+    if (const auto circle = fit_upright_cylinder(cluster, o.max.z(), o.closest_distance_m, c)) {
+      o.cylinder_fit = true;
+      o.radius_from_silhouette = circle->from_silhouette;
+      o.radius_m = circle->radius;
+      o.min.head<2>() = circle->centre.array() - circle->radius;
+      o.max.head<2>() = circle->centre.array() + circle->radius;
+      o.centroid.head<2>() = circle->centre;
+      o.centroid.z() = 0.5 * (o.min.z() + o.max.z());
+    }
+  }
+  // Step 4 (line 21): the object's size within the user's range.
+  if (!size_fits(o.max - o.min, c)) return std::nullopt;
+  return o;
+}
+
+}  // namespace
+
+std::vector<DetectedObject> detect_objects(const pcl::PointCloud<pcl::PointXYZRGB>& input, const DetectorConfig& c) {
+  std::vector<DetectedObject> objects;
+  Floor floor;
+  const PointCloud::Ptr above = remove_floor(borrow(input), c, &floor);
+  if (above->empty()) return objects;
 
   PointCloud cluster;
-  for (const pcl::Indices& indices : members) {
+  for (const pcl::Indices& indices : cluster_members(above, c)) {
     if (indices.size() < static_cast<std::size_t>(c.min_cluster_points) ||
         indices.size() > static_cast<std::size_t>(c.max_cluster_points)) {
       continue;  // noise, or more than any object
     }
-    // Step 3 (lines 6-20): the cluster's points, its closest point, its box.
     cluster.clear();
     for (const auto i : indices) cluster.push_back((*above)[static_cast<std::size_t>(i)]);
-    Point lo, hi;
-    pcl::getMinMax3D(cluster, lo, hi);
-    DetectedObject o;
-    o.min = lo.getVector3fMap().cast<double>();
-    o.max = hi.getVector3fMap().cast<double>();
-    if (((o.max - o.min).array() > c.max_size_m.array()).any()) {
-      continue;  // larger than any object already (walls, furniture): skip the fit
-    }
-    Eigen::Vector4f centroid = Eigen::Vector4f::Zero();
-    pcl::compute3DCentroid(cluster, centroid);
-    o.centroid = centroid.head<3>().cast<double>();
-    o.points = cluster.size();
-    o.closest_distance_m = std::numeric_limits<double>::infinity();
-    for (const auto& p : cluster) {
-      o.closest_distance_m = std::min(o.closest_distance_m, std::hypot(static_cast<double>(p.x), static_cast<double>(p.y)));
-    }
-
-    // Completions (header comment).
-    if (c.extend_to_floor && floor.known) {
-      const double floor_z = floor.height_at(o.centroid.x(), o.centroid.y());
-      if (o.min.z() <= floor_z + c.floor_tolerance_m + c.cluster_tolerance_m) o.min.z() = floor_z;
-    }
-    if (c.complete_upright_cylinders) {
-      if (const auto circle = fit_upright_cylinder(cluster, o.max.z(), o.closest_distance_m, c)) {
-        o.cylinder_fit = true;
-        o.radius_from_silhouette = circle->from_silhouette;
-        o.radius_m = circle->radius;
-        o.min.head<2>() = circle->centre.array() - circle->radius;
-        o.max.head<2>() = circle->centre.array() + circle->radius;
-        o.centroid.head<2>() = circle->centre;
-        o.centroid.z() = 0.5 * (o.min.z() + o.max.z());
-      }
-    }
-    // Step 4 (line 21): the object's size within the user's range.
-    if (!size_fits(o.max - o.min, c)) continue;
-    objects.push_back(o);
+    if (const std::optional<DetectedObject> o = measure_cluster(cluster, floor, c)) objects.push_back(*o);
   }
   std::stable_sort(objects.begin(), objects.end(), [](const DetectedObject& a, const DetectedObject& b) {
     return a.closest_distance_m < b.closest_distance_m;

@@ -169,6 +169,11 @@ class LocalCostmap {
   void shift_to(std::int64_t origin_cx, std::int64_t origin_cy);
   void recompute_costs();
   void inflate(Layer* layer);
+  // One cloud's marks (into marks_) and its rays' end cells (into each
+  // layer's ray_ends); the sensor's cell into origin_ix, origin_iy when it
+  // is inside the window (else no rays).
+  void mark_and_collect_rays(const std::vector<Eigen::Vector3f>& points_base, const Eigen::Vector3f& sensor_origin_base,
+                             const drivers::Pose2D& odom_pose, int* origin_ix, int* origin_iy);
   void clear_ray(Layer* layer, int x0, int y0, int x1, int y1);
   bool polygon_hits_lethal(const Layer& layer, const Eigen::Vector2d* polygon, std::size_t n) const;
   int quick_collision_test(const Layer& layer, std::ptrdiff_t cell, double padding_m) const;
