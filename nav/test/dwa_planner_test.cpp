@@ -40,13 +40,9 @@ void add_ring(World* world, double radius, double z) {
 
 std::vector<Eigen::Vector3f> seen_from(const World& world, const Pose2D& pose) {
   std::vector<Eigen::Vector3f> cloud;
-  const double c = std::cos(pose.yaw_rad);
-  const double s = std::sin(pose.yaw_rad);
   for (const auto& p : world) {
-    const double dx = p.x() - pose.x_m;
-    const double dy = p.y() - pose.y_m;
-    cloud.emplace_back(static_cast<float>(c * dx + s * dy), static_cast<float>(-s * dx + c * dy),
-                       static_cast<float>(p.z()));
+    const Eigen::Vector2d q = drivers::apply_inverse(pose, {p.x(), p.y()});
+    cloud.emplace_back(static_cast<float>(q.x()), static_cast<float>(q.y()), static_cast<float>(p.z()));
   }
   return cloud;
 }

@@ -301,10 +301,11 @@ TEST(LocalCostmap, FootprintCheckMatchesBruteForce) {
     for (std::size_t l = 0; l < map.layer_count(); ++l) {
       const auto& fp = map.layer(l).footprint;  // axis-aligned rectangles here
       const double x0 = fp[0].x() - grow, x1 = fp[2].x() + grow, y0 = fp[0].y() - grow, y1 = fp[2].y() + grow;
-      const double c = std::cos(pose.yaw_rad), s = std::sin(pose.yaw_rad);
+      const drivers::CachedPose2D base_in_odom(pose);
       for (double x = x0; x <= x1 + 1e-12; x += 0.0025) {
         for (double y = y0; y <= y1 + 1e-12; y += 0.0025) {
-          if (map.layer_cost_at(l, pose.x_m + c * x - s * y, pose.y_m + s * x + c * y) == kCostLethal) return true;
+          const Eigen::Vector2d q = base_in_odom.apply({x, y});
+          if (map.layer_cost_at(l, q.x(), q.y()) == kCostLethal) return true;
         }
       }
     }
