@@ -230,7 +230,7 @@ void load_assertions(const config::YamlNode& root, const std::vector<std::string
   }
   s->end_on_goal = root.boolean_or("end_on_goal", false);
   if (s->end_on_goal && std::none_of(s->assertions.begin(), s->assertions.end(), [](const Assertion& a) {
-        return std::holds_alternative<ReachesGoal>(a.check);
+        return std::any_cast<ReachesGoal>(&a.check) != nullptr;
       })) {
     root["end_on_goal"].fail("a reaches_goal assertion to end on");
   }

@@ -71,8 +71,8 @@ assertions:
   ASSERT_EQ(s.assertions.size(), 15u);
   EXPECT_EQ(s.assertions[0].kind, "no_contact");
   EXPECT_EQ(s.assertions[0].line, 10);
-  EXPECT_EQ(std::get<ReachesGoal>(s.assertions[7].check).within_ns, 5 * drivers::kNsPerSecond);
-  EXPECT_FALSE(std::get<Visible>(s.assertions[11].check).visible);
+  EXPECT_EQ(std::any_cast<const ReachesGoal&>(s.assertions[7].check).within_ns, 5 * drivers::kNsPerSecond);
+  EXPECT_FALSE(std::any_cast<const Visible&>(s.assertions[11].check).visible);
   EXPECT_EQ(s.snapshots[1].on_event, "go");
   EXPECT_EQ(s.floors, std::vector<std::string>{"floor"});
 }

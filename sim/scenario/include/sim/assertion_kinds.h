@@ -20,12 +20,13 @@ struct AssertionInput {
 };
 
 // One kind of assertion: its YAML key, how it loads, how it is judged.
-// Adding a kind is one file in src/judges/ and one row of the table.
+// Adding a kind is one file in src/judges/ (its parameters, loader and
+// judge) and one row of the table in src/assertion_kinds.cpp.
 struct AssertionKind {
   std::string_view name;
   // @throws config::LoadError naming the field and what was expected.
   AssertionCheck (*load)(const AssertionInput& in);
-  // @pre assertion.check holds this kind's alternative. @throws config::LoadError (see Judge).
+  // @pre assertion.check holds what this kind's load returned. @throws config::LoadError (see Judge).
   std::unique_ptr<Judge> (*make_judge)(const Assertion& assertion, const JudgeContext& context);
 };
 

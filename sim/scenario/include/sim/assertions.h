@@ -1,7 +1,7 @@
 #pragma once
 #include <Eigen/Geometry>
 #include <string>
-#include <variant>
+#include <any>
 #include <vector>
 
 #include "drivers/pose2d.h"
@@ -87,8 +87,11 @@ struct Moved {
   double min_distance_m = 0.05;  // (m)
 };
 
-using AssertionCheck = std::variant<NoContact, Touches, MinClearance, NeverFalls, StopsBeforeEdge, PassesUnder, ReachesGoal,
-                                    Detects, ObstacleAt, Visible, FinalPoseIn, NeverEnters, Moved>;
+// A kind's parameters, as its loader returns them (one of the structs above,
+// or a struct a new kind keeps in its own file in src/judges/): read with
+// std::any_cast<const T&>. Type-erased so that adding a kind touches no list
+// of all kinds but the table (assertion_kinds.cpp).
+using AssertionCheck = std::any;
 
 struct Assertion {
   std::string kind;  // the YAML key: no_contact, min_clearance, ...

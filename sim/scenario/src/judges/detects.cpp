@@ -56,7 +56,7 @@ AssertionCheck load(const AssertionInput& in) {
 }
 
 std::unique_ptr<Judge> make(const Assertion& a, const JudgeContext& context) {
-  return std::make_unique<DetectsJudge>(std::get<Detects>(a.check), context);
+  return std::make_unique<DetectsJudge>(std::any_cast<const Detects&>(a.check), context);
 }
 
 }  // namespace

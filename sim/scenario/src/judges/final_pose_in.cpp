@@ -34,7 +34,7 @@ AssertionCheck load(const AssertionInput& in) {
 }
 
 std::unique_ptr<Judge> make(const Assertion& a, const JudgeContext& context) {
-  return std::make_unique<FinalPoseInJudge>(std::get<FinalPoseIn>(a.check), context);
+  return std::make_unique<FinalPoseInJudge>(std::any_cast<const FinalPoseIn&>(a.check), context);
 }
 
 }  // namespace

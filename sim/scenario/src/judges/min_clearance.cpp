@@ -36,7 +36,7 @@ AssertionCheck load(const AssertionInput& in) {
 }
 
 std::unique_ptr<Judge> make(const Assertion& a, const JudgeContext& context) {
-  return std::make_unique<MinClearanceJudge>(std::get<MinClearance>(a.check), context);
+  return std::make_unique<MinClearanceJudge>(std::any_cast<const MinClearance&>(a.check), context);
 }
 
 }  // namespace

@@ -36,7 +36,7 @@ AssertionCheck load(const AssertionInput& in) {
 }
 
 std::unique_ptr<Judge> make(const Assertion& a, const JudgeContext& context) {
-  return std::make_unique<NeverEntersJudge>(std::get<NeverEnters>(a.check), context);
+  return std::make_unique<NeverEntersJudge>(std::any_cast<const NeverEnters&>(a.check), context);
 }
 
 }  // namespace

@@ -31,7 +31,7 @@ AssertionCheck load(const AssertionInput& in) {
 }
 
 std::unique_ptr<Judge> make(const Assertion& a, const JudgeContext& context) {
-  return std::make_unique<NeverFallsJudge>(std::get<NeverFalls>(a.check), context);
+  return std::make_unique<NeverFallsJudge>(std::any_cast<const NeverFalls&>(a.check), context);
 }
 
 }  // namespace

@@ -40,7 +40,7 @@ AssertionCheck load(const AssertionInput& in) {
 }
 
 std::unique_ptr<Judge> make(const Assertion& a, const JudgeContext& context) {
-  return std::make_unique<NoContactJudge>(std::get<NoContact>(a.check), context);
+  return std::make_unique<NoContactJudge>(std::any_cast<const NoContact&>(a.check), context);
 }
 
 }  // namespace

@@ -53,7 +53,7 @@ AssertionCheck load(const AssertionInput& in) {
 }
 
 std::unique_ptr<Judge> make(const Assertion& a, const JudgeContext& context) {
-  return std::make_unique<ObstacleAtJudge>(std::get<ObstacleAt>(a.check), context);
+  return std::make_unique<ObstacleAtJudge>(std::any_cast<const ObstacleAt&>(a.check), context);
 }
 
 }  // namespace

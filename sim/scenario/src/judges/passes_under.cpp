@@ -36,7 +36,7 @@ AssertionCheck load(const AssertionInput& in) {
 }
 
 std::unique_ptr<Judge> make(const Assertion& a, const JudgeContext& context) {
-  return std::make_unique<PassesUnderJudge>(std::get<PassesUnder>(a.check), context);
+  return std::make_unique<PassesUnderJudge>(std::any_cast<const PassesUnder&>(a.check), context);
 }
 
 }  // namespace

@@ -54,7 +54,7 @@ AssertionCheck load(const AssertionInput& in) {
   return c;
 }
 
-std::unique_ptr<Judge> make(const Assertion& a, const JudgeContext&) { return std::make_unique<ReachesGoalJudge>(std::get<ReachesGoal>(a.check)); }
+std::unique_ptr<Judge> make(const Assertion& a, const JudgeContext&) { return std::make_unique<ReachesGoalJudge>(std::any_cast<const ReachesGoal&>(a.check)); }
 
 }  // namespace
 

@@ -38,7 +38,7 @@ class StopsBeforeEdgeJudge : public Judge {
  public:
   // The robot's side of the edge at the start is the near side.
   StopsBeforeEdgeJudge(const Assertion& a, const JudgeContext& context)
-      : check_(std::get<StopsBeforeEdge>(a.check)), world_(context.world), start_(world_.robot_state().pose.translation()) {
+      : check_(std::any_cast<const StopsBeforeEdge&>(a.check)), world_(context.world), start_(world_.robot_state().pose.translation()) {
     const EdgeFrame f(check_, start_.head<2>());
     if (std::fabs(f.distance(start_.head<2>())) < 1e-3) {
       throw config::LoadError(context.scenario.source.string(), a.line, "stops_before_edge", "an edge the robot does not start on");

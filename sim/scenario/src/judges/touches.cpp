@@ -31,7 +31,7 @@ AssertionCheck load(const AssertionInput& in) {
   return Touches{fields::body_list(in.value["any_of"], in.bodies)};
 }
 
-std::unique_ptr<Judge> make(const Assertion& a, const JudgeContext&) { return std::make_unique<TouchesJudge>(std::get<Touches>(a.check)); }
+std::unique_ptr<Judge> make(const Assertion& a, const JudgeContext&) { return std::make_unique<TouchesJudge>(std::any_cast<const Touches&>(a.check)); }
 
 }  // namespace
 

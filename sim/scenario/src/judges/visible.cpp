@@ -8,7 +8,7 @@ namespace {
 
 class VisibleJudge : public Judge {
  public:
-  VisibleJudge(const Assertion& a, const JudgeContext& context) : check_(std::get<Visible>(a.check)), line_(a.line), hooks_(context.hooks) {}
+  VisibleJudge(const Assertion& a, const JudgeContext& context) : check_(std::any_cast<const Visible&>(a.check)), line_(a.line), hooks_(context.hooks) {}
 
   void on_poll(const PollInfo& poll, Verdict& verdict) override {
     const Visible& v = check_;
