@@ -145,7 +145,7 @@ void BM_Cloud_VoxelAndIcpOnePast(benchmark::State& state) {
   const Cloud::Ptr past_voxels = fusion.downsample(*fused(0));
   const Cloud::Ptr current = fused(1);
   const Eigen::Isometry3d guess =
-      perception::pose_to_isometry(in.odometry[1]).inverse() * perception::pose_to_isometry(in.odometry[0]);
+      drivers::to_isometry(in.odometry[1]).inverse() * drivers::to_isometry(in.odometry[0]);
   perception::Registration r;
   std::size_t voxels = 0;
   for (auto _ : state) {

@@ -186,9 +186,4 @@ class CloudFusion {
   FusionStats stats_;
 };
 
-// base_link in odom as a 3D isometry (a rotation about z): drivers'
-// to_isometry. Kept for bench/perception_cloud_bench.cpp; new code calls
-// drivers::to_isometry.
-inline Eigen::Isometry3d pose_to_isometry(const drivers::Pose2D& pose) { return drivers::to_isometry(pose); }
-
 }  // namespace perception
