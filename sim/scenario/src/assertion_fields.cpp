@@ -39,6 +39,13 @@ Eigen::Vector2d point2(const config::YamlNode& node) {
   return {v[0], v[1]};
 }
 
+void box2(const config::YamlNode& node, Eigen::Vector2d* min, Eigen::Vector2d* max) {
+  node.allow_only({"min", "max"});
+  *min = point2(node["min"]);
+  *max = point2(node["max"]);
+  if ((max->array() <= min->array()).any()) node["max"].fail("a corner above and right of 'min'");
+}
+
 drivers::TimeNs time_of(const config::YamlNode& node, drivers::TimeNs duration_ns) {
   const drivers::TimeNs t = drivers::seconds_to_ns(node.number(0.0, kMaxTime, "s"));
   if (t > duration_ns) node.fail("a time within the scenario's duration (" + std::to_string(drivers::ns_to_seconds(duration_ns)) + " s)");

@@ -20,6 +20,9 @@ std::string body_name(const config::YamlNode& node, const std::vector<std::strin
 std::vector<std::string> body_list(const config::YamlNode& node, const std::vector<std::string>& bodies);
 // [x, y] in the world (m).
 Eigen::Vector2d point2(const config::YamlNode& node);
+// An axis-aligned box {min: [x, y], max: [x, y]} in the world (m), max
+// above and right of min.
+void box2(const config::YamlNode& node, Eigen::Vector2d* min, Eigen::Vector2d* max);
 // A time in seconds, within the scenario's duration (ns).
 drivers::TimeNs time_of(const config::YamlNode& node, drivers::TimeNs duration_ns);
 // A mapping with only `keys`, or an empty value ("no_contact:" and "no_contact: {}" alike).

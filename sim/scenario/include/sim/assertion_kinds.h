@@ -30,6 +30,13 @@ struct AssertionKind {
   std::unique_ptr<Judge> (*make_judge)(const Assertion& assertion, const JudgeContext& context);
 };
 
+// make_judge for the common case: a judge built from its kind's parameters
+// (what load returned) and the context.
+template <class JudgeT, class Params>
+std::unique_ptr<Judge> make_judge_from(const Assertion& assertion, const JudgeContext& context) {
+  return std::make_unique<JudgeT>(std::any_cast<const Params&>(assertion.check), context);
+}
+
 // Every kind, in the order messages list them.
 const std::vector<AssertionKind>& assertion_kinds();
 // The kind whose key is `name`; null when there is none.

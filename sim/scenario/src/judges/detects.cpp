@@ -55,12 +55,8 @@ AssertionCheck load(const AssertionInput& in) {
   return c;
 }
 
-std::unique_ptr<Judge> make(const Assertion& a, const JudgeContext& context) {
-  return std::make_unique<DetectsJudge>(std::any_cast<const Detects&>(a.check), context);
-}
-
 }  // namespace
 
-AssertionKind detects_kind() { return {"detects", load, make}; }
+AssertionKind detects_kind() { return {"detects", load, make_judge_from<DetectsJudge, Detects>}; }
 
 }  // namespace sim

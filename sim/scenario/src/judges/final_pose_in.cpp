@@ -27,18 +27,13 @@ class FinalPoseInJudge : public Judge {
 };
 
 AssertionCheck load(const AssertionInput& in) {
-  in.value.allow_only({"min", "max"});
-  FinalPoseIn c{fields::point2(in.value["min"]), fields::point2(in.value["max"])};
-  if ((c.max.array() <= c.min.array()).any()) in.value["max"].fail("a corner above and right of 'min'");
+  FinalPoseIn c;
+  fields::box2(in.value, &c.min, &c.max);
   return c;
-}
-
-std::unique_ptr<Judge> make(const Assertion& a, const JudgeContext& context) {
-  return std::make_unique<FinalPoseInJudge>(std::any_cast<const FinalPoseIn&>(a.check), context);
 }
 
 }  // namespace
 
-AssertionKind final_pose_in_kind() { return {"final_pose_in", load, make}; }
+AssertionKind final_pose_in_kind() { return {"final_pose_in", load, make_judge_from<FinalPoseInJudge, FinalPoseIn>}; }
 
 }  // namespace sim

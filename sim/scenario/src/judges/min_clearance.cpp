@@ -35,12 +35,8 @@ AssertionCheck load(const AssertionInput& in) {
   return MinClearance{fields::body_name(in.value["to"], in.bodies), in.value["distance"].number(0.0, 10.0, "m")};
 }
 
-std::unique_ptr<Judge> make(const Assertion& a, const JudgeContext& context) {
-  return std::make_unique<MinClearanceJudge>(std::any_cast<const MinClearance&>(a.check), context);
-}
-
 }  // namespace
 
-AssertionKind min_clearance_kind() { return {"min_clearance", load, make}; }
+AssertionKind min_clearance_kind() { return {"min_clearance", load, make_judge_from<MinClearanceJudge, MinClearance>}; }
 
 }  // namespace sim

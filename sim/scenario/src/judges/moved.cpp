@@ -36,10 +36,8 @@ AssertionCheck load(const AssertionInput& in) {
   return Moved{fields::body_name(in.value["body"], in.bodies), in.value.number_or("min_distance", 0.05, 0.0, 100.0, "m")};
 }
 
-std::unique_ptr<Judge> make(const Assertion& a, const JudgeContext& context) { return std::make_unique<MovedJudge>(std::any_cast<const Moved&>(a.check), context); }
-
 }  // namespace
 
-AssertionKind moved_kind() { return {"moved", load, make}; }
+AssertionKind moved_kind() { return {"moved", load, make_judge_from<MovedJudge, Moved>}; }
 
 }  // namespace sim

@@ -29,18 +29,13 @@ class NeverEntersJudge : public Judge {
 };
 
 AssertionCheck load(const AssertionInput& in) {
-  in.value.allow_only({"min", "max"});
-  NeverEnters c{fields::point2(in.value["min"]), fields::point2(in.value["max"])};
-  if ((c.max.array() <= c.min.array()).any()) in.value["max"].fail("a corner above and right of 'min'");
+  NeverEnters c;
+  fields::box2(in.value, &c.min, &c.max);
   return c;
-}
-
-std::unique_ptr<Judge> make(const Assertion& a, const JudgeContext& context) {
-  return std::make_unique<NeverEntersJudge>(std::any_cast<const NeverEnters&>(a.check), context);
 }
 
 }  // namespace
 
-AssertionKind never_enters_kind() { return {"never_enters", load, make}; }
+AssertionKind never_enters_kind() { return {"never_enters", load, make_judge_from<NeverEntersJudge, NeverEnters>}; }
 
 }  // namespace sim

@@ -30,12 +30,8 @@ AssertionCheck load(const AssertionInput& in) {
   return c;
 }
 
-std::unique_ptr<Judge> make(const Assertion& a, const JudgeContext& context) {
-  return std::make_unique<NeverFallsJudge>(std::any_cast<const NeverFalls&>(a.check), context);
-}
-
 }  // namespace
 
-AssertionKind never_falls_kind() { return {"never_falls", load, make}; }
+AssertionKind never_falls_kind() { return {"never_falls", load, make_judge_from<NeverFallsJudge, NeverFalls>}; }
 
 }  // namespace sim

@@ -39,12 +39,8 @@ AssertionCheck load(const AssertionInput& in) {
   return c;
 }
 
-std::unique_ptr<Judge> make(const Assertion& a, const JudgeContext& context) {
-  return std::make_unique<NoContactJudge>(std::any_cast<const NoContact&>(a.check), context);
-}
-
 }  // namespace
 
-AssertionKind no_contact_kind() { return {"no_contact", load, make}; }
+AssertionKind no_contact_kind() { return {"no_contact", load, make_judge_from<NoContactJudge, NoContact>}; }
 
 }  // namespace sim

@@ -52,12 +52,8 @@ AssertionCheck load(const AssertionInput& in) {
   return c;
 }
 
-std::unique_ptr<Judge> make(const Assertion& a, const JudgeContext& context) {
-  return std::make_unique<ObstacleAtJudge>(std::any_cast<const ObstacleAt&>(a.check), context);
-}
-
 }  // namespace
 
-AssertionKind obstacle_at_kind() { return {"obstacle_at", load, make}; }
+AssertionKind obstacle_at_kind() { return {"obstacle_at", load, make_judge_from<ObstacleAtJudge, ObstacleAt>}; }
 
 }  // namespace sim

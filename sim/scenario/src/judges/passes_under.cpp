@@ -35,12 +35,8 @@ AssertionCheck load(const AssertionInput& in) {
   return PassesUnder{fields::body_name(in.value["body"], in.bodies)};
 }
 
-std::unique_ptr<Judge> make(const Assertion& a, const JudgeContext& context) {
-  return std::make_unique<PassesUnderJudge>(std::any_cast<const PassesUnder&>(a.check), context);
-}
-
 }  // namespace
 
-AssertionKind passes_under_kind() { return {"passes_under", load, make}; }
+AssertionKind passes_under_kind() { return {"passes_under", load, make_judge_from<PassesUnderJudge, PassesUnder>}; }
 
 }  // namespace sim

@@ -13,7 +13,7 @@ using text::fmt;
 
 class ReachesGoalJudge : public Judge {
  public:
-  explicit ReachesGoalJudge(const ReachesGoal& check) : check_(check) {}
+  ReachesGoalJudge(const ReachesGoal& check, const JudgeContext&) : check_(check) {}
 
   void on_poll(const PollInfo& poll, Verdict& verdict) override {
     const ReachesGoal& g = check_;
@@ -54,10 +54,8 @@ AssertionCheck load(const AssertionInput& in) {
   return c;
 }
 
-std::unique_ptr<Judge> make(const Assertion& a, const JudgeContext&) { return std::make_unique<ReachesGoalJudge>(std::any_cast<const ReachesGoal&>(a.check)); }
-
 }  // namespace
 
-AssertionKind reaches_goal_kind() { return {"reaches_goal", load, make}; }
+AssertionKind reaches_goal_kind() { return {"reaches_goal", load, make_judge_from<ReachesGoalJudge, ReachesGoal>}; }
 
 }  // namespace sim

@@ -10,7 +10,7 @@ namespace {
 
 class TouchesJudge : public Judge {
  public:
-  explicit TouchesJudge(const Touches& check) : check_(check) {}
+  TouchesJudge(const Touches& check, const JudgeContext&) : check_(check) {}
 
   void on_step(const StepInfo& step, Verdict& verdict) override {
     for (const auto& b : step.contacts) {
@@ -31,10 +31,8 @@ AssertionCheck load(const AssertionInput& in) {
   return Touches{fields::body_list(in.value["any_of"], in.bodies)};
 }
 
-std::unique_ptr<Judge> make(const Assertion& a, const JudgeContext&) { return std::make_unique<TouchesJudge>(std::any_cast<const Touches&>(a.check)); }
-
 }  // namespace
 
-AssertionKind touches_kind() { return {"touches", load, make}; }
+AssertionKind touches_kind() { return {"touches", load, make_judge_from<TouchesJudge, Touches>}; }
 
 }  // namespace sim
