@@ -30,6 +30,7 @@
 #include <unistd.h>
 
 #include "sim/bullet_triangle_reference.h"
+#include "sim/embree_ray.h"
 #include "sim/package_resolver.h"
 #include "sim/ray_caster.h"
 #include "sim/tessellation.h"
@@ -107,17 +108,7 @@ class EmbreeFlat {
   EmbreeFlat& operator=(const EmbreeFlat&) = delete;
 
   float cast(const sim::Ray& r, RTCIntersectContext* context) const {
-    RTCRayHit rh;
-    rh.ray.org_x = r.origin.x(), rh.ray.org_y = r.origin.y(), rh.ray.org_z = r.origin.z();
-    rh.ray.dir_x = r.direction.x(), rh.ray.dir_y = r.direction.y(), rh.ray.dir_z = r.direction.z();
-    rh.ray.tnear = 0.0f;
-    rh.ray.tfar = r.max_range_m;
-    rh.ray.time = 0.0f;
-    rh.ray.mask = 0xFFFFFFFFu;
-    rh.ray.id = 0;
-    rh.ray.flags = 0;
-    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-    rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+    RTCRayHit rh = sim::make_rayhit(r);
     rtcIntersect1(scene_, context, &rh);
     return rh.hit.geomID == RTC_INVALID_GEOMETRY_ID ? kMiss : rh.ray.tfar;
   }

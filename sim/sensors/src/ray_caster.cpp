@@ -1,5 +1,6 @@
 #include "sim/ray_caster.h"
 
+#include "sim/embree_ray.h"
 #include "sim/tessellation.h"
 
 #include <embree3/rtcore.h>
@@ -115,25 +116,6 @@ struct RayCaster::Impl {
     out->normal = n;
   }
 };
-
-namespace {
-
-RTCRayHit make_rayhit(const Ray& r) {
-  RTCRayHit rh;
-  rh.ray.org_x = r.origin.x(), rh.ray.org_y = r.origin.y(), rh.ray.org_z = r.origin.z();
-  rh.ray.dir_x = r.direction.x(), rh.ray.dir_y = r.direction.y(), rh.ray.dir_z = r.direction.z();
-  rh.ray.tnear = 0.0f;
-  rh.ray.tfar = r.max_range_m;
-  rh.ray.time = 0.0f;
-  rh.ray.mask = 0xFFFFFFFFu;
-  rh.ray.id = 0;
-  rh.ray.flags = 0;
-  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-  rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-  return rh;
-}
-
-}  // namespace
 
 RayCaster::RayCaster(const World& world, const std::vector<std::string>& excluded) : impl_(std::make_unique<Impl>()) {
   Impl& s = *impl_;

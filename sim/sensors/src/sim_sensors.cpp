@@ -17,17 +17,21 @@ void push_bounded(std::deque<T>* queue, T item, std::size_t capacity, std::int64
   queue->push_back(std::move(item));
 }
 
+// Hands the stack the oldest message waiting; false when none is.
+template <class T>
+bool pop_oldest(std::deque<T>* queue, T* out) {
+  if (queue->empty()) return false;
+  *out = std::move(queue->front());
+  queue->pop_front();
+  return true;
+}
+
 }  // namespace
 
 class SimSensors::Laser : public drivers::LaserDriver {
  public:
   explicit Laser(SimSensors* owner) : owner_(owner) {}
-  bool next_scan(drivers::LaserScan* out) override {
-    if (owner_->scans_out_.empty()) return false;
-    *out = std::move(owner_->scans_out_.front());
-    owner_->scans_out_.pop_front();
-    return true;
-  }
+  bool next_scan(drivers::LaserScan* out) override { return pop_oldest(&owner_->scans_out_, out); }
   void send(const drivers::ServoCommand& command) override { owner_->lms_->command(command); }
 
  private:
@@ -37,12 +41,7 @@ class SimSensors::Laser : public drivers::LaserDriver {
 class SimSensors::Stereo : public drivers::StereoDriver {
  public:
   explicit Stereo(SimSensors* owner) : owner_(owner) {}
-  bool next_frame(drivers::StereoFrame* out) override {
-    if (owner_->frames_out_.empty()) return false;
-    *out = std::move(owner_->frames_out_.front());
-    owner_->frames_out_.pop_front();
-    return true;
-  }
+  bool next_frame(drivers::StereoFrame* out) override { return pop_oldest(&owner_->frames_out_, out); }
 
  private:
   SimSensors* owner_;
