@@ -131,6 +131,18 @@ nodsim_cli_test(broken_corridor 1
                 ARGS run ${fixtures}/broken_stack/cans_corridor_too_low.yaml --out ${CMAKE_BINARY_DIR}/cli_out/broken_corridor)
 nodsim_cli_test(bad_assertion 2 "bad_assertion.yaml:10: field 'assertions\\[0\\]\\.passes_under\\.body': expected the name of a body in the world.*got 'dining_table'"
                 ARGS run ${fixtures}/bad_assertion.yaml --out ${CMAKE_BINARY_DIR}/cli_out/bad_assertion)
+# --set PATH=VALUE: applied before the file is read and checked as the file is.
+nodsim_cli_test(set_duration 1 "stairs_blind_robot_falls: FAILED, 2 s simulated.*final_pose_in"
+                ARGS run scenarios/stairs_blind_robot_falls.yaml --set duration=2 --out ${CMAKE_BINARY_DIR}/cli_out/set_duration)
+nodsim_cli_test(set_bad_value 2 "--set duration=abc: field 'duration': expected a finite number in \\[0.001, 86400\\] s, got 'abc'"
+                ARGS run scenarios/stairs_blind_robot_falls.yaml --set duration=abc --out ${CMAKE_BINARY_DIR}/cli_out/set_bad)
+nodsim_cli_test(set_unknown_path 2 "--set speed=1: field 'speed': expected a path that can be set \\(duration\\)"
+                ARGS run scenarios/stairs_blind_robot_falls.yaml --set speed=1 --out ${CMAKE_BINARY_DIR}/cli_out/set_unknown)
+nodsim_cli_test(set_without_value 2 "--set duration: expected PATH=VALUE"
+                ARGS run scenarios/stairs_blind_robot_falls.yaml --set duration --out ${CMAKE_BINARY_DIR}/cli_out/set_novalue)
+# A shorter run than an event's or assertion's time is refused as the file would be.
+nodsim_cli_test(set_duration_before_an_event 2 "drawers_opened_suddenly.yaml:[0-9]+: field 'events\\[0\\]\\.at': expected a time within the scenario's duration"
+                ARGS run scenarios/drawers_opened_suddenly.yaml --set duration=0.01 --out ${CMAKE_BINARY_DIR}/cli_out/set_short)
 # Rendering: off-screen, so these run with no display and no GPU.
 set(render_out ${CMAKE_BINARY_DIR}/test_out/render)
 file(MAKE_DIRECTORY ${render_out})

@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--package-path", run.package_path, "Folder searched for package:// URIs (repeatable)");
   run_cmd->add_flag("--step-hashes", run.step_hashes, "Also write the state hash after every physics step");
   run_cmd->add_option("--threads", run.threads, "Ray-casting threads (outputs are identical for any count)")->check(CLI::Range(1, 64));
+  run_cmd->add_option("--set", run.set, "PATH=VALUE in place of the scenario's value (repeatable; settable: duration)");
 
   apps::RenderOptions render;
   auto* render_cmd = app.add_subcommand("render", "Render the state of a scenario at a sim time to a PNG (off-screen, no display needed)");

@@ -90,13 +90,25 @@ void print_summary(const sim::Scenario& scenario, const nlohmann::json& summary,
   std::cout << "nodsim: outputs in " << fs::weakly_canonical(out_dir).string() << "\n";
 }
 
+// --set PATH=VALUE, each as the scenario loader takes it.
+std::vector<sim::ScenarioOverride> overrides(const std::vector<std::string>& set) {
+  std::vector<sim::ScenarioOverride> out;
+  for (const auto& s : set) {
+    const std::size_t eq = s.find('=');
+    if (eq == std::string::npos || eq == 0) throw config::LoadError("--set " + s, 0, "", "expected PATH=VALUE (e.g. duration=36)");
+    out.push_back({s.substr(0, eq), s.substr(eq + 1)});
+  }
+  return out;
+}
+
 }  // namespace
 
 int run_command(const RunOptions& options) {
   const fs::path scenario_file(options.scenario);
   const fs::path out_dir(options.out_dir);
   create_out_dir(out_dir);
-  const sim::Scenario scenario = sim::load_scenario(scenario_file, make_resolver(options.package_path, scenario_file));
+  const sim::Scenario scenario =
+      sim::load_scenario(scenario_file, make_resolver(options.package_path, scenario_file), overrides(options.set));
   check_cameras(scenario);
 
   std::vector<RunRecord> runs;

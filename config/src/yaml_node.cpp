@@ -58,11 +58,29 @@ YamlNode YamlNode::load_file(const std::filesystem::path& file) {
   return node;
 }
 
+YamlNode YamlNode::from_text(const std::string& text, const std::string& origin, const std::string& path) {
+  YAML::Node value;
+  try {
+    value = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw LoadError(origin, 0, path, "malformed YAML: " + e.msg);
+  }
+  YamlNode node(value, std::make_shared<const std::string>(origin), path);
+  node.has_lines_ = false;
+  return node;
+}
+
 YamlNode::YamlNode(YAML::Node node, std::shared_ptr<const std::string> file, std::string path)
     : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)) {}
 
+void YamlNode::set(const std::string& key, const YamlNode& value) const {
+  if (!node_.IsMap()) fail("a mapping");
+  YAML::Node tree = node_;  // a handle on the same tree
+  tree[key] = value.node_;
+}
+
 int YamlNode::line() const {
-  if (!node_.IsDefined()) return 0;
+  if (!has_lines_ || !node_.IsDefined()) return 0;
   const YAML::Mark mark = node_.Mark();
   return mark.line >= 0 ? mark.line + 1 : 0;
 }

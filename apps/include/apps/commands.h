@@ -16,6 +16,7 @@ struct RunOptions {
   std::vector<std::string> package_path;
   bool step_hashes = false;  // also write step_hashes.txt, one hash per physics step
   int threads = 2;           // ray-casting threads; outputs do not depend on it
+  std::vector<std::string> set;  // PATH=VALUE overrides of the scenario's fields (--set)
 };
 int run_command(const RunOptions& options);
 

@@ -21,7 +21,16 @@ class YamlNode {
   // Parses a file whose top level must be a mapping.
   static YamlNode load_file(const std::filesystem::path& file);
 
+  // Parses a value given outside any file (a command-line override): its
+  // errors name `origin` (e.g. "--set duration=abc") and no line.
+  // @throws LoadError for malformed YAML.
+  static YamlNode from_text(const std::string& text, const std::string& origin, const std::string& path);
+
   YamlNode(YAML::Node node, std::shared_ptr<const std::string> file, std::string path);
+
+  // Replaces (or adds) the mapping's `key` by `value`, in the tree this node
+  // shares with its root, so later reads see it.
+  void set(const std::string& key, const YamlNode& value) const;
 
   bool has(const std::string& key) const;
   YamlNode operator[](const std::string& key) const;  // required field
@@ -61,6 +70,7 @@ class YamlNode {
   YAML::Node node_;
   std::shared_ptr<const std::string> file_;
   std::string path_;
+  bool has_lines_ = true;  // false for values that come from no file
 };
 
 }  // namespace config

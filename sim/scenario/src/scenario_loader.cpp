@@ -251,12 +251,26 @@ void load_trials(const config::YamlNode& root, Scenario* s) {
   s->trials = t;
 }
 
+// The command line's values in place of the file's, checked as the file's
+// are. Only the duration can be set so far (a run at three times its
+// length shows whether a verdict depends on the run stopping in time).
+void apply_overrides(const config::YamlNode& root, const std::vector<ScenarioOverride>& overrides) {
+  for (const auto& o : overrides) {
+    const std::string origin = "--set " + o.path + "=" + o.value;
+    if (o.path != "duration") throw config::LoadError(origin, 0, o.path, "expected a path that can be set (duration)");
+    const config::YamlNode value = config::YamlNode::from_text(o.value, origin, o.path);
+    value.number(1e-3, kMaxDuration, "s");
+    root.set(o.path, value);
+  }
+}
+
 }  // namespace
 
 // The sections load in this order, so that a file with several errors
 // always reports the same one first.
-Scenario load_scenario(const fs::path& file, const PackageResolver& base_resolver) {
+Scenario load_scenario(const fs::path& file, const PackageResolver& base_resolver, const std::vector<ScenarioOverride>& overrides) {
   const config::YamlNode root = config::YamlNode::load_file(file);
+  apply_overrides(root, overrides);
   root.allow_only({"name", "family", "description", "world", "robot", "package_path", "seed", "duration", "physics_step",
                    "start", "task", "events", "floors", "sensors", "stack", "snapshots", "assertions", "trials", "end_on_goal"});
   Scenario s;

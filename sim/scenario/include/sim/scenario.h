@@ -99,10 +99,21 @@ struct Scenario {
   std::optional<config::YamlNode> stack;
 };
 
+// A value given in place of the file's (nodsim run --set PATH=VALUE). It is
+// applied before the file is read, so it is checked as the file's value
+// would be, and what defaults to it follows: deadlines that default to the
+// duration end with the new duration.
+struct ScenarioOverride {
+  std::string path;   // a settable field: duration
+  std::string value;  // YAML text
+};
+
 // Loads a scenario and the world and robot it names. Package roots listed in
 // the file's `package_path` (relative to the file) are searched after those
-// in `resolver`.
-Scenario load_scenario(const std::filesystem::path& file, const PackageResolver& resolver);
+// in `resolver`. @throws config::LoadError naming the file, line and field
+// (for an override: the flag, and the paths that can be set).
+Scenario load_scenario(const std::filesystem::path& file, const PackageResolver& resolver,
+                       const std::vector<ScenarioOverride>& overrides = {});
 
 // The velocity the task asks for at t = 0 (zero for goal and viewpoint tasks).
 drivers::VelocityCommand initial_command(const Scenario& scenario);
