@@ -39,6 +39,7 @@ class ViewpointProbe : public sim::StackProbe {
     }
     return out;
   }
+  bool reports_status() const override { return true; }
   std::string status() const override {
     switch (stack_->state()) {
       case stack::ViewpointStack::State::kSearching: return "searching";

@@ -24,6 +24,9 @@ add_library(nodsim_sim_scenario
   src/judges/final_pose_in.cpp
   src/judges/never_enters.cpp
   src/judges/moved.cpp
+  src/judges/progress.cpp
+  src/judges/never_crosses.cpp
+  src/judges/stack_status.cpp
   src/runner.cpp)
 target_include_directories(nodsim_sim_scenario PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(nodsim_sim_scenario
@@ -36,5 +39,6 @@ nodsim_gtest(sim_scenario_test
     test/determinism_test.cpp
     test/assertions_test.cpp
     test/assertion_kinds_test.cpp
+    test/motion_assertions_test.cpp
   LIBS nodsim_sim_scenario nodsim_testing
   LABELS unit)

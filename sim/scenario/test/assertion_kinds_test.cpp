@@ -41,6 +41,9 @@ const std::map<std::string, std::string>& samples() {
       {"final_pose_in", "{min: [0, -1], max: [2, 1]}"},
       {"never_enters", "{min: [2, -1], max: [3, 1]}"},
       {"moved", "{body: can}"},
+      {"progress", "{min_distance: 0.05}"},
+      {"never_crosses", "{from: [1.35, -1], to: [1.6, 1]}"},
+      {"stack_status", "{is: blocked}"},
   };
   return s;
 }
@@ -75,7 +78,7 @@ TEST_F(AssertionKinds, TheTableListsEachKindOnceInTheMessagesOrder) {
   // The CLI's tests and the scenario summaries hold this list.
   EXPECT_EQ(assertion_kind_names(),
             "no_contact, touches, min_clearance, never_falls, stops_before_edge, passes_under, reaches_goal, detects, "
-            "obstacle_at, visible, not_visible, final_pose_in, never_enters, moved");
+            "obstacle_at, visible, not_visible, final_pose_in, never_enters, moved, progress, never_crosses, stack_status");
   for (const auto& k : assertion_kinds()) {
     EXPECT_EQ(find_assertion_kind(k.name), &k);
     EXPECT_NE(k.load, nullptr);

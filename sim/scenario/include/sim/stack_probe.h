@@ -17,6 +17,7 @@ class StackProbe {
   virtual bool reports_obstacles() const { return false; }
   // Points of the stack's obstacle map, in base_link (m).
   virtual std::vector<Eigen::Vector3d> obstacle_points() const { return {}; }
+  virtual bool reports_status() const { return false; }
   // A word on what the stack is doing (searching, driving, reached,
   // unreachable); the runner logs each change as an event.
   virtual std::string status() const { return ""; }
