@@ -8,6 +8,24 @@
 # state_hash with tests/baselines/behaviour_hashes.txt: a refactoring leaves
 # them all as they are; a change of behaviour updates the list
 # (scripts/behaviour_hashes update) and says why in its commit.
+#
+# `scenario_long.NAME` runs every single-run scenario (no `trials:`) at three
+# times its duration (`--set duration=...`): a verdict must not depend on the
+# run stopping just in time. The scenarios in `long_known_failures` fail
+# today at 3x (issue 12: the reactive stack forgets what it can no longer
+# see, creeps along oblique drops, and three final_pose_in assertions under
+# velocity tasks hold only because the run stops); their long run must exit
+# 1, so the list has to shrink as they are fixed, and one that starts to
+# pass, or fails to run, fails the test.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+set(long_known_failures
+    cans_avoided_in_3d                    # the can's points expire while below the lowest beam; hit at t = 21 s
+    stairs_descending_head_on             # the stair's artificial obstacles expire; the footprint crosses the edge
+    stairs_descending_at_an_angle         # the same; the robot enters the stair zone at t = 25 s
+    paper_figure8_3d                      # leaves the arena and drives off the floor's edge
+    drawers_closed_drawer_does_not_block  # final_pose_in under a velocity task: the robot drives on past the box
+    stairs_ascending_first_step           # the same
+    tables_high_table_passed_under)       # the same
 file(GLOB scenario_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.yaml)
 foreach(file IN LISTS scenario_files)
   get_filename_component(name ${file} NAME_WE)
@@ -27,9 +45,23 @@ foreach(file IN LISTS scenario_files)
                    -DOUT=${CMAKE_BINARY_DIR}/scenario_rerun/${name} -P ${CMAKE_CURRENT_SOURCE_DIR}/rerun_same_hash.cmake)
   set_tests_properties(scenario_rerun.${name} PROPERTIES LABELS "scenario;determinism;${family}" TIMEOUT 300
                        FIXTURES_REQUIRED scenario_${name})
+  file(STRINGS ${file} trials_line REGEX "^trials:")
+  file(STRINGS ${file} duration_line REGEX "^duration: *[0-9.]+")
+  if(NOT trials_line AND duration_line)
+    string(REGEX REPLACE "^duration: *([0-9.]+).*" "\\1" duration "${duration_line}")
+    execute_process(COMMAND ${Python3_EXECUTABLE} -c "print(repr(3 * float('${duration}')))" OUTPUT_VARIABLE long_duration
+                    OUTPUT_STRIP_TRAILING_WHITESPACE COMMAND_ERROR_IS_FATAL ANY)
+    set(long_exit 0)
+    if(name IN_LIST long_known_failures)
+      set(long_exit 1)
+    endif()
+    add_test(NAME scenario_long.${name}
+             COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:nodsim>;run;${file};--set;duration=${long_duration};--out;${CMAKE_BINARY_DIR}/scenario_long/${name};--threads;2"
+                     -DEXPECT_EXIT=${long_exit} -P ${PROJECT_SOURCE_DIR}/tests/cmake/expect_run.cmake)
+    set_tests_properties(scenario_long.${name} PROPERTIES LABELS "long;${family}" TIMEOUT 300)
+  endif()
 endforeach()
 
-find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME behaviour.scenario_hashes_match_baseline
          COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/behaviour_hashes check --runs ${CMAKE_BINARY_DIR}/scenario_out)
 set_tests_properties(behaviour.scenario_hashes_match_baseline PROPERTIES LABELS "determinism"
