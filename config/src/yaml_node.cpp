@@ -1,5 +1,7 @@
 #include "config/yaml_node.h"
 
+#include <yaml-cpp/yaml.h>
+
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -71,17 +73,21 @@ YamlNode YamlNode::from_text(const std::string& text, const std::string& origin,
 }
 
 YamlNode::YamlNode(YAML::Node node, std::shared_ptr<const std::string> file, std::string path)
-    : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)) {}
+    : node_(std::make_shared<YAML::Node>(std::move(node))), file_(std::move(file)), path_(std::move(path)) {}
+
+bool YamlNode::is_map() const { return node().IsMap(); }
+bool YamlNode::is_sequence() const { return node().IsSequence(); }
+bool YamlNode::is_scalar() const { return node().IsScalar(); }
 
 void YamlNode::set(const std::string& key, const YamlNode& value) const {
-  if (!node_.IsMap()) fail("a mapping");
-  YAML::Node tree = node_;  // a handle on the same tree
-  tree[key] = value.node_;
+  if (!node().IsMap()) fail("a mapping");
+  YAML::Node tree = *node_;  // a handle on the same tree
+  tree[key] = value.node();
 }
 
 int YamlNode::line() const {
-  if (!has_lines_ || !node_.IsDefined()) return 0;
-  const YAML::Mark mark = node_.Mark();
+  if (!has_lines_ || !node().IsDefined()) return 0;
+  const YAML::Mark mark = node().Mark();
   return mark.line >= 0 ? mark.line + 1 : 0;
 }
 
@@ -94,12 +100,12 @@ void YamlNode::fail(const std::string& expected) const {
 }
 
 bool YamlNode::has(const std::string& key) const {
-  return node_.IsMap() && node_[key].IsDefined();
+  return node().IsMap() && node()[key].IsDefined();
 }
 
 YamlNode YamlNode::operator[](const std::string& key) const {
-  if (!node_.IsMap()) fail("a mapping with field '" + key + "', got " + describe(node_));
-  const YAML::Node child = node_[key];
+  if (!node().IsMap()) fail("a mapping with field '" + key + "', got " + describe(node()));
+  const YAML::Node child = node()[key];
   if (!child.IsDefined()) {
     throw LoadError(*file_, line(), join_path(path_, key), "required field is missing");
   }
@@ -112,9 +118,9 @@ std::optional<YamlNode> YamlNode::optional(const std::string& key) const {
 }
 
 std::vector<std::string> YamlNode::keys() const {
-  if (!node_.IsMap()) fail("a mapping, got " + describe(node_));
+  if (!node().IsMap()) fail("a mapping, got " + describe(node()));
   std::vector<std::string> out;
-  for (const auto& entry : node_) {
+  for (const auto& entry : node()) {
     if (!entry.first.IsScalar()) {
       YamlNode(entry.first, file_, path_).fail("scalar keys in a mapping");
     }
@@ -124,7 +130,7 @@ std::vector<std::string> YamlNode::keys() const {
 }
 
 void YamlNode::allow_only(std::initializer_list<std::string_view> allowed) const {
-  for (const auto& entry : node_) {
+  for (const auto& entry : node()) {
     const std::string key = entry.first.Scalar();
     bool known = false;
     for (auto a : allowed) known = known || key == a;
@@ -137,20 +143,20 @@ void YamlNode::allow_only(std::initializer_list<std::string_view> allowed) const
 }
 
 std::size_t YamlNode::size() const {
-  if (!node_.IsSequence()) fail("a sequence, got " + describe(node_));
-  return node_.size();
+  if (!node().IsSequence()) fail("a sequence, got " + describe(node()));
+  return node().size();
 }
 
 YamlNode YamlNode::at(std::size_t i) const {
-  if (!node_.IsSequence() || i >= node_.size()) fail("a sequence with element " + std::to_string(i));
-  return YamlNode(node_[i], file_, path_ + "[" + std::to_string(i) + "]");
+  if (!node().IsSequence() || i >= node().size()) fail("a sequence with element " + std::to_string(i));
+  return YamlNode(node()[i], file_, path_ + "[" + std::to_string(i) + "]");
 }
 
 double YamlNode::number(double lo, double hi, std::string_view unit) const {
-  if (!node_.IsScalar()) fail("a finite number " + range_text(lo, hi, unit) + ", got " + describe(node_));
-  const auto value = parse_finite(node_.Scalar());
-  if (!value) fail("a finite number " + range_text(lo, hi, unit) + ", got " + describe(node_));
-  if (*value < lo || *value > hi) fail("a number " + range_text(lo, hi, unit) + ", got " + node_.Scalar());
+  if (!node().IsScalar()) fail("a finite number " + range_text(lo, hi, unit) + ", got " + describe(node()));
+  const auto value = parse_finite(node().Scalar());
+  if (!value) fail("a finite number " + range_text(lo, hi, unit) + ", got " + describe(node()));
+  if (*value < lo || *value > hi) fail("a number " + range_text(lo, hi, unit) + ", got " + node().Scalar());
   return *value;
 }
 
@@ -163,8 +169,8 @@ double YamlNode::number_or(const std::string& key, double fallback, double lo, d
 std::int64_t YamlNode::integer(std::int64_t lo, std::int64_t hi) const {
   const std::string expected =
       "an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
-  if (!node_.IsScalar()) fail(expected + ", got " + describe(node_));
-  const std::string& text = node_.Scalar();
+  if (!node().IsScalar()) fail(expected + ", got " + describe(node()));
+  const std::string& text = node().Scalar();
   errno = 0;
   char* end = nullptr;
   const long long value = std::strtoll(text.c_str(), &end, 10);
@@ -176,8 +182,8 @@ std::int64_t YamlNode::integer(std::int64_t lo, std::int64_t hi) const {
 }
 
 std::string YamlNode::string() const {
-  if (!node_.IsScalar() || node_.Scalar().empty()) fail("a non-empty string, got " + describe(node_));
-  return node_.Scalar();
+  if (!node().IsScalar() || node().Scalar().empty()) fail("a non-empty string, got " + describe(node()));
+  return node().Scalar();
 }
 
 std::string YamlNode::string_or(const std::string& key, const std::string& fallback) const {
@@ -186,12 +192,12 @@ std::string YamlNode::string_or(const std::string& key, const std::string& fallb
 }
 
 bool YamlNode::boolean() const {
-  if (node_.IsScalar()) {
-    const std::string& t = node_.Scalar();
+  if (node().IsScalar()) {
+    const std::string& t = node().Scalar();
     if (t == "true") return true;
     if (t == "false") return false;
   }
-  fail("true or false, got " + describe(node_));
+  fail("true or false, got " + describe(node()));
 }
 
 bool YamlNode::boolean_or(const std::string& key, bool fallback) const {
@@ -201,9 +207,9 @@ bool YamlNode::boolean_or(const std::string& key, bool fallback) const {
 
 std::vector<double> YamlNode::numbers(std::size_t n, double lo, double hi,
                                       std::string_view unit) const {
-  if (!node_.IsSequence() || node_.size() != n) {
+  if (!node().IsSequence() || node().size() != n) {
     fail("a sequence of " + std::to_string(n) + " numbers " + range_text(lo, hi, unit) + ", got " +
-         describe(node_));
+         describe(node()));
   }
   std::vector<double> out;
   for (std::size_t i = 0; i < n; ++i) out.push_back(at(i).number(lo, hi, unit));

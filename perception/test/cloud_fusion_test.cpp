@@ -4,6 +4,7 @@
 #include "perception/cloud_fusion.h"
 
 #include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
 
 #include "test_noise.h"
 

@@ -4,6 +4,7 @@
 #include "perception/object_detector.h"
 
 #include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
 
 #include "test_noise.h"
 

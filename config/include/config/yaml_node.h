@@ -1,6 +1,4 @@
 #pragma once
-#include <yaml-cpp/yaml.h>
-
 #include <Eigen/Geometry>
 #include <cstdint>
 #include <filesystem>
@@ -10,6 +8,12 @@
 #include <string>
 #include <string_view>
 #include <vector>
+
+// yaml-cpp stays out of this header: it is among the heaviest a file can
+// include, and nearly every file of the project reads a config.
+namespace YAML {
+class Node;
+}
 
 namespace config {
 
@@ -39,9 +43,9 @@ class YamlNode {
   void allow_only(std::initializer_list<std::string_view> keys) const;
   std::vector<std::string> keys() const;  // in file order; requires a mapping
 
-  bool is_map() const { return node_.IsMap(); }
-  bool is_sequence() const { return node_.IsSequence(); }
-  bool is_scalar() const { return node_.IsScalar(); }
+  bool is_map() const;
+  bool is_sequence() const;
+  bool is_scalar() const;
   std::size_t size() const;           // elements of a sequence
   YamlNode at(std::size_t i) const;   // element of a sequence
 
@@ -67,7 +71,9 @@ class YamlNode {
   std::filesystem::path directory() const;
 
  private:
-  YAML::Node node_;
+  const YAML::Node& node() const { return *node_; }  // read-only: yaml-cpp's const reads add no keys
+
+  std::shared_ptr<YAML::Node> node_;  // a handle on the tree shared with the root
   std::shared_ptr<const std::string> file_;
   std::string path_;
   bool has_lines_ = true;  // false for values that come from no file
