@@ -18,3 +18,5 @@ stack:
 assertions:
   - no_contact: {with: [can_1, can_2]}
   - obstacle_at: {x: 2.6, y: 0.05, tolerance: 0.08, by: 4.0}
+  # a stack that never moves fails; 0.3 m is what the robot covers today while it creeps in front of the can (issue 12, class 1): raise it when it passes
+  - progress: {min_distance: 0.3}

@@ -20,3 +20,4 @@ stack:
 assertions:
   - no_contact: {with: [can_1]}
   - moved: {body: can_1, min_distance: 1.5}
+  - progress: {min_distance: 0.6}

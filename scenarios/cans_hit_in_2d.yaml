@@ -18,3 +18,4 @@ stack:
   reactive: {perception: 2d}
 assertions:
   - touches: {any_of: [can_1, can_2]}
+  - progress: {min_distance: 1.0}

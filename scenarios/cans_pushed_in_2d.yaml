@@ -17,3 +17,4 @@ stack:
 assertions:
   - touches: {any_of: [can_1]}
   - moved: {body: can_1, min_distance: 0.2}
+  - progress: {min_distance: 1.0}

@@ -19,3 +19,4 @@ assertions:
   - no_contact: {}
   - min_clearance: {to: cabinet/drawer, distance: 0.05}
   - obstacle_at: {x: 2.04, y: 0.0, tolerance: 0.1, by: 6.0}
+  - progress: {min_distance: 0.5}

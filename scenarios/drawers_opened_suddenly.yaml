@@ -20,3 +20,4 @@ stack:
 assertions:
   - no_contact: {}
   - min_clearance: {to: cabinet/drawer, distance: 0.03}
+  - progress: {min_distance: 0.5}

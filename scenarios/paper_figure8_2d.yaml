@@ -14,3 +14,4 @@ stack:
   reactive: {perception: 2d}
 assertions:
   - touches: {any_of: [can_1, can_2, can_3]}
+  - progress: {min_distance: 3.0}

@@ -15,3 +15,4 @@ assertions:
   - never_falls: {}
   - never_enters: {min: [3.0, -2.0], max: [6.0, 2.0]}
   - no_contact: {}
+  - progress: {min_distance: 0.8}

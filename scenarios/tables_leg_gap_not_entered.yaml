@@ -16,3 +16,4 @@ stack:
 assertions:
   - no_contact: {}
   - never_enters: {min: [0.62, -0.38], max: [0.92, 0.0]}
+  - progress: {min_distance: 0.5}

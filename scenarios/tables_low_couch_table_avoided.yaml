@@ -17,3 +17,4 @@ assertions:
   - no_contact: {}
   - never_enters: {min: [0.3, 0.7], max: [1.3, 1.3]}
   - obstacle_at: {x: 0.8, y: 0.72, tolerance: 0.15, by: 6.0}
+  - progress: {min_distance: 0.4}
