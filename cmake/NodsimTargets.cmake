@@ -17,6 +17,20 @@ function(nodsim_target_settings target)
   endif()
 endfunction()
 
+# Unity builds for a library's many small files that were split from one
+# (one file per assertion kind; World by what it does): the files of a group
+# are compiled as one, so the headers they share (Eigen, Bullet, yaml-cpp)
+# are parsed once per group instead of once per file. Build time only: the
+# code is the same, and NODSIM_UNITY=OFF builds file by file, as a check
+# that each file includes what it uses.
+option(NODSIM_UNITY "Compile groups of small files split from one as one" ON)
+function(nodsim_unity target group)
+  if(NODSIM_UNITY)
+    set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
+    set_source_files_properties(${ARGN} PROPERTIES UNITY_GROUP ${group})
+  endif()
+endfunction()
+
 # nodsim_test(NAME lib SOURCES ... LIBS ...): one gtest binary, tests discovered into CTest.
 function(nodsim_gtest name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})

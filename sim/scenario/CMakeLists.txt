@@ -32,6 +32,8 @@ target_include_directories(nodsim_sim_scenario PUBLIC ${CMAKE_CURRENT_SOURCE_DIR
 target_link_libraries(nodsim_sim_scenario
   PUBLIC nodsim_sim_world nodsim_sim_sensors nodsim_drivers nodsim_config Eigen3::Eigen)
 nodsim_target_settings(nodsim_sim_scenario)
+file(GLOB judge_files RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} CONFIGURE_DEPENDS src/judges/*.cpp)
+nodsim_unity(nodsim_sim_scenario judges ${judge_files})
 
 nodsim_gtest(sim_scenario_test
   SOURCES

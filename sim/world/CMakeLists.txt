@@ -22,6 +22,8 @@ target_link_libraries(nodsim_sim_world
   PUBLIC nodsim_drivers nodsim_config Eigen3::Eigen yaml-cpp
   PRIVATE nodsim_bullet nodsim_urdfdom assimp::assimp)
 nodsim_target_settings(nodsim_sim_world)
+nodsim_unity(nodsim_sim_world world src/world.cpp src/world_build.cpp src/world_bodies.cpp src/world_drive.cpp
+             src/world_queries.cpp src/world_visuals.cpp)
 
 # nodsim_bullet_reference: plain Bullet ray tests over the world's triangles,
 # the reference the RayCaster is checked and benchmarked against. Tests and

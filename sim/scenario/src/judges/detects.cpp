@@ -45,7 +45,7 @@ class DetectsJudge : public Judge {
   double closest_m_ = std::numeric_limits<double>::infinity();  // closest detection so far (m)
 };
 
-AssertionCheck load(const AssertionInput& in) {
+AssertionCheck load_detects(const AssertionInput& in) {
   const config::YamlNode& n = in.value;
   n.allow_only({"body", "tolerance", "by"});
   Detects c;
@@ -57,6 +57,6 @@ AssertionCheck load(const AssertionInput& in) {
 
 }  // namespace
 
-AssertionKind detects_kind() { return {"detects", load, make_judge_from<DetectsJudge, Detects>}; }
+AssertionKind detects_kind() { return {"detects", load_detects, make_judge_from<DetectsJudge, Detects>}; }
 
 }  // namespace sim

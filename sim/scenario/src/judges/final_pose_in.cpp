@@ -26,7 +26,7 @@ class FinalPoseInJudge : public Judge {
   const World& world_;
 };
 
-AssertionCheck load(const AssertionInput& in) {
+AssertionCheck load_final_pose_in(const AssertionInput& in) {
   FinalPoseIn c;
   fields::box2(in.value, &c.min, &c.max);
   return c;
@@ -34,6 +34,6 @@ AssertionCheck load(const AssertionInput& in) {
 
 }  // namespace
 
-AssertionKind final_pose_in_kind() { return {"final_pose_in", load, make_judge_from<FinalPoseInJudge, FinalPoseIn>}; }
+AssertionKind final_pose_in_kind() { return {"final_pose_in", load_final_pose_in, make_judge_from<FinalPoseInJudge, FinalPoseIn>}; }
 
 }  // namespace sim

@@ -30,13 +30,13 @@ class MinClearanceJudge : public Judge {
   double closest_m_ = std::numeric_limits<double>::infinity();  // closest approach so far (m)
 };
 
-AssertionCheck load(const AssertionInput& in) {
+AssertionCheck load_min_clearance(const AssertionInput& in) {
   in.value.allow_only({"to", "distance"});
   return MinClearance{fields::body_name(in.value["to"], in.bodies), in.value["distance"].number(0.0, 10.0, "m")};
 }
 
 }  // namespace
 
-AssertionKind min_clearance_kind() { return {"min_clearance", load, make_judge_from<MinClearanceJudge, MinClearance>}; }
+AssertionKind min_clearance_kind() { return {"min_clearance", load_min_clearance, make_judge_from<MinClearanceJudge, MinClearance>}; }
 
 }  // namespace sim

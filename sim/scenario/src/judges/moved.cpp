@@ -31,13 +31,13 @@ class MovedJudge : public Judge {
   bool started_ = false;
 };
 
-AssertionCheck load(const AssertionInput& in) {
+AssertionCheck load_moved(const AssertionInput& in) {
   in.value.allow_only({"body", "min_distance"});
   return Moved{fields::body_name(in.value["body"], in.bodies), in.value.number_or("min_distance", 0.05, 0.0, 100.0, "m")};
 }
 
 }  // namespace
 
-AssertionKind moved_kind() { return {"moved", load, make_judge_from<MovedJudge, Moved>}; }
+AssertionKind moved_kind() { return {"moved", load_moved, make_judge_from<MovedJudge, Moved>}; }
 
 }  // namespace sim

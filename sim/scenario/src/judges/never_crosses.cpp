@@ -71,17 +71,17 @@ class NeverCrossesJudge : public Judge {
   const World& world_;
 };
 
-AssertionCheck load(const AssertionInput& in) {
+AssertionCheck load_never_crosses(const AssertionInput& in) {
   in.value.allow_only({"from", "to"});
   NeverCrosses c{fields::point2(in.value["from"]), fields::point2(in.value["to"])};
   if ((c.to - c.from).norm() < 1e-3) in.value["to"].fail("a segment end at least 1 mm from 'from'");
   return c;
 }
 
-std::unique_ptr<Judge> make(const Assertion& a, const JudgeContext& context) { return std::make_unique<NeverCrossesJudge>(a, context); }
+std::unique_ptr<Judge> make_never_crosses(const Assertion& a, const JudgeContext& context) { return std::make_unique<NeverCrossesJudge>(a, context); }
 
 }  // namespace
 
-AssertionKind never_crosses_kind() { return {"never_crosses", load, make}; }
+AssertionKind never_crosses_kind() { return {"never_crosses", load_never_crosses, make_never_crosses}; }
 
 }  // namespace sim

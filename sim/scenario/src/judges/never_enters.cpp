@@ -28,7 +28,7 @@ class NeverEntersJudge : public Judge {
   const World& world_;
 };
 
-AssertionCheck load(const AssertionInput& in) {
+AssertionCheck load_never_enters(const AssertionInput& in) {
   NeverEnters c;
   fields::box2(in.value, &c.min, &c.max);
   return c;
@@ -36,6 +36,6 @@ AssertionCheck load(const AssertionInput& in) {
 
 }  // namespace
 
-AssertionKind never_enters_kind() { return {"never_enters", load, make_judge_from<NeverEntersJudge, NeverEnters>}; }
+AssertionKind never_enters_kind() { return {"never_enters", load_never_enters, make_judge_from<NeverEntersJudge, NeverEnters>}; }
 
 }  // namespace sim

@@ -23,7 +23,7 @@ class NeverFallsJudge : public Judge {
   double start_z_m_;  // base_link height before the first step (m)
 };
 
-AssertionCheck load(const AssertionInput& in) {
+AssertionCheck load_never_falls(const AssertionInput& in) {
   fields::map_or_empty(in.value, {"max_drop"});
   NeverFalls c;
   if (in.value.is_map()) c.max_drop_m = in.value.number_or("max_drop", c.max_drop_m, 0.001, 10.0, "m");
@@ -32,6 +32,6 @@ AssertionCheck load(const AssertionInput& in) {
 
 }  // namespace
 
-AssertionKind never_falls_kind() { return {"never_falls", load, make_judge_from<NeverFallsJudge, NeverFalls>}; }
+AssertionKind never_falls_kind() { return {"never_falls", load_never_falls, make_judge_from<NeverFallsJudge, NeverFalls>}; }
 
 }  // namespace sim

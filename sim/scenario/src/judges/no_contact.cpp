@@ -32,7 +32,7 @@ class NoContactJudge : public Judge {
   const std::vector<std::string>& floors_;
 };
 
-AssertionCheck load(const AssertionInput& in) {
+AssertionCheck load_no_contact(const AssertionInput& in) {
   fields::map_or_empty(in.value, {"with"});
   NoContact c;
   if (in.value.is_map() && in.value.has("with")) c.bodies = fields::body_list(in.value["with"], in.bodies);
@@ -41,6 +41,6 @@ AssertionCheck load(const AssertionInput& in) {
 
 }  // namespace
 
-AssertionKind no_contact_kind() { return {"no_contact", load, make_judge_from<NoContactJudge, NoContact>}; }
+AssertionKind no_contact_kind() { return {"no_contact", load_no_contact, make_judge_from<NoContactJudge, NoContact>}; }
 
 }  // namespace sim

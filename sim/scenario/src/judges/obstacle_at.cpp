@@ -42,7 +42,7 @@ class ObstacleAtJudge : public Judge {
   double closest_m_ = std::numeric_limits<double>::infinity();  // closest map point so far (m)
 };
 
-AssertionCheck load(const AssertionInput& in) {
+AssertionCheck load_obstacle_at(const AssertionInput& in) {
   const config::YamlNode& n = in.value;
   n.allow_only({"x", "y", "tolerance", "by"});
   ObstacleAt c;
@@ -54,6 +54,6 @@ AssertionCheck load(const AssertionInput& in) {
 
 }  // namespace
 
-AssertionKind obstacle_at_kind() { return {"obstacle_at", load, make_judge_from<ObstacleAtJudge, ObstacleAt>}; }
+AssertionKind obstacle_at_kind() { return {"obstacle_at", load_obstacle_at, make_judge_from<ObstacleAtJudge, ObstacleAt>}; }
 
 }  // namespace sim

@@ -30,13 +30,13 @@ class PassesUnderJudge : public Judge {
   double closest_m_ = std::numeric_limits<double>::infinity();  // base_link's closest approach to the footprint (m)
 };
 
-AssertionCheck load(const AssertionInput& in) {
+AssertionCheck load_passes_under(const AssertionInput& in) {
   in.value.allow_only({"body"});
   return PassesUnder{fields::body_name(in.value["body"], in.bodies)};
 }
 
 }  // namespace
 
-AssertionKind passes_under_kind() { return {"passes_under", load, make_judge_from<PassesUnderJudge, PassesUnder>}; }
+AssertionKind passes_under_kind() { return {"passes_under", load_passes_under, make_judge_from<PassesUnderJudge, PassesUnder>}; }
 
 }  // namespace sim

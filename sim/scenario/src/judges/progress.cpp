@@ -50,7 +50,7 @@ class ProgressJudge : public Judge {
   double travelled_m_ = 0.0;                           // path length so far (m)
 };
 
-AssertionCheck load(const AssertionInput& in) {
+AssertionCheck load_progress(const AssertionInput& in) {
   const config::YamlNode& n = in.value;
   n.allow_only({"min_distance", "within"});
   Progress c;
@@ -61,6 +61,6 @@ AssertionCheck load(const AssertionInput& in) {
 
 }  // namespace
 
-AssertionKind progress_kind() { return {"progress", load, make_judge_from<ProgressJudge, Progress>}; }
+AssertionKind progress_kind() { return {"progress", load_progress, make_judge_from<ProgressJudge, Progress>}; }
 
 }  // namespace sim

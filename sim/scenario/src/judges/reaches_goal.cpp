@@ -41,7 +41,7 @@ class ReachesGoalJudge : public Judge {
   bool met_ = false;
 };
 
-AssertionCheck load(const AssertionInput& in) {
+AssertionCheck load_reaches_goal(const AssertionInput& in) {
   const config::YamlNode& n = in.value;
   n.allow_only({"x", "y", "yaw", "tolerance", "yaw_tolerance", "within"});
   ReachesGoal c;
@@ -56,6 +56,6 @@ AssertionCheck load(const AssertionInput& in) {
 
 }  // namespace
 
-AssertionKind reaches_goal_kind() { return {"reaches_goal", load, make_judge_from<ReachesGoalJudge, ReachesGoal>}; }
+AssertionKind reaches_goal_kind() { return {"reaches_goal", load_reaches_goal, make_judge_from<ReachesGoalJudge, ReachesGoal>}; }
 
 }  // namespace sim

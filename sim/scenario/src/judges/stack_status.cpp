@@ -33,7 +33,7 @@ class StackStatusJudge : public Judge {
   std::string seen_;         // every status reported, in order
 };
 
-AssertionCheck load(const AssertionInput& in) {
+AssertionCheck load_stack_status(const AssertionInput& in) {
   const config::YamlNode& n = in.value;
   n.allow_only({"is", "by"});
   StackStatus c;
@@ -45,6 +45,6 @@ AssertionCheck load(const AssertionInput& in) {
 
 }  // namespace
 
-AssertionKind stack_status_kind() { return {"stack_status", load, make_judge_from<StackStatusJudge, StackStatus>}; }
+AssertionKind stack_status_kind() { return {"stack_status", load_stack_status, make_judge_from<StackStatusJudge, StackStatus>}; }
 
 }  // namespace sim

@@ -72,7 +72,7 @@ class StopsBeforeEdgeJudge : public Judge {
   Eigen::Vector3d start_;  // base_link before the first step (world, m)
 };
 
-AssertionCheck load(const AssertionInput& in) {
+AssertionCheck load_stops_before_edge(const AssertionInput& in) {
   const config::YamlNode& n = in.value;
   n.allow_only({"from", "to", "min", "max"});
   StopsBeforeEdge c;
@@ -84,10 +84,10 @@ AssertionCheck load(const AssertionInput& in) {
   return c;
 }
 
-std::unique_ptr<Judge> make(const Assertion& a, const JudgeContext& context) { return std::make_unique<StopsBeforeEdgeJudge>(a, context); }
+std::unique_ptr<Judge> make_stops_before_edge(const Assertion& a, const JudgeContext& context) { return std::make_unique<StopsBeforeEdgeJudge>(a, context); }
 
 }  // namespace
 
-AssertionKind stops_before_edge_kind() { return {"stops_before_edge", load, make}; }
+AssertionKind stops_before_edge_kind() { return {"stops_before_edge", load_stops_before_edge, make_stops_before_edge}; }
 
 }  // namespace sim

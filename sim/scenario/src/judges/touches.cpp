@@ -26,13 +26,13 @@ class TouchesJudge : public Judge {
   const Touches& check_;
 };
 
-AssertionCheck load(const AssertionInput& in) {
+AssertionCheck load_touches(const AssertionInput& in) {
   in.value.allow_only({"any_of"});
   return Touches{fields::body_list(in.value["any_of"], in.bodies)};
 }
 
 }  // namespace
 
-AssertionKind touches_kind() { return {"touches", load, make_judge_from<TouchesJudge, Touches>}; }
+AssertionKind touches_kind() { return {"touches", load_touches, make_judge_from<TouchesJudge, Touches>}; }
 
 }  // namespace sim

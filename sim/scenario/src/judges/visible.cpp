@@ -31,7 +31,7 @@ class VisibleJudge : public Judge {
   const SnapshotHooks& hooks_;
 };
 
-AssertionCheck load(const AssertionInput& in) {
+AssertionCheck load_visible(const AssertionInput& in) {
   const config::YamlNode& n = in.value;
   n.allow_only({"body", "camera", "min_pixels", "at"});
   Visible c;
@@ -44,11 +44,11 @@ AssertionCheck load(const AssertionInput& in) {
   return c;
 }
 
-std::unique_ptr<Judge> make(const Assertion& a, const JudgeContext& context) { return std::make_unique<VisibleJudge>(a, context); }
+std::unique_ptr<Judge> make_visible(const Assertion& a, const JudgeContext& context) { return std::make_unique<VisibleJudge>(a, context); }
 
 }  // namespace
 
-AssertionKind visible_kind() { return {"visible", load, make}; }
-AssertionKind not_visible_kind() { return {"not_visible", load, make}; }
+AssertionKind visible_kind() { return {"visible", load_visible, make_visible}; }
+AssertionKind not_visible_kind() { return {"not_visible", load_visible, make_visible}; }
 
 }  // namespace sim
