@@ -10,6 +10,7 @@
 #include "sim/assertion_kinds.h"
 #include "sim/runner.h"
 #include "sim/scenario.h"
+#include "testing/load_errors.h"
 #include "testing/test_paths.h"
 
 namespace sim {
@@ -60,13 +61,8 @@ class AssertionKinds : public ::testing::Test {
                             "task: {velocity: {linear: 0.3}}\nassertions:\n" + assertions);
   }
   std::string error(const std::string& assertions) {
-    try {
-      load_scenario(write(assertions), test::repo_resolver());
-    } catch (const config::LoadError& e) {
-      return e.what();
-    }
-    ADD_FAILURE() << "expected a config::LoadError for\n" << assertions;
-    return "";
+    SCOPED_TRACE(assertions);
+    return test::expect_load_error([&] { load_scenario(write(assertions), test::repo_resolver()); }).what();
   }
   std::filesystem::path dir_;
 };

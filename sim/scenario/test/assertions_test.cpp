@@ -6,6 +6,7 @@
 #include "config/load_error.h"
 #include "sim/runner.h"
 #include "sim/scenario.h"
+#include "testing/load_errors.h"
 #include "testing/test_paths.h"
 
 namespace sim {
@@ -37,13 +38,8 @@ class Assertions : public ::testing::Test {
     return load_scenario(test::write_file(dir_, "s.yaml", scenario_text(tail)), test::repo_resolver());
   }
   std::string error(const std::string& tail) {
-    try {
-      load(tail);
-    } catch (const config::LoadError& e) {
-      return e.what();
-    }
-    ADD_FAILURE() << "expected a config::LoadError for\n" << tail;
-    return "";
+    SCOPED_TRACE(tail);
+    return test::expect_load_error([&] { load(tail); }).what();
   }
   std::filesystem::path dir_;
 };

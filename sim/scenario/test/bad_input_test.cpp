@@ -9,6 +9,7 @@
 #include "sim/scenario.h"
 #include "sim/world.h"
 #include "sim/world_model.h"
+#include "testing/load_errors.h"
 #include "testing/test_paths.h"
 
 namespace sim {
@@ -17,17 +18,7 @@ namespace {
 using ::testing::AllOf;
 using ::testing::HasSubstr;
 
-// Runs `load` and returns the config::LoadError it must throw.
-template <class F>
-config::LoadError expect_load_error(F&& load) {
-  try {
-    load();
-  } catch (const config::LoadError& e) {
-    return e;
-  }
-  ADD_FAILURE() << "expected a config::LoadError";
-  return config::LoadError("", 0, "", "none");
-}
+using test::expect_load_error;
 
 const char* kGoodLink = R"(<link name="base"><inertial><mass value="1"/><inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial></link>)";
 

@@ -7,6 +7,7 @@
 #include "config/load_error.h"
 #include "sim/runner.h"
 #include "sim/scenario.h"
+#include "testing/load_errors.h"
 #include "testing/test_paths.h"
 
 namespace sim {
@@ -33,12 +34,7 @@ class MotionAssertions : public ::testing::Test {
     return r.assertions.at(0);
   }
   std::string load_error(const std::string& assertion) {
-    try {
-      run("never_falls: {}\n  - " + assertion, 0.0, 0.0, 0.1);
-    } catch (const config::LoadError& e) {
-      return e.what();
-    }
-    return "";
+    return test::expect_load_error([&] { run("never_falls: {}\n  - " + assertion, 0.0, 0.0, 0.1); }).what();
   }
   std::filesystem::path dir_;
 };
