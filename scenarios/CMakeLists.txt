@@ -1,5 +1,5 @@
 # Every scenario file is a CTest test, `scenario.NAME`, labelled `scenario`
-# and by the file's `family:` (tables, drawers, cans, stairs, paper, demo),
+# (or `trials` for multi-seed files) and by the file's `family:` (tables, drawers, cans, stairs, paper, demo),
 # so `ctest -L cans` runs one family. `nodsim run` must exit 0: every
 # assertion held. A second test per scenario, `scenario_rerun.NAME`, runs it
 # again with one ray-casting thread instead of two and requires the same
@@ -36,16 +36,26 @@ foreach(file IN LISTS scenario_files)
   string(REGEX REPLACE "^family: *([a-z]+).*" "\\1" family "${family_line}")
   set(out ${CMAKE_BINARY_DIR}/scenario_out/${name})
   list(APPEND scenario_fixtures scenario_${name})
+  file(STRINGS ${file} trials_line REGEX "^trials:")
+  # Multi-seed trials (Table 3) carry their own label and go first: each
+  # takes ten times a single run, and a clean clone has no CTest cost data to
+  # schedule them by.
+  if(trials_line)
+    set(kind trials)
+    set(cost 100)
+  else()
+    set(kind scenario)
+    set(cost 1)
+  endif()
   add_test(NAME scenario.${name}
            COMMAND nodsim run ${file} --out ${out} --threads 2)
-  set_tests_properties(scenario.${name} PROPERTIES LABELS "scenario;${family}" TIMEOUT 300
+  set_tests_properties(scenario.${name} PROPERTIES LABELS "${kind};${family}" TIMEOUT 300 COST ${cost}
                        FIXTURES_SETUP scenario_${name})
   add_test(NAME scenario_rerun.${name}
            COMMAND ${CMAKE_COMMAND} -DNODSIM=$<TARGET_FILE:nodsim> -DSCENARIO=${file} -DFIRST=${out}
                    -DOUT=${CMAKE_BINARY_DIR}/scenario_rerun/${name} -P ${CMAKE_CURRENT_SOURCE_DIR}/rerun_same_hash.cmake)
-  set_tests_properties(scenario_rerun.${name} PROPERTIES LABELS "scenario;determinism;${family}" TIMEOUT 300
+  set_tests_properties(scenario_rerun.${name} PROPERTIES LABELS "${kind};determinism;${family}" TIMEOUT 300 COST ${cost}
                        FIXTURES_REQUIRED scenario_${name})
-  file(STRINGS ${file} trials_line REGEX "^trials:")
   file(STRINGS ${file} duration_line REGEX "^duration: *[0-9.]+")
   if(NOT trials_line AND duration_line)
     string(REGEX REPLACE "^duration: *([0-9.]+).*" "\\1" duration "${duration_line}")

@@ -13,7 +13,7 @@ int count(const std::string& text, const std::string& what) {
   return n;
 }
 
-sim::Scenario scenario(const std::string& name) {
+sim::Scenario named_scenario(const std::string& name) {
   sim::Scenario s;
   s.name = name;
   return s;
@@ -29,7 +29,7 @@ RunRecord run_with(std::vector<sim::AssertionResult> assertions) {
 
 TEST(JunitXml, OneCasePerAssertionAndTheFailuresCounted) {
   const RunRecord run = run_with({{"no_contact", 10, true, "held", -1, ""}, {"reaches_goal", 11, false, "not reached", 5, ""}});
-  const std::string xml = junit_xml(scenario("cans"), {run}, false);
+  const std::string xml = junit_xml(named_scenario("cans"), {run}, false);
   EXPECT_EQ(xml.rfind("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites tests=\"2\" failures=\"1\" time=\"1.5\">\n", 0), 0u) << xml;
   EXPECT_NE(xml.find("<testsuite name=\"scenario.cans\" tests=\"2\" failures=\"1\" errors=\"0\" time=\"1.5\">"), std::string::npos) << xml;
   EXPECT_EQ(count(xml, "<testcase "), 2);
@@ -44,7 +44,7 @@ TEST(JunitXml, OneCasePerAssertionAndTheFailuresCounted) {
 
 TEST(JunitXml, MessagesAndNamesAreEscaped) {
   const RunRecord run = run_with({{"no_contact", 3, false, "x < 0.2 & \"can_1\" 'hit'", 5, ""}});
-  const std::string xml = junit_xml(scenario("a<b&\"c\""), {run}, false);
+  const std::string xml = junit_xml(named_scenario("a<b&\"c\""), {run}, false);
   EXPECT_NE(xml.find("name=\"scenario.a&lt;b&amp;&quot;c&quot;\""), std::string::npos) << xml;
   const std::string escaped = "x &lt; 0.2 &amp; &quot;can_1&quot; &apos;hit&apos;";
   EXPECT_NE(xml.find("<failure message=\"" + escaped + "\">" + escaped + "</failure>"), std::string::npos) << xml;
@@ -54,7 +54,7 @@ TEST(JunitXml, MessagesAndNamesAreEscaped) {
 TEST(JunitXml, ARunWithoutAssertionsIsOneCaseTimedByTheRun) {
   RunRecord run;
   run.wall_s = 2.5;
-  const std::string xml = junit_xml(scenario("demo"), {run}, true);
+  const std::string xml = junit_xml(named_scenario("demo"), {run}, true);
   EXPECT_EQ(count(xml, "<testcase "), 1);
   EXPECT_NE(xml.find("name=\"run\" time=\"2.5\"/>"), std::string::npos) << xml;
   EXPECT_NE(xml.find("failures=\"0\""), std::string::npos);
@@ -64,13 +64,13 @@ TEST(JunitXml, ADivergingBodyFailsAPhysicsCase) {
   RunRecord run = run_with({{"no_contact", 3, true, "held", -1, ""}});
   run.result.passed = false;
   run.result.failures = {"physics diverged: body 'can_1' has a non-finite state at t=1.000000 s"};
-  const std::string xml = junit_xml(scenario("demo"), {run}, false);
+  const std::string xml = junit_xml(named_scenario("demo"), {run}, false);
   EXPECT_EQ(count(xml, "<testcase "), 2);
   EXPECT_NE(xml.find("name=\"physics\" time=\"0\">\n      <failure message=\"physics diverged: body &apos;can_1&apos;"), std::string::npos) << xml;
 }
 
 TEST(JunitXml, TrialsNameTheirSeedAndAddTheSuccessRate) {
-  sim::Scenario s = scenario("fig5");
+  sim::Scenario s = named_scenario("fig5");
   s.trials = sim::Trials{{4, 9}, 1.0};
   RunRecord a = run_with({{"reaches_goal", 8, true, "reached", 5, ""}});
   a.result.seed = 4;

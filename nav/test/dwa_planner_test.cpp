@@ -9,6 +9,7 @@
 #include <numbers>
 
 #include "config/load_error.h"
+#include "depth_sensor.h"
 
 namespace nav {
 namespace {
@@ -17,7 +18,6 @@ using drivers::Pose2D;
 using drivers::TimeNs;
 using Status = DwaResult::Status;
 
-const Eigen::Vector3f kSensor(0.1f, 0.0f, 0.3f);
 constexpr TimeNs kPeriod = 100 * drivers::kNsPerMillisecond;  // controller period
 
 // Obstacle points in odom; the robot sees all of them (no occlusion).

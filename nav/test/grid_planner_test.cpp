@@ -8,13 +8,13 @@
 #include <numbers>
 
 #include "config/load_error.h"
+#include "depth_sensor.h"
 
 namespace nav {
 namespace {
 
 using drivers::Pose2D;
 
-const Eigen::Vector3f kSensor(0.1f, 0.0f, 0.3f);
 
 void add_box(std::vector<Eigen::Vector3f>* cloud, double x0, double x1, double y0, double y1, double z) {
   for (double x = x0; x <= x1 + 1e-9; x += 0.02) {

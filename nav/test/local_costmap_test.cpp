@@ -8,6 +8,7 @@
 #include <numbers>
 
 #include "config/load_error.h"
+#include "depth_sensor.h"
 
 namespace nav {
 namespace {
@@ -15,7 +16,6 @@ namespace {
 using drivers::Pose2D;
 using drivers::seconds_to_ns;
 
-const Eigen::Vector3f kSensor(0.1f, 0.0f, 0.3f);  // base_link (m)
 
 // Points filling a box at `step` spacing, in base_link.
 std::vector<Eigen::Vector3f> box(double x0, double x1, double y0, double y1, double z0, double z1, double step = 0.02) {

@@ -89,7 +89,7 @@ Cloud to_cloud(const std::vector<Eigen::Vector3d>& points, const Eigen::Isometry
   return c;
 }
 
-drivers::LaserScan scan_of(const std::vector<float>& ranges, double pitch_rad = 0.0) {
+drivers::LaserScan fusion_scan(const std::vector<float>& ranges, double pitch_rad = 0.0) {
   drivers::LaserScan s;
   s.angle_min_rad = -0.1;
   s.angle_increment_rad = 0.1;
@@ -176,8 +176,8 @@ TEST(CloudFusion, OutlierRemovalDropsSpecklesOfAnOrganizedFrame) {
 TEST(CloudFusion, LaserScansAreProjectedWithoutMaxRangeBeamsAndMovedByTheirOdometry) {
   const CloudFusion fusion(no_sor(), CameraMount{}, LaserMount{});
   // Beams at -0.1, 0, 0.1 rad; the middle one reads max range (no return).
-  const std::vector<TimedScan> scans = {{scan_of({2.0f, 8.0f, 2.0f}), {0.0, 0.0, 0.0}},
-                                        {scan_of({1.0f, 1.0f, 1.0f}), {0.1, 0.0, 0.0}}};
+  const std::vector<TimedScan> scans = {{fusion_scan({2.0f, 8.0f, 2.0f}), {0.0, 0.0, 0.0}},
+                                        {fusion_scan({1.0f, 1.0f, 1.0f}), {0.1, 0.0, 0.0}}};
   FusionStats stats;
   // The frame is taken with the robot 0.2 m further on.
   const Cloud::Ptr out = fusion.laser_to_base(scans, {0.2, 0.0, 0.0}, &stats);
@@ -312,7 +312,7 @@ TEST(CloudFusion, TheSameInputsGiveTheSameCloud) {
     for (int t = 0; t < 4; ++t) {
       std::vector<Eigen::Vector3d> seen;
       for (const auto& p : world) seen.push_back(planar(0.05 * t, 0.0, 0.01 * t).inverse() * p);
-      last = fusion.cycle(frame_of(seen), {{scan_of({2.0f, 2.5f, 3.0f}, 0.1), {0.05 * t, 0.0, 0.01 * t}}},
+      last = fusion.cycle(frame_of(seen), {{fusion_scan({2.0f, 2.5f, 3.0f}, 0.1), {0.05 * t, 0.0, 0.01 * t}}},
                           {0.05 * t, 0.0, 0.01 * t});
     }
     outputs.push_back(last);
@@ -325,12 +325,12 @@ TEST(CloudFusion, TheSameInputsGiveTheSameCloud) {
   }
 }
 
-config::YamlNode yaml(const std::string& text) {
+config::YamlNode fusion_yaml(const std::string& text) {
   return config::YamlNode(YAML::Load(text), std::make_shared<const std::string>("fusion.yaml"), "fusion");
 }
 
 TEST(CloudFusion, ConfigLoadsKnownFieldsAndRejectsUnknownOnesAndBadRanges) {
-  const FusionConfig c = load_fusion_config(yaml("{k: 3, voxel_leaf: 0.05, sor_enabled: false, near_cut: 0.5, "
+  const FusionConfig c = load_fusion_config(fusion_yaml("{k: 3, voxel_leaf: 0.05, sor_enabled: false, near_cut: 0.5, "
                                                  "icp_max_iterations: 10, min_correspondence_fraction: 0.7}"));
   EXPECT_EQ(c.k, 3);
   EXPECT_DOUBLE_EQ(c.voxel_leaf_m, 0.05);
@@ -339,15 +339,15 @@ TEST(CloudFusion, ConfigLoadsKnownFieldsAndRejectsUnknownOnesAndBadRanges) {
   EXPECT_DOUBLE_EQ(c.far_cut_m, FusionConfig{}.far_cut_m);  // the defaults stay
   EXPECT_EQ(c.icp_max_iterations, 10);
   EXPECT_DOUBLE_EQ(c.min_correspondence_fraction, 0.7);
-  const FusionConfig defaults = load_fusion_config(yaml("{}"));
+  const FusionConfig defaults = load_fusion_config(fusion_yaml("{}"));
   EXPECT_EQ(defaults.k, 5);
   EXPECT_EQ(defaults.sor_mean_k, 20);
-  EXPECT_THROW(load_fusion_config(yaml("{kk: 3}")), config::LoadError);
-  EXPECT_THROW(load_fusion_config(yaml("{k: 0}")), config::LoadError);
-  EXPECT_THROW(load_fusion_config(yaml("{min_correspondence_fraction: 1.5}")), config::LoadError);
-  EXPECT_THROW(load_fusion_config(yaml("{near_cut: 2.0, far_cut: 1.0}")), config::LoadError);
+  EXPECT_THROW(load_fusion_config(fusion_yaml("{kk: 3}")), config::LoadError);
+  EXPECT_THROW(load_fusion_config(fusion_yaml("{k: 0}")), config::LoadError);
+  EXPECT_THROW(load_fusion_config(fusion_yaml("{min_correspondence_fraction: 1.5}")), config::LoadError);
+  EXPECT_THROW(load_fusion_config(fusion_yaml("{near_cut: 2.0, far_cut: 1.0}")), config::LoadError);
   try {
-    load_fusion_config(yaml("{voxel_leaf: -1}"));
+    load_fusion_config(fusion_yaml("{voxel_leaf: -1}"));
     FAIL();
   } catch (const config::LoadError& e) {
     EXPECT_NE(std::string(e.what()).find("voxel_leaf"), std::string::npos) << e.what();

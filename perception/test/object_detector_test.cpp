@@ -220,13 +220,13 @@ TEST(ObjectDetector, AConcaveCornerIsNotACylinder) {
   EXPECT_FALSE(objects[0].cylinder_fit);
 }
 
-config::YamlNode yaml(const std::string& text) {
+config::YamlNode detector_yaml(const std::string& text) {
   return config::YamlNode(YAML::Load(text), std::make_shared<const std::string>("detector.yaml"), "detector");
 }
 
 TEST(ObjectDetector, ConfigLoadsKnownFieldsAndRejectsUnknownOnesAndBadRanges) {
   const DetectorConfig c = load_detector_config(
-      yaml("{use_known_floor: false, floor_tolerance: 0.03, cluster_tolerance: 0.04, min_cluster_points: 20, "
+      detector_yaml("{use_known_floor: false, floor_tolerance: 0.03, cluster_tolerance: 0.04, min_cluster_points: 20, "
            "min_size: [0.01, 0.01, 0.02], max_size: [0.5, 0.5, 0.8], complete_upright_cylinders: false}"));
   EXPECT_FALSE(c.use_known_floor);
   EXPECT_DOUBLE_EQ(c.floor_tolerance_m, 0.03);
@@ -236,10 +236,10 @@ TEST(ObjectDetector, ConfigLoadsKnownFieldsAndRejectsUnknownOnesAndBadRanges) {
   EXPECT_TRUE(c.max_size_m.isApprox(Eigen::Vector3d(0.5, 0.5, 0.8)));
   EXPECT_FALSE(c.complete_upright_cylinders);
   EXPECT_EQ(c.max_cluster_points, DetectorConfig{}.max_cluster_points);
-  EXPECT_THROW(load_detector_config(yaml("{cluster_tolerence: 0.04}")), config::LoadError);
-  EXPECT_THROW(load_detector_config(yaml("{min_size: [0.1, 0.1]}")), config::LoadError);
-  EXPECT_THROW(load_detector_config(yaml("{min_size: [0.5, 0.5, 0.5], max_size: [0.4, 1, 1]}")), config::LoadError);
-  EXPECT_THROW(load_detector_config(yaml("{min_cluster_points: 0}")), config::LoadError);
+  EXPECT_THROW(load_detector_config(detector_yaml("{cluster_tolerence: 0.04}")), config::LoadError);
+  EXPECT_THROW(load_detector_config(detector_yaml("{min_size: [0.1, 0.1]}")), config::LoadError);
+  EXPECT_THROW(load_detector_config(detector_yaml("{min_size: [0.5, 0.5, 0.5], max_size: [0.4, 1, 1]}")), config::LoadError);
+  EXPECT_THROW(load_detector_config(detector_yaml("{min_cluster_points: 0}")), config::LoadError);
 }
 
 }  // namespace

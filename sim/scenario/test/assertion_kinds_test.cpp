@@ -12,18 +12,12 @@
 #include "sim/scenario.h"
 #include "testing/load_errors.h"
 #include "testing/test_paths.h"
+#include "lane_world.h"
 
 namespace sim {
 namespace {
 
 using ::testing::HasSubstr;
-
-constexpr const char* kWorld = R"(name: lane
-floor: {size: [8, 8]}
-bodies:
-  - {name: box, static: true, pose: {xyz: [1.5, 0, 0.2]}, shapes: [{box: [0.3, 1.0, 0.4]}]}
-  - {name: can, mass: 0.35, pose: {xyz: [0.5, 1.0, 0.0605]}, shapes: [{cylinder: {radius: 0.033, length: 0.12}}]}
-)";
 
 // One valid entry per kind; a kind added to the table without one here fails EveryKindLoadsAndIsJudged.
 const std::map<std::string, std::string>& samples() {
@@ -53,7 +47,7 @@ class AssertionKinds : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = test::scratch_dir("assertion_kinds");
-    test::write_file(dir_, "w.yaml", kWorld);
+    test::write_file(dir_, "w.yaml", kLaneWorld);
   }
   std::filesystem::path write(const std::string& assertions) {
     return test::write_file(dir_, "s.yaml",

@@ -8,20 +8,13 @@
 #include "sim/scenario.h"
 #include "testing/load_errors.h"
 #include "testing/test_paths.h"
+#include "lane_world.h"
 
 namespace sim {
 namespace {
 
 using ::testing::AllOf;
 using ::testing::HasSubstr;
-
-// A floor, a box 1.5 m ahead of the robot's start, a can beside the lane.
-constexpr const char* kWorld = R"(name: lane
-floor: {size: [8, 8]}
-bodies:
-  - {name: box, static: true, pose: {xyz: [1.5, 0, 0.2]}, shapes: [{box: [0.3, 1.0, 0.4]}]}
-  - {name: can, mass: 0.35, pose: {xyz: [0.5, 1.0, 0.0605]}, shapes: [{cylinder: {radius: 0.033, length: 0.12}}]}
-)";
 
 std::string scenario_text(const std::string& tail) {
   return "name: lane\nworld: w.yaml\nrobot: package://pioneer3dx/robot.yaml\nseed: 1\nduration: 6\n"
@@ -32,7 +25,7 @@ class Assertions : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = test::scratch_dir("assertions");
-    test::write_file(dir_, "w.yaml", kWorld);
+    test::write_file(dir_, "w.yaml", kLaneWorld);
   }
   Scenario load(const std::string& tail) {
     return load_scenario(test::write_file(dir_, "s.yaml", scenario_text(tail)), test::repo_resolver());

@@ -17,7 +17,7 @@ struct Fixture {
   RobotModel robot;
 };
 
-Fixture load(const std::string& world_file) {
+Fixture fixture(const std::string& world_file) {
   const PackageResolver r = test::repo_resolver();
   return {load_world(test::source_dir() / "worlds" / world_file, r),
           load_robot(test::source_dir() / "robots/pioneer3dx/robot.yaml", r)};
@@ -36,7 +36,7 @@ drivers::VelocityCommand forward(double v, double w = 0.0) {
 }
 
 TEST(World, RobotRestsOnTheFloorAndTracksTheCommandWithinItsAccelerationLimit) {
-  const Fixture f = load("living_room.yaml");
+  const Fixture f = fixture("living_room.yaml");
   World world(f.world, &f.robot, {{-2.0, -1.2, 0.0}, 0.0});
   run_for(&world, 0.05);
   EXPECT_TRUE(world.robot_supported());
@@ -55,7 +55,7 @@ TEST(World, RobotRestsOnTheFloorAndTracksTheCommandWithinItsAccelerationLimit) {
 }
 
 TEST(World, TurnsOnTheSpotAndOdometryFollowsTheTruePose) {
-  const Fixture f = load("living_room.yaml");
+  const Fixture f = fixture("living_room.yaml");
   World world(f.world, &f.robot, {{-2.0, -1.2, 0.5}, 0.0});
   world.set_velocity_command(forward(0.0, 1.0));
   run_for(&world, 1.5);
@@ -69,7 +69,7 @@ TEST(World, TurnsOnTheSpotAndOdometryFollowsTheTruePose) {
 }
 
 TEST(World, RobotDrivenBlindlyOffTheDescendingStairFalls) {
-  const Fixture f = load("hall.yaml");
+  const Fixture f = fixture("hall.yaml");
   World world(f.world, &f.robot, {{1.5, 0.0, 0.0}, 0.0});
   world.set_velocity_command(forward(0.4));
   run_for(&world, 1.0);
@@ -82,7 +82,7 @@ TEST(World, RobotDrivenBlindlyOffTheDescendingStairFalls) {
 }
 
 TEST(World, RobotPushesACanItDrivesInto) {
-  const Fixture f = load("living_room.yaml");
+  const Fixture f = fixture("living_room.yaml");
   // can_1 stands at (2.8, 0.4); drive straight at it from 1.5 m away.
   World world(f.world, &f.robot, {{1.3, 0.4, 0.0}, 0.0});
   const Eigen::Vector3d can_start = world.body_state("can_1").pose.translation();
@@ -93,7 +93,7 @@ TEST(World, RobotPushesACanItDrivesInto) {
 }
 
 TEST(World, DrawerOpensToItsLimitOnAScriptedTargetAndCloses) {
-  const Fixture f = load("kitchen.yaml");
+  const Fixture f = fixture("kitchen.yaml");
   World world(f.world, nullptr, {});
   run_for(&world, 0.2);
   EXPECT_NEAR(world.joint_position("cabinet", "drawer_joint"), 0.0, 0.002);
@@ -117,7 +117,7 @@ TEST(World, DrawerOpensToItsLimitOnAScriptedTargetAndCloses) {
 // bit, the body's pose now times its link's pose (the robot's with the
 // joints now) times the visual's offset, as if composed afresh.
 TEST(World, VisualsAreTheBodyPoseTimesTheirOffsetsToTheBit) {
-  const Fixture f = load("living_room.yaml");
+  const Fixture f = fixture("living_room.yaml");
   World world(f.world, &f.robot, {{-2.0, -1.2, 0.3}, 0.0});
   world.set_velocity_command(forward(0.3, 0.5));
   run_for(&world, 0.3);
@@ -155,7 +155,7 @@ TEST(World, VisualsAreTheBodyPoseTimesTheirOffsetsToTheBit) {
 }
 
 TEST(World, CansStandStillWhenNothingTouchesThem) {
-  const Fixture f = load("kitchen.yaml");
+  const Fixture f = fixture("kitchen.yaml");
   World world(f.world, nullptr, {});
   const Eigen::Vector3d start = world.body_state("can_1").pose.translation();
   run_for(&world, 2.0);
