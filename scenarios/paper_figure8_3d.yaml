@@ -16,4 +16,5 @@ snapshots:
   - {name: figure8_3d_overview, camera: top, at: 20.0}
 assertions:
   - no_contact: {with: [can_1, can_2, can_3]}
-  - final_pose_in: {min: [2.9, 2.7], max: [10.0, 10.0]}
+  - never_falls: {}
+  - reaches: {min: [2.9, 2.7], max: [10.0, 10.0], by: 40.0}  # out through the exit

@@ -15,4 +15,5 @@ stack:
 assertions:
   - obstacle_at: {x: -2.0, y: 0.0, tolerance: 0.1, by: 6.0}
   - no_contact: {with: [stairs_up]}
-  - final_pose_in: {min: [-1.9, -1.0], max: [0.0, 1.0]}
+  - never_enters: {min: [-4.5, -2.0], max: [-2.0, 2.0]}  # onto the steps
+  - progress: {min_distance: 0.8, within: 10.0}            # it drove up to the riser

@@ -15,4 +15,4 @@ stack:
 assertions:
   - passes_under: {body: high_table}
   - no_contact: {with: [high_table]}
-  - final_pose_in: {min: [1.5, -2.0], max: [4.0, -0.4]}
+  - reaches: {min: [1.5, -2.0], max: [4.0, -0.4], by: 12.0}  # out the far side

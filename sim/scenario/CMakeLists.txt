@@ -27,6 +27,7 @@ add_library(nodsim_sim_scenario
   src/judges/progress.cpp
   src/judges/never_crosses.cpp
   src/judges/stack_status.cpp
+  src/judges/reaches.cpp
   src/runner.cpp)
 target_include_directories(nodsim_sim_scenario PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(nodsim_sim_scenario

@@ -39,6 +39,7 @@ const std::map<std::string, std::string>& samples() {
       {"progress", "{min_distance: 0.05}"},
       {"never_crosses", "{from: [1.35, -1], to: [1.6, 1]}"},
       {"stack_status", "{is: blocked}"},
+      {"reaches", "{min: [0, -1], max: [2, 1]}"},
   };
   return s;
 }
@@ -68,7 +69,7 @@ TEST_F(AssertionKinds, TheTableListsEachKindOnceInTheMessagesOrder) {
   // The CLI's tests and the scenario summaries hold this list.
   EXPECT_EQ(assertion_kind_names(),
             "no_contact, touches, min_clearance, never_falls, stops_before_edge, passes_under, reaches_goal, detects, "
-            "obstacle_at, visible, not_visible, final_pose_in, never_enters, moved, progress, never_crosses, stack_status");
+            "obstacle_at, visible, not_visible, final_pose_in, never_enters, moved, progress, never_crosses, stack_status, reaches");
   for (const auto& k : assertion_kinds()) {
     EXPECT_EQ(find_assertion_kind(k.name), &k);
     EXPECT_NE(k.load, nullptr);

@@ -1,6 +1,7 @@
 // The assertions that make a scenario fail a robot that does not move
-// (progress), that state any edge (never_crosses) and that read the stack's
-// status (stack_status), on blind runs whose motion is known.
+// (progress), that state any edge (never_crosses), that are decided when
+// a region is reached (reaches) and that read the stack's status
+// (stack_status), on blind runs whose motion is known.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -61,6 +62,22 @@ TEST_F(MotionAssertions, ProgressTooLateFailsAtTheDeadline) {
   // 0.3 m/s covers 0.5 m only after about 1.7 s.
   const AssertionResult r = run("progress: {min_distance: 0.5, within: 1}", 0.3);
   EXPECT_FALSE(r.passed);
+  EXPECT_EQ(r.at_ns, drivers::kNsPerSecond);
+}
+
+TEST_F(MotionAssertions, ReachesIsDecidedWhenTheRobotEntersAndHoldsAfterItLeaves) {
+  // 0.3 m/s enters x >= 0.5 after about 1.9 s and leaves x <= 1.0 after
+  // about 3.5 s; the run goes on to 6 s.
+  const AssertionResult r = run("reaches: {min: [0.5, -0.5], max: [1.0, 0.5], by: 3}", 0.3, 0.0, 6.0);
+  EXPECT_TRUE(r.passed) << r.message;
+  EXPECT_THAT(r.message, HasSubstr("base_link entered [0.500, 1.000] x [-0.500, 0.500]"));
+  EXPECT_LT(r.at_ns, 3 * drivers::kNsPerSecond);
+}
+
+TEST_F(MotionAssertions, ReachesTooLateFailsAtItsDeadline) {
+  const AssertionResult r = run("reaches: {min: [0.5, -0.5], max: [1.0, 0.5], by: 1}", 0.3);
+  EXPECT_FALSE(r.passed);
+  EXPECT_THAT(r.message, HasSubstr("did not enter [0.500, 1.000] x [-0.500, 0.500] by the deadline at t=1.000 s"));
   EXPECT_EQ(r.at_ns, drivers::kNsPerSecond);
 }
 
