@@ -66,3 +66,6 @@ add_test(NAME behaviour.scenario_hashes_match_baseline
          COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/behaviour_hashes check --runs ${CMAKE_BINARY_DIR}/scenario_out)
 set_tests_properties(behaviour.scenario_hashes_match_baseline PROPERTIES LABELS "determinism"
                      FIXTURES_REQUIRED "${scenario_fixtures}")
+
+# The scenario families of issue 12 in their own geometry (families/CMakeLists.txt).
+add_subdirectory(families)
