@@ -3,6 +3,10 @@
 # velocity and servo commands out; never includes or links sim.
 add_library(nodsim_nav
   src/reactive_avoidance.cpp
+  src/reactive_config.cpp
+  src/freespace.cpp
+  src/braking.cpp
+  src/footprint_sweep.cpp
   src/area_of_interest.cpp
   src/local_costmap.cpp
   src/grid_planner.cpp
@@ -15,6 +19,10 @@ nodsim_target_settings(nodsim_nav)
 nodsim_gtest(nav_test
   SOURCES
     test/reactive_avoidance_test.cpp
+    test/freespace_test.cpp
+    test/braking_test.cpp
+    test/footprint_sweep_test.cpp
+    test/reactive_config_test.cpp
     test/area_of_interest_test.cpp
     test/local_costmap_test.cpp
     test/grid_planner_test.cpp

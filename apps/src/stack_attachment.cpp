@@ -5,7 +5,8 @@
 namespace apps {
 namespace {
 
-// Reads the reactive stack's virtual obstacle map (paper 1, sec. 4).
+// Reads the reactive stack's virtual obstacle map (paper 1, sec. 4) and the
+// behaviours' state (driving, turning, backing_off, blocked).
 class ReactiveProbe : public sim::StackProbe {
  public:
   explicit ReactiveProbe(const stack::ReactiveStack* s) : stack_(s) {}
@@ -19,6 +20,8 @@ class ReactiveProbe : public sim::StackProbe {
     }
     return out;
   }
+  bool reports_status() const override { return true; }
+  std::string status() const override { return std::string(stack_->status()); }
 
  private:
   const stack::ReactiveStack* stack_;

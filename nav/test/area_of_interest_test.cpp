@@ -27,6 +27,30 @@ TEST(AreaOfInterest, SlowLooksUpAtTheWallsAndNodsSlower) {
   EXPECT_DOUBLE_EQ(still.rate_rad_per_scan, c.min_rate_rad);
 }
 
+TEST(AreaOfInterest, TheLookAheadKeepsGrowingPastThePapersSpeeds) {
+  const AoiConfig c;
+  // Up to max_speed as before; then on to d_min_top at the top speed, so
+  // that braking from 0.9 and 1.2 m/s fits into it (braking_test.cpp).
+  EXPECT_DOUBLE_EQ(aoi_look_ahead_m(c, 0.0), c.d_min_slow_m);
+  EXPECT_DOUBLE_EQ(aoi_look_ahead_m(c, c.max_speed_mps), c.d_min_fast_m);
+  EXPECT_GT(aoi_look_ahead_m(c, 0.9), c.d_min_fast_m);
+  EXPECT_DOUBLE_EQ(aoi_look_ahead_m(c, c.top_speed_mps), c.d_min_top_m);
+  EXPECT_DOUBLE_EQ(aoi_look_ahead_m(c, 2.0 * c.top_speed_mps), c.d_min_top_m);
+  // The lowest beam meets the floor there.
+  const auto top = area_of_interest(c, c.top_speed_mps);
+  EXPECT_NEAR(c.laser_z_m - (c.d_min_top_m + c.front_m - c.laser_x_m) * std::tan(top.pitch_max_rad), 0.0, 1e-9);
+}
+
+TEST(AreaOfInterest, ANodIsTwiceTheSpanAtTheRate) {
+  const AoiConfig c;
+  for (const double v : {0.0, 0.3, 0.6, 1.2}) {
+    const auto cmd = area_of_interest(c, v);
+    EXPECT_NEAR(aoi_nod_period_s(c, v), 2 * (cmd.pitch_max_rad - cmd.pitch_min_rad) / cmd.rate_rad_per_scan * c.scan_period_s, 1e-12);
+  }
+  // Fast, the robot moves about travel_per_nod per nod (the rate's upper bound allowing).
+  EXPECT_LE(0.6 * aoi_nod_period_s(c, 0.6), c.travel_per_nod_m + 1e-9);
+}
+
 TEST(AreaOfInterest, TheTwoDimensionalBaselineHoldsTheScannerLevel) {
   const auto flat = horizontal_scanner();
   EXPECT_EQ(flat.pitch_min_rad, 0.0);

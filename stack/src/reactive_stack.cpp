@@ -1,6 +1,20 @@
 #include "stack/reactive_stack.h"
 
+#include <algorithm>
+
+#include "nav/braking.h"
+
 namespace stack {
+namespace {
+
+// The behaviours' reaction time: an obstacle is measured within one scan, seen
+// by the next control step and its command takes effect after the latency.
+nav::ReactiveConfig with_reaction_time(nav::ReactiveConfig reactive, const ReactiveStackConfig& c) {
+  reactive.reaction_s = c.aoi.scan_period_s + drivers::ns_to_seconds(c.control_period_ns + c.latency_ns);
+  return reactive;
+}
+
+}  // namespace
 
 ReactiveStackConfig load_reactive_stack_config(const config::YamlNode& n) {
   n.allow_only({"perception", "virtual_maps", "reactive", "area_of_interest", "control_rate_hz", "latency"});
@@ -19,7 +33,12 @@ ReactiveStackConfig load_reactive_stack_config(const config::YamlNode& n) {
 }
 
 ReactiveStack::ReactiveStack(const ReactiveStackConfig& config, drivers::LaserDriver* laser, drivers::BaseDriver* base)
-    : config_(config), laser_(laser), base_(base), maps_(config.maps), reactive_(config.reactive) {}
+    : config_(config), laser_(laser), base_(base), maps_(config.maps), reactive_(with_reaction_time(config.reactive, config)) {}
+
+double ReactiveStack::speed_limit_mps(double desired_mps) const {
+  if (!config_.three_d) return desired_mps;
+  return std::min(desired_mps, nav::look_ahead_speed_cap(reactive_.config(), config_.aoi, desired_mps));
+}
 
 void ReactiveStack::tick(drivers::TimeNs now) {
   drivers::LaserScan scan;
@@ -29,7 +48,9 @@ void ReactiveStack::tick(drivers::TimeNs now) {
     next_aoi_ns_ = now + config_.aoi_period_ns;
   }
   if (now >= next_control_ns_) {
-    drivers::VelocityCommand cmd = reactive_.step(maps_.obstacles(), desired_);
+    drivers::VelocityCommand desired = desired_;
+    desired.linear_mps = speed_limit_mps(desired.linear_mps);
+    drivers::VelocityCommand cmd = reactive_.step(maps_.obstacles(), desired, base_->odometry(), now);
     cmd.stamp_ns = now;
     pending_.emplace_back(now + config_.latency_ns, cmd);
     next_control_ns_ = now + config_.control_period_ns;

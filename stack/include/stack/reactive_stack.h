@@ -1,5 +1,6 @@
 #pragma once
 #include <deque>
+#include <string_view>
 
 #include "config/yaml_node.h"
 #include "drivers/base_driver.h"
@@ -10,10 +11,10 @@
 
 namespace stack {
 
-// The first paper's robot: the nodding laser's virtual maps and the three
-// reactive behaviours over a desired command (section 5), with the area of
-// interest following the speed (section 3.3), or the 2D baseline with the
-// scanner held level.
+// The first paper's robot: the nodding laser's virtual maps and the
+// reactive behaviours over a desired command (section 5; the state machine
+// in nav/reactive_avoidance.h), with the area of interest following the
+// speed (section 3.3), or the 2D baseline with the scanner held level.
 struct ReactiveStackConfig {
   bool three_d = true;                                    // nodding (3D) or the level scanner (2D)
   perception::VirtualMapsConfig maps;
@@ -33,6 +34,15 @@ class ReactiveStack {
 
   void set_desired(const drivers::VelocityCommand& desired) { desired_ = desired; }
   void tick(drivers::TimeNs now_ns);
+
+  // The behaviours' state as a word: driving, turning, backing_off or
+  // blocked (a dead end: no direction free).
+  std::string_view status() const { return reactive_.status(); }
+  // The highest forward speed the behaviours are asked for (m/s): in 3D, so
+  // that the robot can stop within the area of interest's look-ahead at
+  // `desired_mps` (nav/braking.h); in 2D the level scan looks as far as its
+  // range and the desired speed stands.
+  double speed_limit_mps(double desired_mps) const;
 
   const perception::VirtualMaps& maps() const { return maps_; }
   const nav::ReactiveAvoidance& behaviours() const { return reactive_; }
