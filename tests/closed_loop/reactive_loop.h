@@ -29,12 +29,18 @@ struct ReactiveLoop {
 
   ReactiveLoop(sim::WorldModel w, const sim::RobotPlacement& start, bool three_d, std::uint64_t seed = 1,
                std::set<std::string> floor_bodies = {"floor"})
+      : ReactiveLoop(std::move(w), start, config_for(three_d), seed, std::move(floor_bodies)) {}
+  ReactiveLoop(sim::WorldModel w, const sim::RobotPlacement& start, const stack::ReactiveStackConfig& config,
+               std::uint64_t seed = 1, std::set<std::string> floor_bodies = {"floor"})
       : loop(std::move(w), reactive_options(start, seed, std::move(floor_bodies))) {
     loop.on_step([this](const sim::World& world) { min_z = std::min(min_z, world.robot_state().pose.translation().z()); });
-    stack::ReactiveStackConfig config;
-    config.three_d = three_d;
     stack = std::make_unique<stack::ReactiveStack>(config, &loop.sensors().laser(), &loop.sensors().base());
     loop.add_stack([s = stack.get()](drivers::TimeNs now_ns) { s->tick(now_ns); });
+  }
+  static stack::ReactiveStackConfig config_for(bool three_d) {
+    stack::ReactiveStackConfig config;
+    config.three_d = three_d;
+    return config;
   }
 
   void go(double v, double w = 0.0) { stack->set_desired({loop.now_ns(), "base_link", v, w}); }
