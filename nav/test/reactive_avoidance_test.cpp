@@ -279,6 +279,19 @@ TEST(ReactiveBackingOff, StopsBackingWhenTheSpaceBehindIsNoLongerFree) {
   EXPECT_GE(cmd.linear_mps, 0.0);
 }
 
+TEST(ReactiveBackingOff, TurnsAgainWithinItsTimeBudgetWhenTheBaseDoesNotMoveBack) {
+  const ReactiveConfig c;
+  Driver d;  // odometry stands still: the base does not follow
+  const VirtualMap m = hemmed_in_map(0.2);
+  d.step(m);
+  ASSERT_EQ(d.r.state(), State::kBackingOff);
+  const double budget_s = 1.5 * c.backoff_m / c.backoff_speed_mps;
+  int steps = 0;
+  while (d.r.state() == State::kBackingOff && steps < 1000) d.step(m), ++steps;
+  EXPECT_NE(d.r.state(), State::kBackingOff);
+  EXPECT_NEAR(steps * 0.05, budget_s, 0.1);
+}
+
 TEST(ReactiveBackingOff, DrivesOnWhenTheCorridorClears) {
   Driver d;
   auto cmd = d.step(hemmed_in_map(0.2));
@@ -304,6 +317,19 @@ TEST(ReactiveBlocked, TurnsAsSoonAsATurnBecomesSafe) {
   const auto cmd = d.step(freed);
   EXPECT_EQ(d.r.state(), State::kTurning);
   EXPECT_LT(cmd.angular_radps, 0.0);
+}
+
+TEST(ReactiveBlocked, BacksOffAsSoonAsTheSpaceBehindIsFree) {
+  const ReactiveConfig c;
+  Driver d;
+  VirtualMap m = hemmed_in_map(0.2);
+  add_segment(&m, {-c.back_m - 0.08, -0.5}, {-c.back_m - 0.08, 0.5}, 0.01);
+  d.step(m);
+  ASSERT_EQ(d.r.state(), State::kBlocked);
+  // Whoever stood behind the robot walks away.
+  const auto cmd = d.step(hemmed_in_map(0.2));
+  EXPECT_EQ(d.r.state(), State::kBackingOff);
+  EXPECT_LT(cmd.linear_mps, 0.0);
 }
 
 TEST(ReactiveBlocked, DrivesOnWhenTheCorridorClears) {
