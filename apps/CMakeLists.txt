@@ -17,5 +17,6 @@ nodsim_target_settings(nodsim)
 
 nodsim_gtest(apps_test
   SOURCES test/trial_stats_test.cpp test/run_summary_test.cpp test/junit_report_test.cpp test/run_files_test.cpp
-  LIBS nodsim_apps
+          test/stack_attachment_test.cpp
+  LIBS nodsim_apps nodsim_testing
   LABELS unit)
