@@ -5,4 +5,4 @@ add_library(nodsim_drivers INTERFACE)
 target_include_directories(nodsim_drivers INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(nodsim_drivers INTERFACE Eigen3::Eigen)
 
-nodsim_gtest(drivers_test SOURCES test/sim_time_test.cpp test/pose2d_test.cpp LIBS nodsim_drivers LABELS unit)
+nodsim_gtest(drivers_test SOURCES test/sim_time_test.cpp test/pose2d_test.cpp test/odometry_history_test.cpp LIBS nodsim_drivers LABELS unit)

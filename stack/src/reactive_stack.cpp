@@ -23,7 +23,12 @@ ReactiveStack::ReactiveStack(const ReactiveStackConfig& config, drivers::LaserDr
 
 void ReactiveStack::tick(drivers::TimeNs now) {
   drivers::LaserScan scan;
-  while (laser_->next_scan(&scan)) maps_.update(scan, base_->odometry().pose);
+  // Each scan with the odometry pose at its centre beam, interpolated in the
+  // base's recent readings: the latest reading would repeat for a third of
+  // the 75 Hz scans (odometry comes at 50 Hz) and give them no pose shift.
+  while (laser_->next_scan(&scan)) {
+    maps_.update(scan, drivers::pose_at(base_->odometry_history(), drivers::scan_middle_ns(scan)));
+  }
   if (now >= next_aoi_ns_) {
     laser_->send(config_.three_d ? nav::area_of_interest(config_.aoi, base_->odometry().linear_mps) : nav::horizontal_scanner());
     next_aoi_ns_ = now + config_.aoi_period_ns;

@@ -65,7 +65,11 @@ void ViewpointStack::tick(drivers::TimeNs now) {
     servo_sent_ = true;
   }
   drivers::LaserScan scan;
-  while (laser_->next_scan(&scan)) scans_.push_back({std::move(scan), base_->odometry().pose});
+  while (laser_->next_scan(&scan)) {
+    // The pose at the scan's centre beam, as the reactive stack takes it.
+    const drivers::Pose2D at_scan = drivers::pose_at(base_->odometry_history(), drivers::scan_middle_ns(scan));
+    scans_.push_back({std::move(scan), at_scan});
+  }
   drivers::StereoFrame frame;
   while (stereo_->next_frame(&frame)) on_frame(frame);
   if (now >= next_control_ns_) {

@@ -1,5 +1,6 @@
 #pragma once
 #include "drivers/odometry.h"
+#include "drivers/odometry_history.h"
 #include "drivers/velocity_command.h"
 
 namespace drivers {
@@ -14,6 +15,10 @@ class BaseDriver {
   virtual void send(const VelocityCommand& command) = 0;
   // The latest odometry reading.
   virtual Odometry odometry() const = 0;
+  // The readings of about the last second, oldest first, the latest
+  // included: a sensor message's pose at its own stamp is
+  // pose_at(odometry_history(), stamp), not the latest reading.
+  virtual const OdometryHistory& odometry_history() const = 0;
 };
 
 }  // namespace drivers

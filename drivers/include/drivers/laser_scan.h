@@ -19,9 +19,19 @@ struct LaserScan {
   TimeNs scan_time_ns = 0;            // between consecutive scans (ns)
   double range_min_m = 0.0;           // readings below are invalid (m)
   double range_max_m = 0.0;           // the mode's maximum; a reading equal to it means no return (m)
-  double pitch_rad = 0.0;             // servo encoder reading for this scan (rad)
+  double pitch_rad = 0.0;             // servo encoder reading for this scan, taken with the centre beam (rad)
   std::vector<float> ranges_m;        // one per beam (m)
 };
+
+// The time of the scan's centre beam (ns). A scan is projected with one
+// pitch and one base pose (equation 3 has no time in it); the pitch is read
+// with the centre beam, and the pose taken at the same instant is at most
+// half a sweep (3.3 ms) from any beam's, where the scan's first-beam stamp
+// would be a whole sweep off for the last beam.
+inline TimeNs scan_middle_ns(const LaserScan& scan) {
+  const auto beams = static_cast<TimeNs>(scan.ranges_m.size());
+  return beams > 0 ? scan.stamp_ns + scan.time_increment_ns * ((beams - 1) / 2) : scan.stamp_ns;
+}
 
 // Where the nodding servo should sweep: between pitch_min and pitch_max at
 // `rate` per scan (section 3.3: the area of interest and the pitch rate).

@@ -80,10 +80,11 @@ struct FusionConfig {
 FusionConfig load_fusion_config(const config::YamlNode& node);
 
 // Laser scans with the odometry pose at each scan (the pose at the scan's
-// stamp), so that a scan taken while driving lands where it was measured.
+// centre beam, drivers::scan_middle_ns), so that a scan taken while driving
+// lands where it was measured.
 struct TimedScan {
   drivers::LaserScan scan;
-  drivers::Pose2D odom;  // base_link in the odom frame at scan.stamp_ns (m, rad)
+  drivers::Pose2D odom;  // base_link in the odom frame at scan_middle_ns(scan) (m, rad)
 };
 
 // Counters of the last cycle, stage by stage (points unless noted).

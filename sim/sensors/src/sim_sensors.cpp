@@ -52,6 +52,7 @@ class SimSensors::Base : public drivers::BaseDriver {
   explicit Base(SimSensors* owner) : owner_(owner) {}
   void send(const drivers::VelocityCommand& command) override { owner_->world_->set_velocity_command(command); }
   drivers::Odometry odometry() const override { return owner_->published_; }
+  const drivers::OdometryHistory& odometry_history() const override { return owner_->history_; }
 
  private:
   SimSensors* owner_;
@@ -70,6 +71,7 @@ SimSensors::SimSensors(World* world, const SensorsConfig& config, std::uint64_t 
   }
   odometry_ = std::make_unique<WheelOdometry>(config.odometry, *world, RandomStream(stream_seed(run_seed, "odometry")));
   published_ = odometry_->reading();
+  history_.push(published_);
   base_driver_ = std::make_unique<Base>(this);
 }
 
@@ -126,6 +128,7 @@ void SimSensors::on_stereo() {
 
 void SimSensors::on_odometry() {
   published_ = odometry_->reading();
+  history_.push(published_);  // what a hardware driver buffers from the serial link
   hasher_.add(published_.pose.x_m);
   hasher_.add(published_.pose.y_m);
   hasher_.add(published_.pose.yaw_rad);

@@ -66,6 +66,25 @@ TEST(SimSensors, DeliverScansFramesAndOdometryThroughTheDriverInterfaces) {
   }
 }
 
+TEST(SimSensors, TheBaseKeepsTheLastSecondOfOdometryReadings) {
+  SensorsConfig config;
+  config.laser_enabled = config.stereo_enabled = false;
+  Rig rig(test::empty_room(), config, 41, 1);
+  const drivers::BaseDriver& base = rig.sensors->base();
+  ASSERT_EQ(base.odometry_history().size(), 1u);  // the reading at the start
+  rig.sensors->base().send(drivers::VelocityCommand{0, "base_link", 0.3, 0.0});
+  rig.scheduler.run_until(3 * drivers::kNsPerSecond);
+  const drivers::OdometryHistory& h = base.odometry_history();
+  ASSERT_EQ(h.size(), 51u);  // one per 20 ms publication over the last second, both ends included
+  EXPECT_EQ(h.newest().stamp_ns, base.odometry().stamp_ns);
+  EXPECT_EQ(h.newest().pose.x_m, base.odometry().pose.x_m);
+  EXPECT_EQ(h[0].stamp_ns, 2 * drivers::kNsPerSecond);
+  for (std::size_t k = 1; k < h.size(); ++k) {
+    EXPECT_EQ(h[k].stamp_ns - h[k - 1].stamp_ns, 20 * drivers::kNsPerMillisecond);
+    EXPECT_GT(h[k].pose.x_m, h[k - 1].pose.x_m);  // each publication, not the latest repeated
+  }
+}
+
 TEST(SimSensors, SameOutputOnTwoRunsAndForOneAndTwoThreads) {
   std::vector<std::uint64_t> hashes;
   for (int threads : {1, 2, 1}) {

@@ -61,6 +61,7 @@ class SimSensors {
   std::deque<drivers::LaserScan> scans_out_;
   std::deque<drivers::StereoFrame> frames_out_;
   drivers::Odometry published_;
+  drivers::OdometryHistory history_;  // the last second of published_, for poses at a message's stamp
   std::unique_ptr<Laser> laser_driver_;
   std::unique_ptr<Stereo> stereo_driver_;
   std::unique_ptr<Base> base_driver_;
