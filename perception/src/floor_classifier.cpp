@@ -53,13 +53,16 @@ void classify_floor(const std::vector<ScanPoint>& scan, const std::vector<ScanPo
       out[i] = PointClass::kBelowFloor;
       continue;
     }
-    if (std::fabs(p.p.z()) > c.height_tolerance_m) continue;  // above the floor: an obstacle
-    // Near floor height: floor unless a neighbour shows a steep surface.
+    if (p.p.z() > c.height_tolerance_m) continue;  // above the floor: an obstacle
+    // Near floor height or in the band just below it: the neighbourhood
+    // decides (section 4.2).
     double steepest = -1.0;
     steepest = std::max(steepest, slope_along_scan(scan, i, -1, c));
     steepest = std::max(steepest, slope_along_scan(scan, i, +1, c));
     if (i < previous.size()) steepest = std::max(steepest, slope(p, previous[i], c));
-    if (steepest <= c.max_slope_rad) out[i] = PointClass::kFloor;
+    const bool flat = steepest <= c.max_slope_rad;
+    if (flat) out[i] = PointClass::kFloor;
+    else if (p.p.z() < -c.height_tolerance_m) out[i] = PointClass::kBelowFloor;  // a drop's edge, not an obstacle here
   }
 }
 

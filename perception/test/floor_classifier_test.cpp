@@ -50,6 +50,25 @@ TEST(FloorClassifier, TheFootOfASmallObjectIsNotFloor) {
   EXPECT_EQ(classify_floor(high, {}, FloorConfig{})[5], PointClass::kObstacle);
 }
 
+TEST(FloorClassifier, TheBandJustBelowTheFloorIsFloorWhereFlat) {
+  // Between -below_floor (-5 cm) and -epsilon_z (-2.5 cm), flat: a floor
+  // measured low (noise, a shallow dip), traversable.
+  const auto scan = fan(2.0, [](int i) { return -0.035 + 0.003 * std::sin(i * 1.7); });
+  const auto previous = fan(1.9, [](int i) { return -0.035 + 0.003 * std::cos(i * 2.3); });
+  const auto classes = classify_floor(scan, previous, FloorConfig{});
+  EXPECT_EQ(count(classes, PointClass::kFloor), static_cast<int>(scan.size()));
+}
+
+TEST(FloorClassifier, TheBandJustBelowTheFloorIsBelowFloorWhereSteep) {
+  // Five beams 4 cm down a riser, 5 cm beyond where the previous scan met
+  // the floor: the edge of a drop, not an obstacle at the measured spot.
+  const auto previous = fan(1.45, [](int) { return 0.0; });
+  const auto scan = fan(1.5, [](int i) { return std::abs(i) <= 2 ? -0.04 : 0.0; });
+  const auto classes = classify_floor(scan, previous, FloorConfig{});
+  for (int k = 28; k <= 32; ++k) EXPECT_EQ(classes[static_cast<std::size_t>(k)], PointClass::kBelowFloor) << k;
+  EXPECT_EQ(classes[0], PointClass::kFloor);
+}
+
 TEST(FloorClassifier, BelowTheFloorAndMaxRange) {
   auto scan = fan(2.0, [](int i) { return i > 10 ? -0.18 : 0.0; });
   scan[0].max_range = true;

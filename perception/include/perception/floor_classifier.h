@@ -29,6 +29,10 @@ struct FloorConfig {
 // or in the previous scan (same beam) rises or falls steeply by more than a
 // step, as on an object's face. The foot of a 6.6 cm can stays an obstacle;
 // range noise on the floor (a few mm of height) does not make one.
+// Points between -below_floor_m and -height_tolerance_m are judged the same
+// way: floor where the neighbourhood is flat (noise, a shallow dip), below
+// the floor where it is steep (a drop's edge or riser), never an obstacle
+// at the measured spot, which lies below the floor plane the maps work in.
 // `previous` may be empty (the first scan).
 std::vector<PointClass> classify_floor(const std::vector<ScanPoint>& scan, const std::vector<ScanPoint>& previous,
                                        const FloorConfig& config);
