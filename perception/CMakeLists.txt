@@ -6,6 +6,7 @@ add_library(nodsim_perception
   src/floor_classifier.cpp
   src/virtual_map.cpp
   src/virtual_maps.cpp
+  src/scan_visibility.cpp
   src/perception_config.cpp
   src/cloud_fusion.cpp
   src/object_detector.cpp)
@@ -23,6 +24,8 @@ nodsim_gtest(perception_test
     test/laser_projection_test.cpp
     test/floor_classifier_test.cpp
     test/virtual_map_test.cpp
+    test/virtual_maps_test.cpp
+    test/scan_visibility_test.cpp
     test/cloud_fusion_test.cpp
     test/object_detector_test.cpp
   LIBS nodsim_perception

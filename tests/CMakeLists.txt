@@ -184,6 +184,6 @@ nodsim_gtest(perception_in_sim_test
 
 # --- The stack in closed loop with the simulator ---------------------------
 nodsim_gtest(closed_loop_test
-  SOURCES closed_loop/reactive_test.cpp closed_loop/viewpoint_test.cpp
+  SOURCES closed_loop/reactive_test.cpp closed_loop/viewpoint_test.cpp closed_loop/scan_pose_test.cpp
   LIBS nodsim_sim nodsim_stack nodsim_testing
   LABELS "integration;closed_loop")

@@ -17,11 +17,13 @@ void load_map(const config::YamlNode& n, MapConfig* c) {
 }  // namespace
 
 VirtualMapsConfig load_virtual_maps_config(const config::YamlNode& node) {
-  node.allow_only({"laser_mount", "floor", "corridor", "aperture_deg", "resolution_deg", "max_range", "max_transformations"});
+  node.allow_only({"laser_mount", "floor", "corridor", "expiry", "aperture_deg", "resolution_deg", "max_range",
+                   "max_transformations"});
   VirtualMapsConfig c;
   if (const auto m = node.optional("laser_mount")) c.mount.translation = (*m).vector3(-5.0, 5.0, "m");
   if (const auto f = node.optional("floor")) {
-    f->allow_only({"height_tolerance", "max_slope_deg", "min_step", "min_baseline", "max_baseline", "below_floor"});
+    f->allow_only({"height_tolerance", "max_slope_deg", "min_step", "min_baseline", "max_baseline", "below_floor",
+                   "drop_max_range"});
     c.floor.height_tolerance_m = f->number_or("height_tolerance", c.floor.height_tolerance_m, 0.0, 0.5, "m");
     c.floor.max_slope_rad = f->number_or("max_slope_deg", c.floor.max_slope_rad / kDeg, 0.0, 90.0, "deg") * kDeg;
     c.floor.min_step_m = f->number_or("min_step", c.floor.min_step_m, 0.0, 0.5, "m");
@@ -29,6 +31,11 @@ VirtualMapsConfig load_virtual_maps_config(const config::YamlNode& node) {
     c.floor.max_baseline_m = f->number_or("max_baseline", c.floor.max_baseline_m, 0.01, 5.0, "m");
     if (c.floor.max_baseline_m <= c.floor.min_baseline_m) (*f)["max_baseline"].fail("a value above min_baseline");
     c.floor.below_floor_m = f->number_or("below_floor", c.floor.below_floor_m, 0.0, 1.0, "m");
+    c.floor.drop_max_range_m = f->number_or("drop_max_range", c.floor.drop_max_range_m, 0.0, 80.0, "m");
+  }
+  if (const auto e = node.optional("expiry")) {
+    e->allow_only({"occlusion_margin"});
+    c.expiry.occlusion_margin_m = e->number_or("occlusion_margin", c.expiry.occlusion_margin_m, 0.0, 1.0, "m");
   }
   if (const auto k = node.optional("corridor")) {
     k->allow_only({"max_height"});

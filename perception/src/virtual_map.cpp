@@ -59,12 +59,13 @@ void VirtualMap::transform(const PoseShift& shift) {
   scratch_ = dummies_;
   const ShiftTransform move(shift);
   for (const MapPoint& p : points_) {
-    if (!survives(p)) continue;
+    if (p.dummy) continue;
     MapPoint q = p;
     const Eigen::Vector2d xy = move.apply(p.x_m, p.y_m);  // equation (4)
     q.x_m = xy.x();
     q.y_m = xy.y();
     q.d_m = std::sqrt(q.x_m * q.x_m + q.y_m * q.y_m);  // not std::hypot: metres need no overflow guard, and it is slow
+    if (q.d_m > config_.max_range_m) continue;
     q.theta_rad = std::atan2(q.y_m, q.x_m);
     ++q.transformations;
     const int b = bin_of_wrapped(q.theta_rad);  // atan2's range

@@ -64,19 +64,39 @@ TEST(VirtualMap, TransformFollowsEquation4AndRebinsWithTheNearerWinning) {
   EXPECT_NEAR(two.at(two.bin_of(0.0)).x_m, 1.0, 1e-12);
 }
 
-TEST(VirtualMap, PointsAreForgottenAfterTheConfiguredNumberOfTransformations) {
+TEST(VirtualMap, PointsTransformedMoreThanNTimesAreForgottenOnlyWhenObserved) {
   MapConfig c;
   c.max_transformations = 10;
   VirtualMap map(MapType::kObstacle, c);
+  const auto seen = [](const MapPoint&) { return true; };
+  const auto unseen = [](const MapPoint&) { return false; };
   map.insert({2.0, 0.0, 0.0});
-  for (int i = 0; i < 10; ++i) map.transform({0.001, 0, 0});
-  EXPECT_EQ(map.measured(), 1);
+  for (int i = 0; i < 10; ++i) {
+    map.transform({0.001, 0, 0});
+    map.expire(seen);
+  }
+  EXPECT_EQ(map.measured(), 1);  // N transformations: kept
   map.transform({0.001, 0, 0});
+  map.expire(unseen);
+  EXPECT_EQ(map.measured(), 1);  // older, but no scan could see it
+  map.expire(seen);
   EXPECT_EQ(map.measured(), 0);
   // Standing still is no transformation: nothing ages (section 4.4).
   map.insert({2.0, 0.0, 0.0});
-  for (int i = 0; i < 100; ++i) map.transform({});
+  for (int i = 0; i < 100; ++i) {
+    map.transform({});
+    map.expire(seen);
+  }
   EXPECT_EQ(map.measured(), 1);
+}
+
+TEST(VirtualMap, PointsMovedBeyondTheMapsRangeAreDropped) {
+  VirtualMap map(MapType::kObstacle, MapConfig{});  // 8 m
+  map.insert({7.99, 0.0, 0.0});
+  map.transform({0.005, 0, 0});
+  EXPECT_EQ(map.measured(), 1);
+  map.transform({0.01, 0, 0});  // 8.005 m
+  EXPECT_EQ(map.measured(), 0);
 }
 
 TEST(VirtualMap, ApertureAndResolutionAreVariable) {
@@ -102,11 +122,14 @@ config::YamlNode yaml(const std::string& text) {
 TEST(VirtualMaps, ConfigLoadsAndValidates) {
   const VirtualMapsConfig c = load_virtual_maps_config(
       yaml("aperture_deg: 180\nresolution_deg: 0.5\nmax_transformations: 40\ncorridor: {max_height: 0.7}\n"
-           "floor: {height_tolerance: 0.03}\nlaser_mount: [0.1, 0, 0.4]\n"));
+           "floor: {height_tolerance: 0.03, drop_max_range: 1.2}\nlaser_mount: [0.1, 0, 0.4]\n"
+           "expiry: {occlusion_margin: 0.05}\n"));
   EXPECT_NEAR(c.obstacle_map.aperture_rad, 180 * kDeg, 1e-12);
   EXPECT_EQ(c.structure_map.max_transformations, 40);
   EXPECT_DOUBLE_EQ(c.corridor.max_height_m, 0.7);
   EXPECT_DOUBLE_EQ(c.floor.height_tolerance_m, 0.03);
+  EXPECT_DOUBLE_EQ(c.floor.drop_max_range_m, 1.2);
+  EXPECT_DOUBLE_EQ(c.expiry.occlusion_margin_m, 0.05);
   EXPECT_DOUBLE_EQ(c.mount.translation.z(), 0.4);
   try {
     load_virtual_maps_config(yaml("corridor: {max_hieght: 0.7}\n"));
@@ -116,6 +139,8 @@ TEST(VirtualMaps, ConfigLoadsAndValidates) {
     EXPECT_EQ(e.line(), 1);
   }
   EXPECT_THROW(load_virtual_maps_config(yaml("resolution_deg: -1\n")), config::LoadError);
+  EXPECT_THROW(load_virtual_maps_config(yaml("expiry: {occlusion_margin: -0.1}\n")), config::LoadError);
+  EXPECT_THROW(load_virtual_maps_config(yaml("expiry: {ocluson_margin: 0.1}\n")), config::LoadError);
 }
 
 }  // namespace

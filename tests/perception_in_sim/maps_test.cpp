@@ -124,9 +124,11 @@ TEST(VirtualMapsInSim, WallsAppearInTheStructureMap) {
   EXPECT_GE(on_wall, bins * 9 / 10);
 }
 
-TEST(VirtualMapsInSim, TheObstacleMapFollowsA120DegreeTurnWithNoisyOdometryAndForgets) {
+TEST(VirtualMapsInSim, TheObstacleMapFollowsA120DegreeTurnWithNoisyOdometryAndKeepsWhatItCannotSee) {
   sim::WorldModel w = sim::test::empty_room();
   sim::test::add_box(&w, "crate", {1.2, 0.0, 0.15}, {0.3, 0.3, 0.3}, "grey");
+  w.bodies.back().is_static = false;  // so that it can be taken away below
+  w.bodies.back().mass_kg = 5.0;
   VirtualMapsConfig maps;
   maps.obstacle_map.max_transformations = 300;  // 4 s at 75 Hz
   sim::SensorsConfig sensors;  // default odometry slip and drift
@@ -136,17 +138,62 @@ TEST(VirtualMapsInSim, TheObstacleMapFollowsA120DegreeTurnWithNoisyOdometryAndFo
   loop.run_for(3.49);  // about 120 deg with the ramps
   loop.drive(0.0, 0.0);
   loop.run_for(0.3);
-  const Eigen::Vector3d crate = loop.in_base({1.05, 0.0, 0.15});  // the crate's near face centre
+  const Eigen::Vector3d face{1.05, 0.0, 0.15};  // the crate's near face centre (world)
+  const Eigen::Vector3d crate = loop.in_base(face);
   ASSERT_LT(std::atan2(crate.y(), crate.x()), -100 * kDeg);  // behind the scanner's 180 deg now
   EXPECT_LT(MapsLoop::nearest(loop.maps.obstacles(), crate), 0.10);  // the stated tolerance
-  // Turning on slowly keeps transforming: after max_transformations the
-  // unseen crate is forgotten. Odometry comes at 50 Hz, so about two in three
-  // scans bring a pose shift: 300 transformations take 6 s.
+  // Turning on slowly keeps transforming, past max_transformations (300
+  // scans: 4 s), but no beam can reach behind the scanner: the crate stays.
   loop.drive(0.0, 0.05);
-  loop.run_for(4.0);
-  EXPECT_LT(MapsLoop::nearest(loop.maps.obstacles(), loop.in_base({1.05, 0.0, 0.15})), 0.10);  // not yet
-  loop.run_for(4.0);
-  EXPECT_GT(MapsLoop::nearest(loop.maps.obstacles(), loop.in_base({1.05, 0.0, 0.15})), 0.5);
+  loop.run_for(8.0);
+  EXPECT_LT(MapsLoop::nearest(loop.maps.obstacles(), loop.in_base(face)), 0.12) << "forgotten though unseen";
+  // Taken away, its place comes back into view when the robot turns back:
+  // seen free, the old points go (section 4.4.2's dynamic obstacles).
+  loop.loop.world().set_body_pose("crate", Eigen::Isometry3d(Eigen::Translation3d(-6.0, 6.0, 0.15)));
+  loop.drive(0.0, -0.6);
+  loop.run_for(3.0);
+  loop.drive(0.0, 0.0);
+  loop.run_for(1.0);
+  const Eigen::Vector3d place = loop.in_base(face);
+  ASSERT_LT(std::fabs(std::atan2(place.y(), place.x())), 45 * kDeg);  // in front again
+  EXPECT_GT(MapsLoop::nearest(loop.maps.obstacles(), place), 0.5);
+}
+
+TEST(VirtualMapsInSim, EveryScanWhileDrivingSeesAPoseShift) {
+  // Odometry at 50 Hz, scans at 75 Hz: with the latest reading a third of
+  // the scans would repeat the previous pose; interpolated at each scan's
+  // centre beam, none does.
+  MapsLoop loop(sim::test::empty_room(), {}, sim::SensorsConfig{}, VirtualMapsConfig{});
+  loop.drive(0.3, 0.0);
+  loop.run_for(0.5);
+  loop.zero_shifts = 0;
+  const int before = loop.scans;
+  loop.run_for(2.0);
+  EXPECT_NEAR(loop.scans - before, 150, 1);
+  EXPECT_EQ(loop.zero_shifts, 0);
+}
+
+TEST(VirtualMapsInSim, WhileDrivingASeenFreePlaceIsForgottenAfterNScans) {
+  // A can in view for the first 0.6 s (more than one nod), then gone; the
+  // robot drives on slowly toward its place, which stays in view. With
+  // N = 150 (2 s of scans) every old point goes within N scans of the
+  // can's last sighting plus one nod (0.53 s): by 3.2 s. With the latest
+  // odometry reading, a third of the scans transformed nothing and the
+  // first points went only after 1.5 N scans (3 s after they were seen).
+  sim::WorldModel w = sim::test::empty_room();
+  const Eigen::Vector3d can{1.5, 0.0, 0.0605};
+  sim::test::add_cylinder(&w, "can", can, 0.033, 0.12, "grey", true);
+  VirtualMapsConfig maps;
+  maps.obstacle_map.max_transformations = 150;
+  MapsLoop loop(w, {}, sim::SensorsConfig{}, maps);
+  loop.drive(0.1, 0.0);
+  loop.run_for(0.6);
+  ASSERT_LT(MapsLoop::nearest(loop.maps.obstacles(), loop.in_base(can)), 0.05);
+  loop.loop.world().set_body_pose("can", Eigen::Isometry3d(Eigen::Translation3d(-6.0, 6.0, 0.0605)));
+  loop.run_for(1.3);  // t = 1.9 s: no point is 150 scans old yet
+  EXPECT_LT(MapsLoop::nearest(loop.maps.obstacles(), loop.in_base(can)), 0.05);
+  loop.run_for(1.3);  // t = 3.2 s
+  EXPECT_GT(MapsLoop::nearest(loop.maps.obstacles(), loop.in_base(can)), 0.5);
 }
 
 }  // namespace

@@ -25,6 +25,7 @@ struct MapsLoop {
   perception::VirtualMaps maps;
   int scans = 0;
   int seen_above_corridor = 0;  // obstacle-class points the corridor left out
+  int zero_shifts = 0;          // updates after the first that saw no pose shift
 
   MapsLoop(sim::WorldModel w, const sim::RobotPlacement& start, const sim::SensorsConfig& sensors_config,
            const perception::VirtualMapsConfig& maps_config, std::uint64_t seed = 1)
@@ -59,8 +60,10 @@ struct MapsLoop {
     drivers::LaserScan scan;
     sim::SimSensors& sensors = loop.sensors();
     while (sensors.laser().next_scan(&scan)) {
-      maps.update(scan, sensors.base().odometry().pose);
+      // As the reactive stack does: the pose at the scan's centre beam.
+      maps.update(scan, drivers::pose_at(sensors.base().odometry_history(), drivers::scan_middle_ns(scan)));
       ++scans;
+      zero_shifts += maps.updates() > 1 && maps.last_shift().is_zero();
       for (std::size_t i = 0; i < maps.last_points().size(); ++i) {
         seen_above_corridor += maps.last_classes()[i] == perception::PointClass::kObstacle &&
                                maps.last_points()[i].p.z() > maps.config().corridor.max_height_m;

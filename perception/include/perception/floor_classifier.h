@@ -21,6 +21,7 @@ struct FloorConfig {
   double min_baseline_m = 0.05;       // neighbours closer than this are skipped: range noise would fake slopes (m)
   double max_baseline_m = 0.30;       // neighbours farther than this say nothing about the point (m)
   double below_floor_m = 0.05;        // points lower than -this are below the floor (m)
+  double drop_max_range_m = 1.5;      // a beam with no return that should have met the floor this near marks a drop (m)
 };
 
 // Classifies the points of one pitched scan by their neighbourhood, after

@@ -19,7 +19,7 @@ struct MapConfig {
   double aperture_rad = 6.283185307179586;   // Theta, up to 360 deg (rad)
   double resolution_rad = 0.017453292519943; // Delta theta_yaw, 1 deg (rad)
   double max_range_m = 8.0;                  // the obstacle map's dummy distance (m)
-  int max_transformations = 500;             // section 4.4.2: forget a point after this many (about 5 s at 75 Hz)
+  int max_transformations = 500;             // section 4.4.2: a point older than this many may be forgotten (about 6.7 s at 75 Hz)
 };
 
 // One entry of a virtual map, kept in Cartesian and polar form (section 4.1).
@@ -60,11 +60,25 @@ class VirtualMap {
  public:
   VirtualMap(MapType type, const MapConfig& config);
 
-  // Section 4.4.1 and 4.4.2: moves every point by the pose shift (equation 4),
-  // re-bins it (the more relevant point wins a shared bin: nearer in an
-  // obstacle map, farther in a structure map), and drops points transformed
-  // more than max_transformations times. Emptied bins become dummies.
+  // Section 4.4.1: moves every point by the pose shift (equation 4), counts
+  // the transformation, and re-bins it (the more relevant point wins a
+  // shared bin: nearer in an obstacle map, farther in a structure map).
+  // Points that end farther than max_range_m are dropped: no scan of the
+  // map's range could see them again. Emptied bins become dummies.
   void transform(const PoseShift& shift);
+  // Section 4.4.2, as deviated (see ScanVisibility): a point transformed
+  // more than max_transformations times becomes a dummy only if
+  // `observed(point)` says the current scan could have re-observed it;
+  // the others stay, however old, until a scan sees their place. Runs at
+  // every scan, standing still too: a robot that stops to look must be
+  // able to see a place free.
+  template <class Observed>
+  void expire(const Observed& observed) {
+    for (std::size_t b = 0; b < points_.size(); ++b) {
+      const MapPoint& p = points_[b];
+      if (!p.dummy && p.transformations > config_.max_transformations && observed(p)) points_[b] = dummies_[b];
+    }
+  }
   // Section 4.4.3: the point (base_link) replaces its bin's point when it is
   // at most as far (obstacle map) or at least as far (structure map).
   void insert(const Eigen::Vector3d& p);
@@ -108,7 +122,6 @@ class VirtualMap {
     }
     return b >= 0 && b < n ? b : -1;
   }
-  bool survives(const MapPoint& p) const { return !p.dummy && p.transformations + 1 <= config_.max_transformations; }
 
   MapType type_;
   MapConfig config_;
