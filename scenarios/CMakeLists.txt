@@ -12,17 +12,13 @@
 # `scenario_long.NAME` runs every single-run scenario (no `trials:`) at three
 # times its duration (`--set duration=...`): a verdict must not depend on the
 # run stopping just in time. The scenarios in `long_known_failures` fail
-# today at 3x (issue 12: the reactive stack forgets what it can no longer
-# see, creeps along oblique drops, and three final_pose_in assertions under
-# velocity tasks hold only because the run stops); their long run must exit
+# today at 3x (issue 12: four final_pose_in assertions under velocity tasks
+# hold only because the run stops); their long run must exit
 # 1, so the list has to shrink as they are fixed, and one that starts to
 # pass, or fails to run, fails the test.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 set(long_known_failures
-    cans_avoided_in_3d                    # the can's points expire while below the lowest beam; hit at t = 21 s
-    stairs_descending_head_on             # the stair's artificial obstacles expire; the footprint crosses the edge
-    stairs_descending_at_an_angle         # the same; the robot enters the stair zone at t = 25 s
-    paper_figure8_3d                      # leaves the arena and drives off the floor's edge
+    paper_figure8_3d                      # leaves the arena and wanders on (final_pose_in under a velocity task)
     drawers_closed_drawer_does_not_block  # final_pose_in under a velocity task: the robot drives on past the box
     stairs_ascending_first_step           # the same
     tables_high_table_passed_under)       # the same
