@@ -109,6 +109,23 @@ TEST(VirtualMapsInSim, ADescendingStairIsAnArtificialObstacleAtItsEdge) {
   EXPECT_NEAR(p.z_m, 0.0, 1e-9);  // on the floor plane: where the beam crossed it
 }
 
+TEST(VirtualMapsInSim, TheEdgeOfAFloorOverAVoidIsAnArtificialObstacle) {
+  // The room's floor ends at x = 10 m with nothing below: the beams past the
+  // edge never return. Those that should have met the floor within 1.5 m
+  // mark the drop where they would have (section 4.2's trick, for a drop
+  // too deep to measure).
+  MapsLoop loop(sim::test::empty_room(), {{9.0, 0.0, 0.0}, 0.0}, sim::SensorsConfig{}, VirtualMapsConfig{});
+  loop.run_for(1.0);
+  EXPECT_LT(MapsLoop::nearest(loop.maps.obstacles(), loop.in_base({10.0, 0.0, 0.0})), 0.04);
+  int on_edge = 0, bins = 0;
+  for (int deg = -30; deg <= 30; ++deg, ++bins) {  // the edge, 1 m ahead of base_link
+    const MapPoint& p = loop.maps.obstacles().at(loop.maps.obstacles().bin_of(deg * kDeg));
+    on_edge += !p.dummy && p.x_m > 0.99 && p.x_m < 1.06 && std::fabs(p.z_m) < 1e-9;
+  }
+  EXPECT_GE(on_edge, bins * 9 / 10);  // a bin now and then shares its beam with a neighbour
+  EXPECT_TRUE(loop.maps.obstacles().at(loop.maps.obstacles().bin_of(std::numbers::pi - 0.01)).dummy);  // nothing behind
+}
+
 TEST(VirtualMapsInSim, WallsAppearInTheStructureMap) {
   sim::WorldModel w = load("living_room.yaml");
   MapsLoop loop(w, {{-1.0, 0.0, 0.0}, 0.0}, sim::SensorsConfig{}, VirtualMapsConfig{});
