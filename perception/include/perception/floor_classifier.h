@@ -21,6 +21,7 @@ struct FloorConfig {
   double min_baseline_m = 0.05;       // neighbours closer than this are skipped: range noise would fake slopes (m)
   double max_baseline_m = 0.30;       // neighbours farther than this say nothing about the point (m)
   double below_floor_m = 0.05;        // points lower than -this are below the floor (m)
+  double drop_max_range_m = 1.5;      // a beam with no return that should have met the floor this near marks a drop (m)
 };
 
 // Classifies the points of one pitched scan by their neighbourhood, after
@@ -29,6 +30,10 @@ struct FloorConfig {
 // or in the previous scan (same beam) rises or falls steeply by more than a
 // step, as on an object's face. The foot of a 6.6 cm can stays an obstacle;
 // range noise on the floor (a few mm of height) does not make one.
+// Points between -below_floor_m and -height_tolerance_m are judged the same
+// way: floor where the neighbourhood is flat (noise, a shallow dip), below
+// the floor where it is steep (a drop's edge or riser), never an obstacle
+// at the measured spot, which lies below the floor plane the maps work in.
 // `previous` may be empty (the first scan).
 std::vector<PointClass> classify_floor(const std::vector<ScanPoint>& scan, const std::vector<ScanPoint>& previous,
                                        const FloorConfig& config);
