@@ -9,7 +9,6 @@
 namespace drivers {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
 constexpr TimeNs kMs = kNsPerMillisecond;
 
 Odometry reading(TimeNs t, Pose2D pose, double v = 0.0, double w = 0.0) {
@@ -53,9 +52,9 @@ TEST(OdometryHistory, APoseBetweenTwoReadingsIsInterpolated) {
 
 TEST(OdometryHistory, YawIsInterpolatedTheShortWayAcrossPi) {
   OdometryHistory h;
-  h.push(reading(0, {0, 0, kPi - 0.01}));
-  h.push(reading(20 * kMs, {0, 0, -kPi + 0.01}));  // wrapped: the base turned +0.02 rad
-  EXPECT_NEAR(pose_at(h, 10 * kMs).yaw_rad, kPi, 1e-12);
+  h.push(reading(0, {0, 0, std::numbers::pi - 0.01}));
+  h.push(reading(20 * kMs, {0, 0, -std::numbers::pi + 0.01}));  // wrapped: the base turned +0.02 rad
+  EXPECT_NEAR(pose_at(h, 10 * kMs).yaw_rad, std::numbers::pi, 1e-12);
 }
 
 TEST(OdometryHistory, AfterTheNewestTheTwistExtrapolatesForAtMostOnePeriod) {

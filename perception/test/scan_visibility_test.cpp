@@ -7,13 +7,8 @@
 namespace perception {
 namespace {
 
+using test::along_beam;
 using test::kDeg;
-
-// The base_link point a beam at (yaw, pitch) reaches at `range` (eq. 3).
-Eigen::Vector3d along_beam(double range_m, double yaw_rad, double pitch_rad) {
-  const double x = range_m * std::cos(yaw_rad), y = range_m * std::sin(yaw_rad);
-  return Eigen::Vector3d(std::cos(pitch_rad) * x, y, -std::sin(pitch_rad) * x) + LaserMount{}.translation;
-}
 
 struct Case {
   drivers::LaserScan scan = test::floor_scan(0.20);  // the floor meets the beams 1.8 m out and farther

@@ -47,4 +47,10 @@ inline std::size_t beam_at(const drivers::LaserScan& s, double yaw_rad) {
   return static_cast<std::size_t>(std::lround((yaw_rad - s.angle_min_rad) / s.angle_increment_rad));
 }
 
+// The base_link point a beam at (yaw, pitch) reaches at `range` (eq. 3).
+inline Eigen::Vector3d along_beam(double range_m, double yaw_rad, double pitch_rad) {
+  const double x = range_m * std::cos(yaw_rad), y = range_m * std::sin(yaw_rad);
+  return Eigen::Vector3d(std::cos(pitch_rad) * x, y, -std::sin(pitch_rad) * x) + LaserMount{}.translation;
+}
+
 }  // namespace perception::test

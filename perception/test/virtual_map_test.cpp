@@ -10,11 +10,12 @@
 
 #include "config/load_error.h"
 #include "perception/virtual_maps.h"
+#include "synthetic_scan.h"
 
 namespace perception {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
+using test::kDeg;
 
 TEST(VirtualMap, StartsWithDummiesThatTheFirstMeasurementReplaces) {
   VirtualMap obstacles(MapType::kObstacle, MapConfig{});

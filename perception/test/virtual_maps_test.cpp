@@ -10,6 +10,7 @@
 namespace perception {
 namespace {
 
+using test::along_beam;
 using test::kDeg;
 
 VirtualMapsConfig forgetting_after(int n) {
@@ -43,12 +44,6 @@ drivers::LaserScan scan_of(const Eigen::Vector3d& p) {
   drivers::LaserScan s = scan_at(beam.pitch_rad);
   s.ranges_m[test::beam_at(s, beam.yaw_rad)] = static_cast<float>(beam.range_m);
   return s;
-}
-
-// Where beam (yaw, pitch) ends at `range` (eq. 3), in base_link.
-Eigen::Vector3d along_beam(double range_m, double yaw_rad, double pitch_rad) {
-  const double x = range_m * std::cos(yaw_rad), y = range_m * std::sin(yaw_rad);
-  return Eigen::Vector3d(std::cos(pitch_rad) * x, y, -std::sin(pitch_rad) * x) + LaserMount{}.translation;
 }
 
 // An obstacle measured by one beam of a scan aimed at it; the robot then
