@@ -11,6 +11,7 @@ add_library(nodsim_sim_scenario
   src/assertion_loader.cpp
   src/assertion_monitor.cpp
   src/verdict.cpp
+  src/planar_geometry.cpp
   src/judges/no_contact.cpp
   src/judges/touches.cpp
   src/judges/min_clearance.cpp
@@ -42,5 +43,7 @@ nodsim_gtest(sim_scenario_test
     test/assertions_test.cpp
     test/assertion_kinds_test.cpp
     test/motion_assertions_test.cpp
+    test/planar_geometry_test.cpp
+    test/region_assertions_test.cpp
   LIBS nodsim_sim_scenario nodsim_testing
   LABELS unit)

@@ -76,11 +76,6 @@ struct FinalPoseIn {
   Eigen::Vector2d min = Eigen::Vector2d::Zero();
   Eigen::Vector2d max = Eigen::Vector2d::Zero();
 };
-// No corner of the robot's footprint, nor base_link, ever enters the box (world, m).
-struct NeverEnters {
-  Eigen::Vector2d min = Eigen::Vector2d::Zero();
-  Eigen::Vector2d max = Eigen::Vector2d::Zero();
-};
 // The body ends at least `min_distance_m` from where it started (a pushed can).
 struct Moved {
   std::string body;
