@@ -45,5 +45,6 @@ nodsim_gtest(sim_scenario_test
     test/motion_assertions_test.cpp
     test/planar_geometry_test.cpp
     test/region_assertions_test.cpp
+    test/edge_assertions_test.cpp
   LIBS nodsim_sim_scenario nodsim_testing
   LABELS unit)

@@ -30,9 +30,9 @@ struct MinClearance {
 struct NeverFalls {
   double max_drop_m = 0.05;  // (m)
 };
-// At the end the robot stands still with its footprint on the near side of
-// the edge (a segment on the floor), its nearest corner `min_m`..`max_m` away,
-// and never crossed it.
+// When it first comes to rest near the edge (a segment on the floor) the
+// robot's nearest footprint corner is `min_m`..`max_m` short of it, and its
+// footprint never reaches the edge (judges/stops_before_edge.cpp).
 struct StopsBeforeEdge {
   Eigen::Vector2d from = Eigen::Vector2d::Zero();  // edge segment end (world, m)
   Eigen::Vector2d to = Eigen::Vector2d::Zero();    // (world, m)

@@ -1,10 +1,21 @@
-// stops_before_edge: at the end the robot stands still on the near side of
-// an edge, its nearest footprint corner min..max away, and never crossed it.
+// stops_before_edge: the robot comes to rest on the near side of an edge
+// (a segment on the floor: a drop's rim), its nearest footprint corner
+// min..max away then, and its footprint never reaches the edge at any time.
+//
+// Judged at the first rest near the edge, not at the end of the run, so the
+// verdict does not depend on the run's length (issue 12): once the robot has
+// moved, it is at rest when base_link's planar speed stays below kStillMps
+// for kHoldNs (turning on the spot counts as at rest: only translation
+// stops a robot short of a drop). A rest farther than max + kNearM from the
+// edge (a pause on the way) is not the one judged. Driving away after the
+// rest is allowed; reaching the edge, at any time, fails.
+#include <array>
 #include <cmath>
 #include <limits>
 
 #include "../assertion_fields.h"
 #include "../judge_text.h"
+#include "../planar_geometry.h"
 #include "config/load_error.h"
 #include "sim/assertion_kinds.h"
 
@@ -13,63 +24,126 @@ namespace {
 
 using text::fmt;
 
-constexpr double kStillMps = 0.02;  // a robot slower than this has stopped (m/s)
+constexpr double kStillMps = 0.02;                                  // slower than this is at rest (m/s)
+constexpr drivers::TimeNs kHoldNs = 300 * drivers::kNsPerMillisecond;  // for this long (ns)
+constexpr double kNearM = 0.5;                                      // a rest this far beyond max is not at the edge (m)
 
-// Signed distance of p from the edge's line, positive on `positive_side`'s
-// side, and whether p projects onto the segment.
-struct EdgeFrame {
-  Eigen::Vector2d origin, along, normal;
-  double length;
-  EdgeFrame(const StopsBeforeEdge& e, const Eigen::Vector2d& positive_side) {
-    origin = e.from;
-    along = (e.to - e.from).normalized();
-    length = (e.to - e.from).norm();
-    normal = {-along.y(), along.x()};
-    if ((positive_side - origin).dot(normal) < 0) normal = -normal;
+// Signed distance from the edge's line, positive on the robot's start side.
+class EdgeLine {
+ public:
+  EdgeLine(const StopsBeforeEdge& e, const Eigen::Vector2d& near_side) : origin_(e.from) {
+    const Eigen::Vector2d along = (e.to - e.from).normalized();
+    normal_ = {-along.y(), along.x()};
+    if ((near_side - origin_).dot(normal_) < 0) normal_ = -normal_;
   }
-  double distance(const Eigen::Vector2d& p) const { return (p - origin).dot(normal); }
-  bool over_segment(const Eigen::Vector2d& p) const {
-    const double s = (p - origin).dot(along);
-    return s >= 0 && s <= length;
+  double distance(const Eigen::Vector2d& p) const { return (p - origin_).dot(normal_); }
+  double nearest(const std::array<Eigen::Vector2d, 4>& footprint) const {
+    double d = std::numeric_limits<double>::infinity();
+    for (const auto& corner : footprint) d = std::min(d, distance(corner));
+    return d;
   }
+
+ private:
+  Eigen::Vector2d origin_, normal_;
+};
+
+// A time the robot stood still, as the judge saw it begin.
+struct Rest {
+  drivers::TimeNs since_ns = -1;  // -1: moving
+  double nearest_m = 0.0;         // nearest footprint corner from the edge then (m)
 };
 
 class StopsBeforeEdgeJudge : public Judge {
  public:
-  // The robot's side of the edge at the start is the near side.
   StopsBeforeEdgeJudge(const Assertion& a, const JudgeContext& context)
-      : check_(std::any_cast<const StopsBeforeEdge&>(a.check)), world_(context.world), start_(world_.robot_state().pose.translation()) {
-    const EdgeFrame f(check_, start_.head<2>());
-    if (std::fabs(f.distance(start_.head<2>())) < 1e-3) {
+      : check_(std::any_cast<const StopsBeforeEdge&>(a.check)),
+        world_(context.world),
+        line_(check_, world_.robot_state().pose.translation().head<2>()) {
+    if (std::fabs(line_.distance(world_.robot_state().pose.translation().head<2>())) < 1e-3 || reached()) {
       throw config::LoadError(context.scenario.source.string(), a.line, "stops_before_edge", "an edge the robot does not start on");
     }
   }
 
-  void on_poll(const PollInfo&, Verdict& verdict) override {
-    const EdgeFrame f(check_, start_.head<2>());
-    for (const auto& corner : world_.robot_footprint()) {
-      if (f.over_segment(corner) && f.distance(corner) < 0) {
-        verdict.fail("the robot's footprint crossed the edge by " + fmt(-f.distance(corner)) + " m");
-        break;
-      }
+  void on_poll(const PollInfo& poll, Verdict& verdict) override {
+    const double nearest = line_.nearest(world_.robot_footprint());
+    if (reached()) {
+      verdict.fail("the robot's footprint crossed the edge (a corner " + fmt(std::max(0.0, -nearest)) + " m beyond its line)");
+      return;
     }
+    if (nearest < closest_m_) closest_m_ = nearest, closest_ns_ = poll.now_ns;
+    if (judged_) return;  // only crossing is watched after the rest
+    const double speed = measure_speed(poll);
+    if (speed < 0) return;
+    last_speed_mps_ = speed;
+    if (speed > kStillMps) {
+      moved_ = true;
+      rest_ = Rest{};
+      return;
+    }
+    if (!moved_) return;
+    if (rest_.since_ns < 0) rest_ = {poll.now_ns, nearest};
+    if (poll.now_ns - rest_.since_ns >= kHoldNs) judge_rest(verdict);
   }
 
   void on_finish(Verdict& verdict) override {
-    const EdgeFrame f(check_, start_.head<2>());
-    double nearest = std::numeric_limits<double>::infinity();
-    for (const auto& corner : world_.robot_footprint()) nearest = std::min(nearest, f.distance(corner));
-    const double speed = world_.robot_state().linear_velocity.head<2>().norm();
-    const std::string got = "nearest footprint corner " + fmt(nearest) + " m from the edge, speed " + fmt(speed) + " m/s";
-    if (speed > kStillMps) verdict.fail("the robot did not stop: " + got);
-    else if (nearest < check_.min_m || nearest > check_.max_m) verdict.fail("the robot stopped outside " + fmt(check_.min_m) + ".." + fmt(check_.max_m) + " m: " + got);
-    else verdict.pass("stopped: " + got);
+    if (!judged_ && rest_.since_ns >= 0) judge_rest(verdict);  // still when the run ended: the rest it would have held
+    if (verdict.decided()) return;
+    if (judged_) {
+      verdict.pass(rest_text() + "; the footprint never reached the edge");
+    } else if (!moved_) {
+      verdict.fail("the robot never moved (nearest footprint corner " + fmt(line_.nearest(world_.robot_footprint())) + " m from the edge)");
+    } else {
+      std::string what = "the robot never came to rest near the edge: at the end it moved at " + fmt(last_speed_mps_) +
+                         " m/s with its nearest footprint corner " + fmt(line_.nearest(world_.robot_footprint())) +
+                         " m from the edge (closest " + fmt(closest_m_) + " m at " + text::seconds(closest_ns_) + ")";
+      if (far_rest_.since_ns >= 0) what += "; it rested only farther away (first at " + text::seconds(far_rest_.since_ns) + ", " + fmt(far_rest_.nearest_m) + " m)";
+      verdict.fail(what);
+    }
   }
 
  private:
+  bool reached() const { return planar::polygon_meets_segment(world_.robot_footprint(), check_.from, check_.to); }
+
+  // base_link's planar speed since the previous poll (m/s); -1 at the first poll and when no time passed.
+  double measure_speed(const PollInfo& poll) {
+    const Eigen::Vector2d xy = poll.robot_pose.translation().head<2>();
+    const drivers::TimeNs dt = poll.now_ns - last_ns_;
+    const bool first = last_ns_ < 0;
+    if (!first && dt == 0) return -1.0;
+    const double speed = first ? -1.0 : (xy - last_xy_).norm() / drivers::ns_to_seconds(dt);
+    last_xy_ = xy;
+    last_ns_ = poll.now_ns;
+    return speed;
+  }
+
+  void judge_rest(Verdict& verdict) {
+    if (rest_.nearest_m > check_.max_m + kNearM) {
+      if (far_rest_.since_ns < 0) far_rest_ = rest_;
+      return;  // a pause on the way: wait for the robot to move on and rest again
+    }
+    judged_ = true;
+    if (rest_.nearest_m < check_.min_m || rest_.nearest_m > check_.max_m) {
+      verdict.fail(rest_text() + ", outside " + fmt(check_.min_m) + ".." + fmt(check_.max_m) + " m");
+    }
+  }
+
+  std::string rest_text() const {
+    return "the robot came to rest at " + text::seconds(rest_.since_ns) + " with its nearest footprint corner " + fmt(rest_.nearest_m) +
+           " m from the edge";
+  }
+
   const StopsBeforeEdge& check_;
   const World& world_;
-  Eigen::Vector3d start_;  // base_link before the first step (world, m)
+  EdgeLine line_;
+  bool moved_ = false;   // its speed has been above kStillMps
+  bool judged_ = false;  // the rest near the edge was seen (and, if outside min..max, failed)
+  Rest rest_;            // the current still spell (or the judged one)
+  Rest far_rest_;        // the first rest that was too far away to judge
+  Eigen::Vector2d last_xy_ = Eigen::Vector2d::Zero();  // base_link at the previous poll (world, m)
+  drivers::TimeNs last_ns_ = -1;
+  double last_speed_mps_ = 0.0;
+  double closest_m_ = std::numeric_limits<double>::infinity();  // nearest corner's least distance so far (m)
+  drivers::TimeNs closest_ns_ = 0;
 };
 
 AssertionCheck load_stops_before_edge(const AssertionInput& in) {
