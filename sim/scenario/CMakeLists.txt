@@ -12,6 +12,7 @@ add_library(nodsim_sim_scenario
   src/assertion_monitor.cpp
   src/verdict.cpp
   src/planar_geometry.cpp
+  src/out_of_world.cpp
   src/judges/no_contact.cpp
   src/judges/touches.cpp
   src/judges/min_clearance.cpp
@@ -46,5 +47,6 @@ nodsim_gtest(sim_scenario_test
     test/planar_geometry_test.cpp
     test/region_assertions_test.cpp
     test/edge_assertions_test.cpp
+    test/world_exit_test.cpp
   LIBS nodsim_sim_scenario nodsim_testing
   LABELS unit)

@@ -2,13 +2,21 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <sstream>
 
+#include "out_of_world.h"
 #include "sim/scheduler.h"
 #include "sim/state_hasher.h"
 
 namespace sim {
 namespace {
+
+// How often the run checks for bodies that fell out of the world, and the
+// chunks it runs the clock in so that it can end right after one did.
+constexpr drivers::TimeNs kBoundsPeriodNs = 10 * drivers::kNsPerMillisecond;
+// end_on_goal looks at the goals this often (ns).
+constexpr drivers::TimeNs kGoalCheckNs = 100 * drivers::kNsPerMillisecond;
 
 std::string describe(const ScenarioEvent& e) {
   std::ostringstream out;
@@ -58,6 +66,7 @@ class RunSession {
 
   void run() {
     add_physics();
+    add_world_bounds();
     attach_stack();
     add_readers();
     add_events();
@@ -73,9 +82,13 @@ class RunSession {
     drivers::TimeNs until_ns;
   };
 
-  // Physics first: any client ticking at t sees the world stepped to t.
+  // Physics first: any client ticking at t sees the world stepped to t. A
+  // motionless run zeroes the command before each step: whatever the stack
+  // or the task sent since, the base never acts on it.
   void add_physics() {
+    if (options_.motionless) result_.events.push_back({0, "motionless: every velocity command is replaced by zero (a negative control)"});
     scheduler_.add_periodic("physics", scenario_.step_ns, scenario_.step_ns, [this](const Tick& tick) {
+      if (options_.motionless && world_.has_robot()) world_.set_velocity_command(drivers::VelocityCommand{});
       for (const auto& m : moves_) {
         if (tick.now_ns <= m.until_ns) {
           world_.set_body_velocity(m.move->body, {m.move->velocity_mps.x(), m.move->velocity_mps.y(), 0.0}, Eigen::Vector3d::Zero());
@@ -88,6 +101,22 @@ class RunSession {
         if (std::find(result_.touched.begin(), result_.touched.end(), b) == result_.touched.end()) result_.touched.push_back(b);
       }
       if (monitor_) monitor_->after_step(contacts);
+    });
+  }
+
+  // A body below the lowest floor by more than the scenario's depth ends the
+  // run (run_clock stops after this tick): the robot's fall as a failed
+  // assertion-style result, another body's as an event.
+  void add_world_bounds() {
+    bounds_ = std::make_unique<OutOfWorldWatch>(view_, scenario_.lowest_floor_z_m, scenario_.out_of_world_depth_m);
+    scheduler_.add_periodic("world_bounds", kBoundsPeriodNs, kBoundsPeriodNs, [this](const Tick& tick) {
+      if (!result_.left_world.empty()) return;
+      const std::optional<BodyExit> exit = bounds_->check();
+      if (!exit) return;
+      result_.left_world = exit->body;
+      const std::string what = bounds_->describe(*exit, tick.now_ns);
+      result_.events.push_back({tick.now_ns, what + "; the run ends"});
+      if (exit->is_robot) fell_out_ = AssertionResult{"stays_in_world", 0, false, what, tick.now_ns, ""};
     });
   }
 
@@ -159,14 +188,13 @@ class RunSession {
     }
   }
 
+  // In chunks, to stop once a body left the world or (end_on_goal) every
+  // goal held. Chunks change nothing: every client ticks at its own exact times.
   void run_clock() {
-    if (monitor_ && scenario_.end_on_goal) {
-      // Chunks change nothing: every client ticks at its own exact times.
-      while (scheduler_.now_ns() < scenario_.duration_ns && monitor_->goal_time_ns() < 0) {
-        scheduler_.run_until(std::min(scenario_.duration_ns, scheduler_.now_ns() + 100 * drivers::kNsPerMillisecond));
-      }
-    } else {
-      scheduler_.run_until(scenario_.duration_ns);
+    const bool end_on_goal = monitor_ && scenario_.end_on_goal;
+    while (scheduler_.now_ns() < scenario_.duration_ns && result_.left_world.empty()) {
+      if (end_on_goal && scheduler_.now_ns() % kGoalCheckNs == 0 && monitor_->goal_time_ns() >= 0) break;
+      scheduler_.run_until(std::min(scenario_.duration_ns, scheduler_.now_ns() + kBoundsPeriodNs));
     }
   }
 
@@ -185,11 +213,13 @@ class RunSession {
       monitor_->finish();
       result.assertions = monitor_->results();
       result.goal_time_ns = monitor_->goal_time_ns();
-      for (const auto& a : result.assertions) {
-        if (a.passed) continue;
-        result.passed = false;
-        result.failures.push_back(a.kind + " (" + scenario_.source.filename().string() + ":" + std::to_string(a.line) + "): " + a.message);
-      }
+    }
+    if (fell_out_) result.assertions.push_back(*fell_out_);
+    for (const auto& a : result.assertions) {
+      if (a.passed) continue;
+      result.passed = false;
+      const std::string where = a.line > 0 ? " (" + scenario_.source.filename().string() + ":" + std::to_string(a.line) + ")" : "";
+      result.failures.push_back(a.kind + where + ": " + a.message);
     }
     for (const auto& name : view_.body_names()) {
       const BodyState s = view_.body_state(name);
@@ -213,6 +243,8 @@ class RunSession {
   DesiredCommandSink desired_;
   SnapshotHooks hooks_;
   std::unique_ptr<AssertionMonitor> monitor_;
+  std::unique_ptr<OutOfWorldWatch> bounds_;
+  std::optional<AssertionResult> fell_out_;  // the robot fell out of the world
 };
 
 }  // namespace

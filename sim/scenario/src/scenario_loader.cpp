@@ -3,6 +3,7 @@
 
 #include "config/load_error.h"
 #include "config/yaml_node.h"
+#include "out_of_world.h"
 #include "sim/assertion_loader.h"
 #include "sim/scenario.h"
 
@@ -156,7 +157,7 @@ void load_models(const config::YamlNode& root, const fs::path& file, const Packa
   if (root.has("robot")) s->robot = std::make_shared<const RobotModel>(load_robot(ref("robot"), resolver));
 }
 
-// seed, duration, physics_step, start.
+// seed, duration, physics_step, start, and where the world ends below.
 void load_timing_and_start(const config::YamlNode& root, Scenario* s) {
   s->seed = static_cast<std::uint64_t>(root["seed"].integer(0, std::numeric_limits<std::int64_t>::max()));
   s->duration_ns = drivers::seconds_to_ns(root["duration"].number(1e-3, kMaxDuration, "s"));
@@ -168,6 +169,8 @@ void load_timing_and_start(const config::YamlNode& root, Scenario* s) {
     s->start.yaw_rad = start->number_or("yaw", 0.0, -10.0, 10.0, "rad");
     s->start_floor_z_m = start->number_or("z", 0.0, -100.0, 100.0, "m");
   }
+  s->lowest_floor_z_m = lowest_floor_z(*s->world, s->start_floor_z_m);
+  s->out_of_world_depth_m = root.number_or("out_of_world_depth", s->out_of_world_depth_m, 0.01, 1000.0, "m");
 }
 
 // task, sensors, stack: what the robot is asked and what runs it.
@@ -272,7 +275,8 @@ Scenario load_scenario(const fs::path& file, const PackageResolver& base_resolve
   const config::YamlNode root = config::YamlNode::load_file(file);
   apply_overrides(root, overrides);
   root.allow_only({"name", "family", "description", "world", "robot", "package_path", "seed", "duration", "physics_step",
-                   "start", "task", "events", "floors", "sensors", "stack", "snapshots", "assertions", "trials", "end_on_goal"});
+                   "start", "task", "events", "floors", "sensors", "stack", "snapshots", "assertions", "trials", "end_on_goal",
+                   "out_of_world_depth"});
   Scenario s;
   s.source = file;
   load_header(root, &s);

@@ -40,6 +40,10 @@ struct RunOptions {
   // Snapshots (requested ones, and one at each failed assertion) and pixel
   // counts; empty hooks: no renderer, requested snapshots are skipped.
   std::function<SnapshotHooks(const World&)> make_snapshot_hooks;
+  // A negative control: the stack runs, but every velocity command (the
+  // stack's, the task's, a command event's) is replaced by zero before the
+  // base acts on it, so a suite whose verdicts mean anything fails.
+  bool motionless = false;
 };
 
 struct EventRecord {
@@ -67,13 +71,17 @@ struct RunResult {
   std::vector<TrajectorySample> trajectory;
   std::vector<EventRecord> events;
   std::vector<std::string> touched;      // bodies the robot touched at some step, in first-touch order
+  std::string left_world;                // the body that fell out of the world and ended the run (empty: none)
   std::uint64_t sensor_hash = 0;         // over every sensor message produced
   std::int64_t laser_scans = 0;          // produced
   std::int64_t stereo_frames = 0;        // produced
 };
 
 // Runs a scenario in lockstep: physics, the velocity command, scripted events
-// and recorders as scheduler clients on the sim clock. Deterministic: the
+// and recorders as scheduler clients on the sim clock, to the scenario's
+// duration, or until a body falls out of the world (then the robot's fall is
+// a failed `stays_in_world` result, another body's an event, and the
+// result is collected as at a normal end). Deterministic: the
 // same scenario gives the same result, bit for bit. The world stays
 // readable after the run (for snapshots and reports).
 class ScenarioRunner {

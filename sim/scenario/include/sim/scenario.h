@@ -93,6 +93,11 @@ struct Scenario {
   std::vector<Assertion> assertions;
   std::optional<Trials> trials;
   bool end_on_goal = false;             // end the run once every reaches_goal assertion has held
+  // Leaving the world: a body more than `out_of_world_depth_m` below the
+  // lowest floor (the lowest top of any static shape, or the start floor)
+  // has fallen out of it, and the run ends there.
+  double lowest_floor_z_m = 0.0;        // (m)
+  double out_of_world_depth_m = 1.0;    // (m)
   SensorsConfig sensors;                // the robot's sensors (used when there is a robot)
   // The robot software to run, as written; the simulator does not interpret
   // it (it must not know the stack): whoever runs the scenario does.
