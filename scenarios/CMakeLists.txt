@@ -17,7 +17,20 @@
 # velocity tasks hold only because the run stops); their long run must exit
 # 1, so the list has to shrink as they are fixed, and one that starts to
 # pass, or fails to run, fails the test.
+#
+# `motionless.NAME` (label `negative`) runs every scenario with
+# `nodsim run --motionless`: the stack runs, but every velocity command is
+# replaced by zero before the base gets it. A scenario that such a robot
+# passes asserts nothing about the robot doing its task, so each must fail
+# (exit 1), except those in `motionless_baseline`, each with its reason,
+# whose run must pass (exit 0): one that starts to fail motionless fails its
+# test until it is taken off the list.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
+set(motionless_baseline
+    # Standing still at the start: the final_pose_in box holds the start
+    # pose, and obstacle_at and no_contact hold for a robot that never moves.
+    # It needs a progress assertion (issue 12).
+    stairs_ascending_first_step)
 set(long_known_failures
     cans_avoided_in_3d                    # the can's points expire while below the lowest beam; hit at t = 21 s
     stairs_descending_head_on             # the stair's artificial obstacles expire; the footprint crosses the edge
@@ -26,6 +39,17 @@ set(long_known_failures
     drawers_closed_drawer_does_not_block  # final_pose_in under a velocity task: the robot drives on past the box
     stairs_ascending_first_step           # the same
     tables_high_table_passed_under)       # the same
+# motionless.NAME for one scenario file (other scenario lists call it too).
+function(nodsim_motionless_test name file family)
+  set(expect_exit 1)
+  if(name IN_LIST motionless_baseline)
+    set(expect_exit 0)
+  endif()
+  add_test(NAME motionless.${name}
+           COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:nodsim>;run;${file};--motionless;--out;${CMAKE_BINARY_DIR}/motionless/${name};--threads;2"
+                   -DEXPECT_EXIT=${expect_exit} -P ${PROJECT_SOURCE_DIR}/tests/cmake/expect_run.cmake)
+  set_tests_properties(motionless.${name} PROPERTIES LABELS "negative;${family}" TIMEOUT 300)
+endfunction()
 file(GLOB scenario_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.yaml)
 foreach(file IN LISTS scenario_files)
   get_filename_component(name ${file} NAME_WE)
@@ -45,6 +69,7 @@ foreach(file IN LISTS scenario_files)
                    -DOUT=${CMAKE_BINARY_DIR}/scenario_rerun/${name} -P ${CMAKE_CURRENT_SOURCE_DIR}/rerun_same_hash.cmake)
   set_tests_properties(scenario_rerun.${name} PROPERTIES LABELS "scenario;determinism;${family}" TIMEOUT 300
                        FIXTURES_REQUIRED scenario_${name})
+  nodsim_motionless_test(${name} ${file} ${family})
   file(STRINGS ${file} trials_line REGEX "^trials:")
   file(STRINGS ${file} duration_line REGEX "^duration: *[0-9.]+")
   if(NOT trials_line AND duration_line)
@@ -59,6 +84,12 @@ foreach(file IN LISTS scenario_files)
              COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:nodsim>;run;${file};--set;duration=${long_duration};--out;${CMAKE_BINARY_DIR}/scenario_long/${name};--threads;2"
                      -DEXPECT_EXIT=${long_exit} -P ${PROJECT_SOURCE_DIR}/tests/cmake/expect_run.cmake)
     set_tests_properties(scenario_long.${name} PROPERTIES LABELS "long;${family}" TIMEOUT 300)
+  endif()
+endforeach()
+
+foreach(name IN LISTS motionless_baseline)
+  if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${name}.yaml)
+    message(FATAL_ERROR "motionless_baseline names '${name}', which is no scenario in ${CMAKE_CURRENT_SOURCE_DIR}")
   endif()
 endforeach()
 

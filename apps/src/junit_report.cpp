@@ -18,7 +18,9 @@ std::string junit_xml(const sim::Scenario& scenario, const std::vector<RunRecord
     total_s += run.wall_s;
     const std::string prefix = scenario.trials ? "seed " + std::to_string(run.result.seed) + ": " : "";
     for (const auto& a : run.result.assertions) {
-      cases.push_back({prefix + a.kind + " (line " + std::to_string(a.line) + ")", 0.0, a.passed ? "" : a.message});
+      // Results with no line are not the file's assertions (stays_in_world: the run's own check).
+      const std::string line = a.line > 0 ? " (line " + std::to_string(a.line) + ")" : "";
+      cases.push_back({prefix + a.kind + line, 0.0, a.passed ? "" : a.message});
     }
     // Failures that are not assertions (a diverging body) still fail a case.
     for (const auto& f : run.result.failures) {

@@ -23,6 +23,9 @@ int main(int argc, char** argv) {
   run_cmd->add_flag("--step-hashes", run.step_hashes, "Also write the state hash after every physics step");
   run_cmd->add_option("--threads", run.threads, "Ray-casting threads (outputs are identical for any count)")->check(CLI::Range(1, 64));
   run_cmd->add_option("--set", run.set, "PATH=VALUE in place of the scenario's value (repeatable; settable: duration)");
+  run_cmd->add_flag("--motionless", run.motionless,
+                    "Negative control: the stack runs, but every velocity command is replaced by zero before the base "
+                    "gets it; a scenario that still passes asserts nothing about motion");
 
   apps::RenderOptions render;
   auto* render_cmd = app.add_subcommand("render", "Render the state of a scenario at a sim time to a PNG (off-screen, no display needed)");

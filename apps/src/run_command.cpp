@@ -37,6 +37,7 @@ RunRecord run_once(const sim::Scenario& scenario, std::optional<std::uint64_t> s
   run_options.record_step_hashes = options.step_hashes;
   run_options.threads = options.threads;
   run_options.seed = seed;
+  run_options.motionless = options.motionless;
   AttachedStack stack;
   if (scenario.stack) run_options.attach_stack = attach_stack(scenario, &stack);
   const sim::ScenarioRunner* runner_ptr = nullptr;
@@ -78,7 +79,8 @@ void check_cameras(const sim::Scenario& scenario) {
 
 void print_summary(const sim::Scenario& scenario, const nlohmann::json& summary, const fs::path& out_dir) {
   const bool passed = summary["passed"].get<bool>();
-  std::cout << "nodsim: " << scenario.name << ": " << (passed ? "passed" : "FAILED") << ", "
+  const std::string control = summary.value("motionless", false) ? " (motionless)" : "";
+  std::cout << "nodsim: " << scenario.name << control << ": " << (passed ? "passed" : "FAILED") << ", "
             << summary["sim_time_s"].get<double>() << " s simulated in " << std::setprecision(3)
             << summary["wall_time_s"].get<double>() << " s, state_hash " << summary["state_hash"].get<std::string>() << "\n";
   if (scenario.trials) {
@@ -119,7 +121,8 @@ int run_command(const RunOptions& options) {
       runs.push_back(run_once(scenario, seed, out_dir / ("seed_" + std::to_string(seed)), options));
     }
   }
-  const nlohmann::json summary = summary_json(scenario, runs, options.threads);
+  nlohmann::json summary = summary_json(scenario, runs, options.threads);
+  if (options.motionless) summary["motionless"] = true;
   const bool passed = summary["passed"].get<bool>();
   write_file(out_dir / "summary.json", summary.dump(2) + "\n");
   write_file(out_dir / "junit.xml", junit_xml(scenario, runs, passed));

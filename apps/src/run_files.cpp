@@ -27,8 +27,11 @@ std::string events_log(const sim::RunResult& r) {
   std::ostringstream events;
   for (const auto& e : r.events) events << std::fixed << std::setprecision(6) << drivers::ns_to_seconds(e.stamp_ns) << " " << e.text << "\n";
   for (const auto& a : r.assertions) {
-    if (!a.passed) events << std::fixed << std::setprecision(6) << drivers::ns_to_seconds(std::max<drivers::TimeNs>(a.at_ns, 0))
-                          << " assertion failed: " << a.kind << " (line " << a.line << "): " << a.message << "\n";
+    if (a.passed) continue;
+    // A result with no line is the run's own check (stays_in_world), not one of the file's.
+    const std::string line = a.line > 0 ? " (line " + std::to_string(a.line) + ")" : "";
+    events << std::fixed << std::setprecision(6) << drivers::ns_to_seconds(std::max<drivers::TimeNs>(a.at_ns, 0)) << " assertion failed: " << a.kind
+           << line << ": " << a.message << "\n";
   }
   return events.str();
 }

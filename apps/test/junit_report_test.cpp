@@ -42,6 +42,16 @@ TEST(JunitXml, OneCasePerAssertionAndTheFailuresCounted) {
   EXPECT_TRUE(xml.ends_with("  </testsuite>\n</testsuites>\n"));
 }
 
+// The robot falling out of the world is the run's own check, not a line of the file.
+TEST(JunitXml, AResultWithNoLineIsNamedByItsKindAlone) {
+  const RunRecord run = run_with({{"stays_in_world", 0, false, "the robot fell out of the world at t = 3.620 s", 3, ""}});
+  const std::string xml = junit_xml(scenario("edge"), {run}, false);
+  EXPECT_NE(xml.find("name=\"stays_in_world\" time=\"0\">\n      <failure message=\"the robot fell out of the world at t = 3.620 s\">"),
+            std::string::npos)
+      << xml;
+  EXPECT_EQ(xml.find("line 0"), std::string::npos) << xml;
+}
+
 TEST(JunitXml, MessagesAndNamesAreEscaped) {
   const RunRecord run = run_with({{"no_contact", 3, false, "x < 0.2 & \"can_1\" 'hit'", 5, ""}});
   const std::string xml = junit_xml(scenario("a<b&\"c\""), {run}, false);

@@ -32,6 +32,12 @@ TEST(EventsLog, EventsThenFailedAssertions) {
   EXPECT_EQ(events_log(r), "1.000000 open drawer\n0.000000 assertion failed: reaches_goal (line 5): not reached\n");
 }
 
+TEST(EventsLog, TheRunsOwnCheckHasNoLine) {
+  sim::RunResult r;
+  r.assertions = {{"stays_in_world", 0, false, "the robot fell out of the world", drivers::seconds_to_ns(3.5), ""}};
+  EXPECT_EQ(events_log(r), "3.500000 assertion failed: stays_in_world: the robot fell out of the world\n");
+}
+
 TEST(StepHashes, OneHashALine) {
   sim::RunResult r;
   r.step_hashes = {1, 2};

@@ -17,6 +17,7 @@ struct RunOptions {
   bool step_hashes = false;  // also write step_hashes.txt, one hash per physics step
   int threads = 2;           // ray-casting threads; outputs do not depend on it
   std::vector<std::string> set;  // PATH=VALUE overrides of the scenario's fields (--set)
+  bool motionless = false;       // negative control: every velocity command replaced by zero (sim::RunOptions::motionless)
 };
 int run_command(const RunOptions& options);
 
