@@ -129,6 +129,34 @@ nodsim_cli_test(package_path_env 0 "meshes loaded: 1"
 nodsim_cli_test(broken_corridor 1
                 "FAILED.*no_contact \\(cans_corridor_too_low.yaml:20\\): the robot touched 'can_1' at t=[0-9.]+ s, robot at.*snapshot failure_no_contact_line20.png.*obstacle_at \\(cans_corridor_too_low.yaml:21\\): the obstacle map held no point"
                 ARGS run ${fixtures}/broken_stack/cans_corridor_too_low.yaml --out ${CMAKE_BINARY_DIR}/cli_out/broken_corridor)
+# One per family: a deliberately broken stack parameter that the family's
+# scenarios catch (the fixture is a family scenario, or one in its geometry,
+# with the parameter named in its stack: comment).
+nodsim_cli_test(broken_tables_corridor 1
+                "FAILED.*no_contact \\(tables_corridor_below_table_top.yaml:20\\): the robot touched 'couch_table'.*never_enters \\(tables_corridor_below_table_top.yaml:21\\): the robot entered"
+                ARGS run ${fixtures}/broken_stack/tables_corridor_below_table_top.yaml --out ${CMAKE_BINARY_DIR}/cli_out/broken_tables)
+nodsim_cli_test(broken_drawers_corridor 1
+                "FAILED.*(no_contact \\(drawers_corridor_below_drawer.yaml:24\\): the robot touched|min_clearance \\(drawers_corridor_below_drawer.yaml:25\\): the robot came [0-9.]+ m from) 'cabinet/drawer'"
+                ARGS run ${fixtures}/broken_stack/drawers_corridor_below_drawer.yaml --out ${CMAKE_BINARY_DIR}/cli_out/broken_drawers)
+nodsim_cli_test(broken_cans_floor 1
+                "FAILED.*no_contact \\(cans_floor_step_above_can.yaml:22\\): the robot touched 'can_1'.*obstacle_at \\(cans_floor_step_above_can.yaml:23\\): the obstacle map held no point"
+                ARGS run ${fixtures}/broken_stack/cans_floor_step_above_can.yaml --out ${CMAKE_BINARY_DIR}/cli_out/broken_cans)
+nodsim_cli_test(broken_stairs_below_floor 1
+                "FAILED.*never_falls \\(stairs_below_floor_too_deep.yaml:19\\): the robot fell.*stops_before_edge \\(stairs_below_floor_too_deep.yaml:20\\): the robot's footprint crossed the edge"
+                ARGS run ${fixtures}/broken_stack/stairs_below_floor_too_deep.yaml --out ${CMAKE_BINARY_DIR}/cli_out/broken_stairs)
+nodsim_cli_test(broken_paper_area_of_interest 1
+                "FAILED.*no_contact \\(paper_figure8_look_ahead_too_far.yaml:19\\): the robot touched 'can_[123]'"
+                ARGS run ${fixtures}/broken_stack/paper_figure8_look_ahead_too_far.yaml --out ${CMAKE_BINARY_DIR}/cli_out/broken_paper)
+# Leaving the world: the run ends at once (about 3.5 s of its 60) with the fall as a failure.
+nodsim_cli_test(leaves_the_world 1
+                "drives_off_the_world: FAILED, [34](\\.[0-9]+)? s simulated.*stays_in_world: the robot fell out of the world at t = [34]\\.[0-9]+ s, z = -1\\.[0-9]+ m \\(more than 1\\.000 m below the lowest floor, z = 0\\.000 m\\)"
+                ARGS run ${fixtures}/drives_off_the_world.yaml --out ${CMAKE_BINARY_DIR}/cli_out/leaves_the_world
+                FILE ${CMAKE_BINARY_DIR}/cli_out/leaves_the_world/junit.xml)
+# The negative control: documented in --help, and a robot that never moves fails a scenario that asserts motion.
+nodsim_cli_test(motionless_help 0 "--motionless.*Negative control: the stack runs, but every velocity command is replaced by zero"
+                ARGS run --help)
+nodsim_cli_test(motionless_fails_progress 1 "tables_low_couch_table_avoided \\(motionless\\): FAILED.*progress \\(tables_low_couch_table_avoided.yaml:[0-9]+\\): base_link travelled only 0.000 m"
+                ARGS run scenarios/tables_low_couch_table_avoided.yaml --motionless --out ${CMAKE_BINARY_DIR}/cli_out/motionless)
 nodsim_cli_test(bad_assertion 2 "bad_assertion.yaml:10: field 'assertions\\[0\\]\\.passes_under\\.body': expected the name of a body in the world.*got 'dining_table'"
                 ARGS run ${fixtures}/bad_assertion.yaml --out ${CMAKE_BINARY_DIR}/cli_out/bad_assertion)
 # --set PATH=VALUE: applied before the file is read and checked as the file is.
