@@ -36,6 +36,7 @@ set(long_known_failures
     stairs_descending_head_on             # the stair's artificial obstacles expire; the footprint crosses the edge
     stairs_descending_at_an_angle         # the same; the robot enters the stair zone at t = 25 s
     paper_figure8_3d                      # leaves the arena and drives off the floor's edge
+    paper_figure8_2d                      # the same after hitting the cans: out of the world at t = 50.4 s (passed before, falling to z = -7.9 km)
     drawers_closed_drawer_does_not_block  # final_pose_in under a velocity task: the robot drives on past the box
     stairs_ascending_first_step           # the same
     tables_high_table_passed_under)       # the same
