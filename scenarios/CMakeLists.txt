@@ -88,9 +88,13 @@ foreach(file IN LISTS scenario_files)
   endif()
 endforeach()
 
+# A baseline name that is no scenario file (renamed, removed) is refused: the list holds no stale reasons.
+file(GLOB_RECURSE all_scenario_files ${CMAKE_CURRENT_SOURCE_DIR}/*.yaml)
 foreach(name IN LISTS motionless_baseline)
-  if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${name}.yaml)
-    message(FATAL_ERROR "motionless_baseline names '${name}', which is no scenario in ${CMAKE_CURRENT_SOURCE_DIR}")
+  set(found ${all_scenario_files})
+  list(FILTER found INCLUDE REGEX "/${name}\\.yaml$")
+  if(NOT found)
+    message(FATAL_ERROR "motionless_baseline names '${name}', which is no scenario file under ${CMAKE_CURRENT_SOURCE_DIR}")
   endif()
 endforeach()
 
