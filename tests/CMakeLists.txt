@@ -136,13 +136,13 @@ nodsim_cli_test(broken_tables_corridor 1
                 "FAILED.*no_contact \\(tables_corridor_below_table_top.yaml:20\\): the robot touched 'couch_table'.*never_enters \\(tables_corridor_below_table_top.yaml:21\\): the robot entered"
                 ARGS run ${fixtures}/broken_stack/tables_corridor_below_table_top.yaml --out ${CMAKE_BINARY_DIR}/cli_out/broken_tables)
 nodsim_cli_test(broken_drawers_corridor 1
-                "FAILED.*(no_contact \\(drawers_corridor_below_drawer.yaml:24\\): the robot touched|min_clearance \\(drawers_corridor_below_drawer.yaml:25\\): the robot came [0-9.]+ m from) 'cabinet/drawer'"
+                "FAILED.*(no_contact \\(drawers_corridor_below_drawer.yaml:25\\): the robot touched|min_clearance \\(drawers_corridor_below_drawer.yaml:26\\): the robot came [0-9.]+ m from) 'cabinet/drawer'"
                 ARGS run ${fixtures}/broken_stack/drawers_corridor_below_drawer.yaml --out ${CMAKE_BINARY_DIR}/cli_out/broken_drawers)
 nodsim_cli_test(broken_cans_floor 1
                 "FAILED.*no_contact \\(cans_floor_step_above_can.yaml:22\\): the robot touched 'can_1'.*obstacle_at \\(cans_floor_step_above_can.yaml:23\\): the obstacle map held no point"
                 ARGS run ${fixtures}/broken_stack/cans_floor_step_above_can.yaml --out ${CMAKE_BINARY_DIR}/cli_out/broken_cans)
 nodsim_cli_test(broken_stairs_below_floor 1
-                "FAILED.*never_falls \\(stairs_below_floor_too_deep.yaml:19\\): the robot fell.*stops_before_edge \\(stairs_below_floor_too_deep.yaml:20\\): the robot's footprint crossed the edge"
+                "FAILED.*never_falls \\(stairs_below_floor_too_deep.yaml:21\\): the robot fell.*stops_before_edge \\(stairs_below_floor_too_deep.yaml:22\\): the robot's footprint crossed the edge"
                 ARGS run ${fixtures}/broken_stack/stairs_below_floor_too_deep.yaml --out ${CMAKE_BINARY_DIR}/cli_out/broken_stairs)
 nodsim_cli_test(broken_paper_area_of_interest 1
                 "FAILED.*no_contact \\(paper_figure8_look_ahead_too_far.yaml:19\\): the robot touched 'can_[123]'"
