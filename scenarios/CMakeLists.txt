@@ -15,9 +15,31 @@
 # today at 3x (issue 12); their long run must exit
 # 1, so the list has to shrink as they are fixed, and one that starts to
 # pass, or fails to run, fails the test.
+#
+# `motionless.NAME` (label `negative`) runs every scenario with
+# `nodsim run --motionless`: the stack runs, but every velocity command is
+# replaced by zero before the base gets it. A scenario that such a robot
+# passes asserts nothing about the robot doing its task, so each must fail
+# (exit 1), except those in `motionless_baseline`, each with its reason,
+# whose run must pass (exit 0): one that starts to fail motionless fails its
+# test until it is taken off the list.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
+# None today: every scenario, the families' too, fails a robot that never moves.
+set(motionless_baseline)
 set(long_known_failures
-    paper_figure8_3d)                     # checked after the merge of issue 12's fixes
+    paper_figure8_3d                      # checked after the merge of issue 12's fixes
+    paper_figure8_2d)                     # the same after hitting the cans: out of the world at t = 50.4 s (passed before, falling to z = -7.9 km)
+# motionless.NAME for one scenario file (other scenario lists call it too).
+function(nodsim_motionless_test name file family)
+  set(expect_exit 1)
+  if(name IN_LIST motionless_baseline)
+    set(expect_exit 0)
+  endif()
+  add_test(NAME motionless.${name}
+           COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:nodsim>;run;${file};--motionless;--out;${CMAKE_BINARY_DIR}/motionless/${name};--threads;2"
+                   -DEXPECT_EXIT=${expect_exit} -P ${PROJECT_SOURCE_DIR}/tests/cmake/expect_run.cmake)
+  set_tests_properties(motionless.${name} PROPERTIES LABELS "negative;${family}" TIMEOUT 300)
+endfunction()
 file(GLOB scenario_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.yaml)
 foreach(file IN LISTS scenario_files)
   get_filename_component(name ${file} NAME_WE)
@@ -48,6 +70,7 @@ foreach(file IN LISTS scenario_files)
                    -DOUT=${CMAKE_BINARY_DIR}/scenario_rerun/${name} -P ${CMAKE_CURRENT_SOURCE_DIR}/rerun_same_hash.cmake)
   set_tests_properties(scenario_rerun.${name} PROPERTIES LABELS "${kind};determinism;${family}" TIMEOUT 300 COST ${cost}
                        FIXTURES_REQUIRED scenario_${name})
+  nodsim_motionless_test(${name} ${file} ${family})
   file(STRINGS ${file} duration_line REGEX "^duration: *[0-9.]+")
   if(NOT trials_line AND duration_line)
     string(REGEX REPLACE "^duration: *([0-9.]+).*" "\\1" duration "${duration_line}")
@@ -61,6 +84,16 @@ foreach(file IN LISTS scenario_files)
              COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:nodsim>;run;${file};--set;duration=${long_duration};--out;${CMAKE_BINARY_DIR}/scenario_long/${name};--threads;2"
                      -DEXPECT_EXIT=${long_exit} -P ${PROJECT_SOURCE_DIR}/tests/cmake/expect_run.cmake)
     set_tests_properties(scenario_long.${name} PROPERTIES LABELS "long;${family}" TIMEOUT 300)
+  endif()
+endforeach()
+
+# A baseline name that is no scenario file (renamed, removed) is refused: the list holds no stale reasons.
+file(GLOB_RECURSE all_scenario_files ${CMAKE_CURRENT_SOURCE_DIR}/*.yaml)
+foreach(name IN LISTS motionless_baseline)
+  set(found ${all_scenario_files})
+  list(FILTER found INCLUDE REGEX "/${name}\\.yaml$")
+  if(NOT found)
+    message(FATAL_ERROR "motionless_baseline names '${name}', which is no scenario file under ${CMAKE_CURRENT_SOURCE_DIR}")
   endif()
 endforeach()
 

@@ -66,6 +66,7 @@ foreach(file IN LISTS family_files)
            COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:nodsim>;run;${file};--set;duration=${long_duration};--out;${CMAKE_BINARY_DIR}/scenario_long/${name};--threads;2"
                    -DEXPECT_EXIT=${exit} -P ${expect_run})
   set_tests_properties(scenario_long.${name} PROPERTIES LABELS "long;family;${family}" TIMEOUT 300)
+  nodsim_motionless_test(${name} ${file} ${family})
 endforeach()
 foreach(name IN LISTS family_known_failures)
   if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${name}.yaml)
