@@ -26,9 +26,7 @@
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 # None today: every scenario, the families' too, fails a robot that never moves.
 set(motionless_baseline)
-set(long_known_failures
-    paper_figure8_3d                      # checked after the merge of issue 12's fixes
-    paper_figure8_2d)                     # the same after hitting the cans: out of the world at t = 50.4 s (passed before, falling to z = -7.9 km)
+set(long_known_failures)  # none since issue 12: every single-run scenario passes at 3x
 # motionless.NAME for one scenario file (other scenario lists call it too).
 function(nodsim_motionless_test name file family)
   set(expect_exit 1)

@@ -45,7 +45,7 @@ TEST(JunitXml, OneCasePerAssertionAndTheFailuresCounted) {
 // The robot falling out of the world is the run's own check, not a line of the file.
 TEST(JunitXml, AResultWithNoLineIsNamedByItsKindAlone) {
   const RunRecord run = run_with({{"stays_in_world", 0, false, "the robot fell out of the world at t = 3.620 s", 3, ""}});
-  const std::string xml = junit_xml(scenario("edge"), {run}, false);
+  const std::string xml = junit_xml(named_scenario("edge"), {run}, false);
   EXPECT_NE(xml.find("name=\"stays_in_world\" time=\"0\">\n      <failure message=\"the robot fell out of the world at t = 3.620 s\">"),
             std::string::npos)
       << xml;

@@ -49,21 +49,32 @@ drivers::VelocityCommand ReactiveAvoidance::step(const perception::VirtualMap& o
 }
 
 void ReactiveAvoidance::enter(ReactiveState state, const Situation& s) {
-  if (state == ReactiveState::kDriving) {  // a new episode
-    turned_rad_ = 0;
-    turn_time_s_ = 0;
-    flipped_ = false;
-    backoffs_ = 0;
-    exhausted_ = false;
-  }
+  if (state == ReactiveState::kDriving) episode_open_ = true;
   state_ = state;
   entered_ns_ = s.now_ns;
   entry_pose_ = s.odometry.pose;
 }
 
+void ReactiveAvoidance::end_episode_after_progress(const Situation& s) {
+  // An episode ends only once the robot has driven clear of where it began:
+  // backing off out of a dead end frees the corridor, and resetting the
+  // budgets there would drive it back in, back it off again and so on
+  // without end (a livelock that never reports "blocked").
+  if (!episode_open_) return;
+  const double driven = std::hypot(s.odometry.pose.x_m - entry_pose_.x_m, s.odometry.pose.y_m - entry_pose_.y_m);
+  if (driven < config_.resume_m + config_.backoff_m) return;
+  turned_rad_ = 0;
+  turn_time_s_ = 0;
+  flipped_ = false;
+  backoffs_ = 0;
+  exhausted_ = false;
+  episode_open_ = false;
+}
+
 void ReactiveAvoidance::update_state(const Situation& s) {
   switch (state_) {
     case ReactiveState::kDriving:
+      end_episode_after_progress(s);
       // Behaviour 2 begins where behaviour 1's ramp ends: no dead zone.
       if (s.clearance_m < stop_distance_m(config_, s.speed_mps)) {
         direction_ = s.alpha_rad < 0.0 ? -1 : 1;  // toward free space; left when undecided

@@ -15,7 +15,7 @@ using test::add_segment;
 using test::map_with;
 
 TEST(FootprintSweep, AnEmptyMapAndAWallAtTheStopDistanceLetTheRobotTurnBothWays) {
-  const ReactiveConfig c;
+  const ReactiveConfig c = test::laid_out_config();
   EXPECT_TRUE(turn_is_safe(map_with({}), c, 1));
   perception::VirtualMap wall = map_with({});
   add_segment(&wall, {c.front_m + c.dto_min_m, -1.0}, {c.front_m + c.dto_min_m, 1.0});
@@ -24,7 +24,7 @@ TEST(FootprintSweep, AnEmptyMapAndAWallAtTheStopDistanceLetTheRobotTurnBothWays)
 }
 
 TEST(FootprintSweep, APointTheFrontLeftCornerWouldSweepBlocksTheLeftTurnOnly) {
-  const ReactiveConfig c;
+  const ReactiveConfig c = test::laid_out_config();
   // Just beside the front-left corner (0.23, 0.19): turning left swings the
   // corner into it, turning right swings it away.
   const auto m = map_with({{0.20, 0.24, 0.1}});
@@ -37,7 +37,7 @@ TEST(FootprintSweep, APointTheFrontLeftCornerWouldSweepBlocksTheLeftTurnOnly) {
 }
 
 TEST(FootprintSweep, ARearCornerCountsToo) {
-  const ReactiveConfig c;
+  const ReactiveConfig c = test::laid_out_config();
   // Behind-right of the rear-right corner (-0.23, -0.19): a left turn swings it there.
   const auto m = map_with({{-0.20, -0.24, 0.1}});
   EXPECT_FALSE(turn_is_safe(m, c, 1));
@@ -85,7 +85,7 @@ TEST_P(ObliqueEdgeAt, NoCornerOfASafeTurnSweepsOverTheEdge) {
   // Whichever turn is called safe, no footprint corner crosses the edge over
   // that increment, checked against the line itself rather than its points
   // (issue 12: the turn swept a corner 10 cm past the edge).
-  const ReactiveConfig c;
+  const ReactiveConfig c = test::laid_out_config();
   const ObliqueEdge edge(c, GetParam(), 0.03);
   perception::VirtualMap m = map_with({});
   add_segment(&m, edge.a, edge.b);
@@ -108,8 +108,8 @@ INSTANTIATE_TEST_SUITE_P(Angles, ObliqueEdgeAt, ::testing::Values(15.0, 30.0, 45
 
 TEST(FootprintSweep, AtThirtyDegreesTheTurnTowardTheEdgeIsNotSafe) {
   // The front-right corner 3 cm from an edge met at 30 deg: a right turn
-  // swings it 1.4 cm nearer (inside the 2 cm margin), a left turn away.
-  const ReactiveConfig c;
+  // swings it 1.4 cm nearer (inside a 2 cm margin), a left turn away.
+  const ReactiveConfig c = test::laid_out_config();
   const ObliqueEdge edge(c, 30.0, 0.03);
   perception::VirtualMap m = map_with({});
   add_segment(&m, edge.a, edge.b);
@@ -118,7 +118,7 @@ TEST(FootprintSweep, AtThirtyDegreesTheTurnTowardTheEdgeIsNotSafe) {
 }
 
 TEST(FootprintSweep, AnEdgeTheFrontCornerWouldReachBlocksTheTurnTowardIt) {
-  const ReactiveConfig c;
+  const ReactiveConfig c = test::laid_out_config();
   // The edge straight ahead. A 10 deg turn swings one front corner
   // (0.23, +-0.19; 39.6 deg, 0.298 m) to 29.6 deg, i.e. 0.259 m ahead: an
   // edge at 0.27 m is within the margin of that sweep, one at 0.35 m is not.
@@ -131,7 +131,7 @@ TEST(FootprintSweep, AnEdgeTheFrontCornerWouldReachBlocksTheTurnTowardIt) {
 }
 
 TEST(FootprintSweep, PointsInsideTheFootprintAreIgnored) {
-  const ReactiveConfig c;
+  const ReactiveConfig c = test::laid_out_config();
   const auto m = map_with({{0.1, 0.05, 0.1}, {-0.1, -0.1, 0.0}});
   EXPECT_TRUE(turn_is_safe(m, c, 1));
   EXPECT_TRUE(turn_is_safe(m, c, -1));
@@ -139,7 +139,7 @@ TEST(FootprintSweep, PointsInsideTheFootprintAreIgnored) {
 }
 
 TEST(FootprintSweep, BackingOffNeedsTheSpaceBehindFree) {
-  const ReactiveConfig c;
+  const ReactiveConfig c = test::laid_out_config();
   EXPECT_TRUE(backoff_is_safe(map_with({}), c, c.backoff_m));
   // A point 10 cm behind the rear edge blocks a 15 cm back-off, not a 5 cm one.
   const auto behind = map_with({{-c.back_m - 0.10, 0.0, 0.1}});

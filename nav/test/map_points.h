@@ -3,6 +3,7 @@
 #include <Eigen/Core>
 #include <initializer_list>
 
+#include "nav/reactive_config.h"
 #include "perception/virtual_map.h"
 
 namespace nav::test {
@@ -20,6 +21,15 @@ inline void add_segment(perception::VirtualMap* m, Eigen::Vector2d a, Eigen::Vec
     const Eigen::Vector2d p = a + (b - a) * (i / n);
     m->insert({p.x(), p.y(), 0.0});
   }
+}
+
+// The defaults with the 2 cm sweep margin the tests' hand-placed points were
+// laid out for (the default is 5 cm: artificial stair obstacles lie a few cm
+// beyond the real edge).
+inline ReactiveConfig laid_out_config() {
+  ReactiveConfig c;
+  c.sweep_margin_m = 0.02;
+  return c;
 }
 
 }  // namespace nav::test

@@ -24,7 +24,7 @@ drivers::VelocityCommand straight(double v) { return {0, "base_link", v, 0.0}; }
 
 // Steps the behaviours at 20 Hz with odometry the test moves by hand.
 struct Driver {
-  explicit Driver(const ReactiveConfig& c = {}) : r(c) {}
+  explicit Driver(const ReactiveConfig& c = test::laid_out_config()) : r(c) {}
   drivers::VelocityCommand step(const VirtualMap& m, double desired = 0.3) {
     now += kPeriodNs;
     odom.stamp_ns = now;
@@ -47,7 +47,7 @@ struct Driver {
 
 // A wall across the corridor `at_m` ahead of the front.
 VirtualMap wall_ahead(double at_m, double from_y = -0.6, double to_y = 0.6) {
-  const ReactiveConfig c;
+  const ReactiveConfig c = test::laid_out_config();
   VirtualMap m = map_with({});
   add_segment(&m, {c.front_m + at_m, from_y}, {c.front_m + at_m, to_y}, 0.01);
   return m;
@@ -70,7 +70,7 @@ TEST(ReactiveDriving, AFreeCorridorPassesTheCommandThrough) {
 }
 
 TEST(ReactiveDriving, SlowsDownBetweenTheDistancesButNeverBelowTheMinimumSpeed) {
-  const ReactiveConfig c;
+  const ReactiveConfig c = test::laid_out_config();
   Driver d;
   // Standing: the distances are the paper's dto_max and dto_min.
   const double midway = (c.dto_max_m + c.dto_min_m) / 2;
@@ -87,7 +87,7 @@ TEST(ReactiveDriving, SlowsDownBetweenTheDistancesButNeverBelowTheMinimumSpeed) 
 }
 
 TEST(ReactiveDriving, SteersTowardFreeSpaceWithinItsBound) {
-  const ReactiveConfig c;
+  const ReactiveConfig c = test::laid_out_config();
   VirtualMap m = map_with({});
   for (int deg = 10; deg <= 80; ++deg) {
     const double a = deg * std::numbers::pi / 180.0;
@@ -102,7 +102,7 @@ TEST(ReactiveDriving, SteersTowardFreeSpaceWithinItsBound) {
 class ReactiveAtSpeed : public ::testing::TestWithParam<double> {};
 
 TEST_P(ReactiveAtSpeed, TheStopDistanceGrowsWithTheSpeed) {
-  const ReactiveConfig c;
+  const ReactiveConfig c = test::laid_out_config();
   const double v = GetParam();
   // Driving at v, an obstacle just inside stop_distance(v): stop now.
   Driver d;
@@ -122,7 +122,7 @@ TEST_P(ReactiveAtSpeed, ARobotThatBrakesAtAMaxComesToRestShortOfDtoMin) {
   // A point-mass robot that follows the commands within a_max, the wall
   // seen from 4 m away: it rests between dto_min and 5 cm closer. With the
   // paper's fixed distances it ran into the wall from 1.2 m/s.
-  const ReactiveConfig c;
+  const ReactiveConfig c = test::laid_out_config();
   const double v = GetParam();
   ReactiveAvoidance r(c);
   drivers::Odometry odom;
@@ -147,7 +147,7 @@ TEST_P(ReactiveAtSpeed, ARobotThatBrakesAtAMaxComesToRestShortOfDtoMin) {
 INSTANTIATE_TEST_SUITE_P(Speeds, ReactiveAtSpeed, ::testing::Values(0.3, 0.6, 0.9, 1.2));
 
 TEST(ReactiveTurning, StopsThenTurnsTowardFreeSpaceUntilTheCorridorIsFreePastResume) {
-  const ReactiveConfig c;
+  const ReactiveConfig c = test::laid_out_config();
   Driver d;
   // A wall ahead and to the left, open to the right.
   VirtualMap blocked = map_with({});
@@ -166,7 +166,7 @@ TEST(ReactiveTurning, StopsThenTurnsTowardFreeSpaceUntilTheCorridorIsFreePastRes
 }
 
 TEST(ReactiveTurning, WaitsUntilTheRobotStandsBeforeTurning) {
-  const ReactiveConfig c;
+  const ReactiveConfig c = test::laid_out_config();
   Driver d;
   d.odom.linear_mps = 0.3;
   EXPECT_DOUBLE_EQ(d.step(wall_ahead(0.2)).angular_radps, 0.0);
@@ -190,7 +190,7 @@ TEST(ReactiveTurning, TurnsTheOtherWayWhenTheFreeSideWouldSweepTheFootprintIntoA
 }
 
 TEST(ReactiveTurning, BacksOffWhenNeitherTurnIsSafeAndTheSpaceBehindIsFree) {
-  const ReactiveConfig c;
+  const ReactiveConfig c = test::laid_out_config();
   Driver d;
   const auto cmd = d.step(hemmed_in_map(0.2));
   EXPECT_EQ(d.r.status(), "backing_off");
@@ -199,7 +199,7 @@ TEST(ReactiveTurning, BacksOffWhenNeitherTurnIsSafeAndTheSpaceBehindIsFree) {
 }
 
 TEST(ReactiveTurning, ReportsBlockedWhenNoTurnAndNoBackOffIsSafe) {
-  const ReactiveConfig c;
+  const ReactiveConfig c = test::laid_out_config();
   Driver d;
   VirtualMap m = hemmed_in_map(0.2);
   add_segment(&m, {-c.back_m - 0.08, -0.5}, {-c.back_m - 0.08, 0.5}, 0.01);  // a wall (or an edge) right behind
@@ -210,7 +210,7 @@ TEST(ReactiveTurning, ReportsBlockedWhenNoTurnAndNoBackOffIsSafe) {
 }
 
 TEST(ReactiveTurning, GivesUpAfterAFullCircleWithoutAFreeCorridor) {
-  const ReactiveConfig c;
+  const ReactiveConfig c = test::laid_out_config();
   Driver d;
   // A ring of obstacles 0.5 m round: every direction blocked within resume,
   // every turn safe.
@@ -237,7 +237,7 @@ TEST(ReactiveTurning, GivesUpAfterAFullCircleWithoutAFreeCorridor) {
 }
 
 TEST(ReactiveTurning, GivesUpWithinItsTimeBudgetWhenTheTurnMakesNoHeadway) {
-  const ReactiveConfig c;
+  const ReactiveConfig c = test::laid_out_config();
   Driver d;  // odometry never turns: a wheel stuck, say
   d.step(wall_ahead(0.2));
   ASSERT_EQ(d.r.state(), State::kTurning);
@@ -249,7 +249,7 @@ TEST(ReactiveTurning, GivesUpWithinItsTimeBudgetWhenTheTurnMakesNoHeadway) {
 }
 
 TEST(ReactiveBackingOff, TurnsAgainAfterTheBackOffDistance) {
-  const ReactiveConfig c;
+  const ReactiveConfig c = test::laid_out_config();
   Driver d;
   const VirtualMap m = hemmed_in_map(0.2);
   auto cmd = d.step(m);
@@ -268,7 +268,7 @@ TEST(ReactiveBackingOff, TurnsAgainAfterTheBackOffDistance) {
 }
 
 TEST(ReactiveBackingOff, StopsBackingWhenTheSpaceBehindIsNoLongerFree) {
-  const ReactiveConfig c;
+  const ReactiveConfig c = test::laid_out_config();
   Driver d;
   auto cmd = d.step(hemmed_in_map(0.2));
   ASSERT_EQ(d.r.state(), State::kBackingOff);
@@ -280,7 +280,7 @@ TEST(ReactiveBackingOff, StopsBackingWhenTheSpaceBehindIsNoLongerFree) {
 }
 
 TEST(ReactiveBackingOff, TurnsAgainWithinItsTimeBudgetWhenTheBaseDoesNotMoveBack) {
-  const ReactiveConfig c;
+  const ReactiveConfig c = test::laid_out_config();
   Driver d;  // odometry stands still: the base does not follow
   const VirtualMap m = hemmed_in_map(0.2);
   d.step(m);
@@ -302,7 +302,7 @@ TEST(ReactiveBackingOff, DrivesOnWhenTheCorridorClears) {
 }
 
 TEST(ReactiveBlocked, TurnsAsSoonAsATurnBecomesSafe) {
-  const ReactiveConfig c;
+  const ReactiveConfig c = test::laid_out_config();
   Driver d;
   VirtualMap m = hemmed_in_map(0.2);
   add_segment(&m, {-c.back_m - 0.08, -0.5}, {-c.back_m - 0.08, 0.5}, 0.01);
@@ -320,7 +320,7 @@ TEST(ReactiveBlocked, TurnsAsSoonAsATurnBecomesSafe) {
 }
 
 TEST(ReactiveBlocked, BacksOffAsSoonAsTheSpaceBehindIsFree) {
-  const ReactiveConfig c;
+  const ReactiveConfig c = test::laid_out_config();
   Driver d;
   VirtualMap m = hemmed_in_map(0.2);
   add_segment(&m, {-c.back_m - 0.08, -0.5}, {-c.back_m - 0.08, 0.5}, 0.01);
@@ -333,7 +333,7 @@ TEST(ReactiveBlocked, BacksOffAsSoonAsTheSpaceBehindIsFree) {
 }
 
 TEST(ReactiveBlocked, DrivesOnWhenTheCorridorClears) {
-  const ReactiveConfig c;
+  const ReactiveConfig c = test::laid_out_config();
   Driver d;
   VirtualMap m = hemmed_in_map(0.2);
   add_segment(&m, {-c.back_m - 0.08, -0.5}, {-c.back_m - 0.08, 0.5}, 0.01);

@@ -13,27 +13,7 @@
 # `family_known_failures` must FAIL (exit 1) at 1x and at 3x, so the suite
 # stays green. The list shrinks as the fixes land; one that starts to pass,
 # or fails to run, fails its tests until it is taken off the list.
-set(family_known_failures
-    beside_can_0cm       # creeps in front of the can at the wheel's edge (class 1)
-    beside_can_5cm       # the same for about 4 s, then turns: progress too late
-    beside_leg_0cm       # the same beside a table leg
-    oblique_drop_15deg   # never comes to rest at the edge; at 3x goes over it (class 3)
-    oblique_drop_30deg   # never comes to rest at the edge (class 3)
-    oblique_drop_45deg   # the same
-    oblique_drop_60deg   # the same
-    speed_can_v03        # creeps in front of the can; at 3x hits it (classes 1, 4)
-    speed_can_v06        # the same
-    speed_can_v09        # the same; at 3x hits it at t = 13 s
-    speed_drawer_v03     # creeps in front of the drawer (class 1)
-    speed_drawer_v06     # the same
-    speed_stair_v03      # creeps at the edge; at 3x goes over it and falls (classes 1, 4)
-    speed_stair_v06      # creeps at the edge (class 1)
-    speed_stair_v09      # the same; at 3x goes over it and falls (class 4)
-    speed_stair_v12      # the turn at 1.2 m/s sweeps a corner over the edge (class 2)
-    speed_table_v03      # creeps in front of the table (class 1)
-    speed_table_v09      # the same
-    speed_table_v12      # stops too late at 1.2 m/s: its front under the table (class 2)
-)
+set(family_known_failures)  # none since issue 12's fixes
 set(expect_run ${PROJECT_SOURCE_DIR}/tests/cmake/expect_run.cmake)
 file(GLOB family_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.yaml)
 foreach(file IN LISTS family_files)

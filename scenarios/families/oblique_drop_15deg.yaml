@@ -8,7 +8,7 @@ world: package://nodsim_worlds/families/oblique_drop_15deg.yaml
 robot: package://pioneer3dx/robot.yaml
 package_path: [../../robots, ../../worlds]
 seed: 1700
-duration: 11
+duration: 17
 start: {x: 0.5556, y: 0.9173, yaw: -0.0873}
 task: {velocity: {linear: 0.3, angular: 0.0}}
 sensors: {stereo: {enabled: false}}   # the first paper's robot has only the nodding laser

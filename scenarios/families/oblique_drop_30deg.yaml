@@ -8,7 +8,7 @@ world: package://nodsim_worlds/families/oblique_drop_30deg.yaml
 robot: package://pioneer3dx/robot.yaml
 package_path: [../../robots, ../../worlds]
 seed: 1701
-duration: 10
+duration: 16
 start: {x: 0.1447, y: -2.2194, yaw: 1.1345}
 task: {velocity: {linear: 0.4, angular: 0.0}}
 sensors: {stereo: {enabled: false}}   # the first paper's robot has only the nodding laser

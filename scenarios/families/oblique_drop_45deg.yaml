@@ -8,7 +8,7 @@ world: package://nodsim_worlds/families/oblique_drop_45deg.yaml
 robot: package://pioneer3dx/robot.yaml
 package_path: [../../robots, ../../worlds]
 seed: 1702
-duration: 11
+duration: 17
 start: {x: 0.4745, y: 0.1053, yaw: 0.9599}
 task: {velocity: {linear: 0.3, angular: 0.0}}
 sensors: {stereo: {enabled: false}}   # the first paper's robot has only the nodding laser

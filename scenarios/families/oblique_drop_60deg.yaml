@@ -8,7 +8,7 @@ world: package://nodsim_worlds/families/oblique_drop_60deg.yaml
 robot: package://pioneer3dx/robot.yaml
 package_path: [../../robots, ../../worlds]
 seed: 1703
-duration: 10
+duration: 16
 start: {x: -1.4459, y: 0.9803, yaw: 0.0873}
 task: {velocity: {linear: 0.4, angular: 0.0}}
 sensors: {stereo: {enabled: false}}   # the first paper's robot has only the nodding laser

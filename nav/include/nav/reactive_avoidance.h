@@ -36,8 +36,9 @@ namespace nav {
 //   "blocked"                                                want of a safe motion, kTurning or kBackingOff
 //                                                            as soon as that motion is safe
 //
-// Budgets per episode (from leaving kDriving until it is entered again),
-// which bound the time to kDriving or kBlocked: one change of turn
+// Budgets per episode (from leaving kDriving until the robot has driven
+// resume + backoff_distance in kDriving again), which bound the time to
+// kDriving or kBlocked: one change of turn
 // direction per back-off, max_backoffs back-offs, one full circle of
 // turning.
 // A desired motion that is not forward passes through unchanged and resets
@@ -73,6 +74,7 @@ class ReactiveAvoidance {
   };
 
   void enter(ReactiveState state, const Situation& s);
+  void end_episode_after_progress(const Situation& s);
   void update_state(const Situation& s);
   void update_turning(const Situation& s);
   void update_backing_off(const Situation& s);
@@ -97,6 +99,7 @@ class ReactiveAvoidance {
   bool flipped_ = false;             // the turn has changed direction since the last back-off
   int backoffs_ = 0;
   bool exhausted_ = false;           // kBlocked after a full circle: leaves for kDriving only
+  bool episode_open_ = false;        // budgets spent since the robot last drove clear (resume + backoff distance)
   double clearance_ = 0;
   double last_linear_mps_ = 0;       // the last command's forward speed
   drivers::TimeNs last_step_ns_ = 0;
