@@ -38,8 +38,11 @@ function(nodsim_motionless_test name file family)
                    -DEXPECT_EXIT=${expect_exit} -P ${PROJECT_SOURCE_DIR}/tests/cmake/expect_run.cmake)
   set_tests_properties(motionless.${name} PROPERTIES LABELS "negative;${family}" TIMEOUT 300)
 endfunction()
-file(GLOB scenario_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.yaml)
-foreach(file IN LISTS scenario_files)
+# The tests of one scenario file: scenario.NAME, scenario_rerun.NAME,
+# motionless.NAME and, for a single run, scenario_long.NAME. `labels` are
+# added to each (the families add `family`). A name in `known_failures` must
+# fail (exit 1) at 1x and 3x; one in `long_known_failures` at 3x only.
+function(nodsim_scenario_tests file labels)
   get_filename_component(name ${file} NAME_WE)
   file(STRINGS ${file} family_line REGEX "^family: *[a-z]+")
   if(NOT family_line)
@@ -47,7 +50,6 @@ foreach(file IN LISTS scenario_files)
   endif()
   string(REGEX REPLACE "^family: *([a-z]+).*" "\\1" family "${family_line}")
   set(out ${CMAKE_BINARY_DIR}/scenario_out/${name})
-  list(APPEND scenario_fixtures scenario_${name})
   file(STRINGS ${file} trials_line REGEX "^trials:")
   # Multi-seed trials (Table 3) carry their own label and go first: each
   # takes ten times a single run, and a clean clone has no CTest cost data to
@@ -59,40 +61,56 @@ foreach(file IN LISTS scenario_files)
     set(kind scenario)
     set(cost 1)
   endif()
+  set(exit 0)
+  if(name IN_LIST known_failures)
+    set(exit 1)
+  endif()
+  set(expect_run ${PROJECT_SOURCE_DIR}/tests/cmake/expect_run.cmake)
+  set(tags ${labels} ${family})  # unquoted: an empty `labels` adds nothing
   add_test(NAME scenario.${name}
-           COMMAND nodsim run ${file} --out ${out} --threads 2)
-  set_tests_properties(scenario.${name} PROPERTIES LABELS "${kind};${family}" TIMEOUT 300 COST ${cost}
+           COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:nodsim>;run;${file};--out;${out};--threads;2"
+                   -DEXPECT_EXIT=${exit} -P ${expect_run})
+  set_tests_properties(scenario.${name} PROPERTIES LABELS "${kind};${tags}" TIMEOUT 300 COST ${cost}
                        FIXTURES_SETUP scenario_${name})
   add_test(NAME scenario_rerun.${name}
            COMMAND ${CMAKE_COMMAND} -DNODSIM=$<TARGET_FILE:nodsim> -DSCENARIO=${file} -DFIRST=${out}
-                   -DOUT=${CMAKE_BINARY_DIR}/scenario_rerun/${name} -P ${CMAKE_CURRENT_SOURCE_DIR}/rerun_same_hash.cmake)
-  set_tests_properties(scenario_rerun.${name} PROPERTIES LABELS "${kind};determinism;${family}" TIMEOUT 300 COST ${cost}
-                       FIXTURES_REQUIRED scenario_${name})
+                   -DOUT=${CMAKE_BINARY_DIR}/scenario_rerun/${name} -P ${PROJECT_SOURCE_DIR}/scenarios/rerun_same_hash.cmake)
+  set_tests_properties(scenario_rerun.${name} PROPERTIES LABELS "${kind};determinism;${tags}" TIMEOUT 300
+                       COST ${cost} FIXTURES_REQUIRED scenario_${name})
   nodsim_motionless_test(${name} ${file} ${family})
   file(STRINGS ${file} duration_line REGEX "^duration: *[0-9.]+")
   if(NOT trials_line AND duration_line)
     string(REGEX REPLACE "^duration: *([0-9.]+).*" "\\1" duration "${duration_line}")
     execute_process(COMMAND ${Python3_EXECUTABLE} -c "print(repr(3 * float('${duration}')))" OUTPUT_VARIABLE long_duration
                     OUTPUT_STRIP_TRAILING_WHITESPACE COMMAND_ERROR_IS_FATAL ANY)
-    set(long_exit 0)
     if(name IN_LIST long_known_failures)
-      set(long_exit 1)
+      set(exit 1)
     endif()
     add_test(NAME scenario_long.${name}
              COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:nodsim>;run;${file};--set;duration=${long_duration};--out;${CMAKE_BINARY_DIR}/scenario_long/${name};--threads;2"
-                     -DEXPECT_EXIT=${long_exit} -P ${PROJECT_SOURCE_DIR}/tests/cmake/expect_run.cmake)
-    set_tests_properties(scenario_long.${name} PROPERTIES LABELS "long;${family}" TIMEOUT 300)
+                     -DEXPECT_EXIT=${exit} -P ${expect_run})
+    set_tests_properties(scenario_long.${name} PROPERTIES LABELS "long;${tags}" TIMEOUT 300)
   endif()
+endfunction()
+
+set(known_failures)  # none since issue 12's fixes
+file(GLOB scenario_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.yaml)
+foreach(file IN LISTS scenario_files)
+  get_filename_component(name ${file} NAME_WE)
+  list(APPEND scenario_fixtures scenario_${name})
+  nodsim_scenario_tests(${file} "")
 endforeach()
 
 # A baseline name that is no scenario file (renamed, removed) is refused: the list holds no stale reasons.
 file(GLOB_RECURSE all_scenario_files ${CMAKE_CURRENT_SOURCE_DIR}/*.yaml)
-foreach(name IN LISTS motionless_baseline)
-  set(found ${all_scenario_files})
-  list(FILTER found INCLUDE REGEX "/${name}\\.yaml$")
-  if(NOT found)
-    message(FATAL_ERROR "motionless_baseline names '${name}', which is no scenario file under ${CMAKE_CURRENT_SOURCE_DIR}")
-  endif()
+foreach(list_name motionless_baseline known_failures long_known_failures)
+  foreach(name IN LISTS ${list_name})
+    set(found ${all_scenario_files})
+    list(FILTER found INCLUDE REGEX "/${name}\\.yaml$")
+    if(NOT found)
+      message(FATAL_ERROR "${list_name} names '${name}', which is no scenario file under ${CMAKE_CURRENT_SOURCE_DIR}")
+    endif()
+  endforeach()
 endforeach()
 
 add_test(NAME behaviour.scenario_hashes_match_baseline
