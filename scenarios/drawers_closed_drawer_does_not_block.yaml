@@ -16,3 +16,4 @@ stack:
 assertions:
   - no_contact: {}
   - reaches: {min: [1.2, 0.6], max: [2.3, 2.0], by: 9.0}   # the lane's far end in time: it never stopped for long
+  - progress: {min_distance: 2.0, within: 9.0}                # most of the lane at 0.3 m/s: no long stop

@@ -18,3 +18,4 @@ assertions:
   - no_contact: {with: [can_1, can_2, can_3]}
   - never_falls: {}
   - reaches: {min: [2.9, 2.7], max: [10.0, 10.0], by: 40.0}  # out through the exit
+  - progress: {min_distance: 3.0, within: 40.0}
