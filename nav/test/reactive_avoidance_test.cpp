@@ -61,6 +61,20 @@ VirtualMap hemmed_in_map(double wall_at_m) {
   return m;
 }
 
+// A wall (or an edge) 8 cm behind the rear edge of the robot, added to `m`.
+void add_wall_behind(VirtualMap* m) {
+  const double x = -test::laid_out_config().back_m - 0.08;
+  add_segment(m, {x, -0.5}, {x, 0.5}, 0.01);
+}
+
+// Hemmed in with a wall 0.2 m ahead, points beside both front corners and a
+// wall behind: no turn and no back-off is safe.
+VirtualMap boxed_in_map() {
+  VirtualMap m = hemmed_in_map(0.2);
+  add_wall_behind(&m);
+  return m;
+}
+
 TEST(ReactiveDriving, AFreeCorridorPassesTheCommandThrough) {
   Driver d;
   const auto cmd = d.step(map_with({}));
@@ -199,10 +213,8 @@ TEST(ReactiveTurning, BacksOffWhenNeitherTurnIsSafeAndTheSpaceBehindIsFree) {
 }
 
 TEST(ReactiveTurning, ReportsBlockedWhenNoTurnAndNoBackOffIsSafe) {
-  const ReactiveConfig c = test::laid_out_config();
   Driver d;
-  VirtualMap m = hemmed_in_map(0.2);
-  add_segment(&m, {-c.back_m - 0.08, -0.5}, {-c.back_m - 0.08, 0.5}, 0.01);  // a wall (or an edge) right behind
+  const VirtualMap m = boxed_in_map();
   const auto cmd = d.step(m);
   EXPECT_EQ(d.r.status(), "blocked");
   EXPECT_DOUBLE_EQ(cmd.linear_mps, 0.0);
@@ -302,10 +314,8 @@ TEST(ReactiveBackingOff, DrivesOnWhenTheCorridorClears) {
 }
 
 TEST(ReactiveBlocked, TurnsAsSoonAsATurnBecomesSafe) {
-  const ReactiveConfig c = test::laid_out_config();
   Driver d;
-  VirtualMap m = hemmed_in_map(0.2);
-  add_segment(&m, {-c.back_m - 0.08, -0.5}, {-c.back_m - 0.08, 0.5}, 0.01);
+  const VirtualMap m = boxed_in_map();
   d.step(m);
   ASSERT_EQ(d.r.state(), State::kBlocked);
   EXPECT_EQ(d.step(m).angular_radps, 0.0);
@@ -313,17 +323,15 @@ TEST(ReactiveBlocked, TurnsAsSoonAsATurnBecomesSafe) {
   // The point beside the front-right corner goes away: a right turn is safe.
   VirtualMap freed = wall_ahead(0.2);
   freed.insert({0.20, 0.24, 0.1});
-  add_segment(&freed, {-c.back_m - 0.08, -0.5}, {-c.back_m - 0.08, 0.5}, 0.01);
+  add_wall_behind(&freed);
   const auto cmd = d.step(freed);
   EXPECT_EQ(d.r.state(), State::kTurning);
   EXPECT_LT(cmd.angular_radps, 0.0);
 }
 
 TEST(ReactiveBlocked, BacksOffAsSoonAsTheSpaceBehindIsFree) {
-  const ReactiveConfig c = test::laid_out_config();
   Driver d;
-  VirtualMap m = hemmed_in_map(0.2);
-  add_segment(&m, {-c.back_m - 0.08, -0.5}, {-c.back_m - 0.08, 0.5}, 0.01);
+  const VirtualMap m = boxed_in_map();
   d.step(m);
   ASSERT_EQ(d.r.state(), State::kBlocked);
   // Whoever stood behind the robot walks away.
@@ -333,10 +341,8 @@ TEST(ReactiveBlocked, BacksOffAsSoonAsTheSpaceBehindIsFree) {
 }
 
 TEST(ReactiveBlocked, DrivesOnWhenTheCorridorClears) {
-  const ReactiveConfig c = test::laid_out_config();
   Driver d;
-  VirtualMap m = hemmed_in_map(0.2);
-  add_segment(&m, {-c.back_m - 0.08, -0.5}, {-c.back_m - 0.08, 0.5}, 0.01);
+  const VirtualMap m = boxed_in_map();
   d.step(m);
   ASSERT_EQ(d.r.state(), State::kBlocked);
   EXPECT_GT(d.step(map_with({})).linear_mps, 0.0);
