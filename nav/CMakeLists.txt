@@ -11,7 +11,8 @@ add_library(nodsim_nav
   src/local_costmap.cpp
   src/grid_planner.cpp
   src/dwa_planner.cpp
-  src/viewpoint.cpp)
+  src/viewpoint.cpp
+  src/target_tracker.cpp)
 target_include_directories(nodsim_nav PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(nodsim_nav PUBLIC nodsim_drivers nodsim_config nodsim_perception Eigen3::Eigen)
 nodsim_target_settings(nodsim_nav)
@@ -28,5 +29,6 @@ nodsim_gtest(nav_test
     test/grid_planner_test.cpp
     test/dwa_planner_test.cpp
     test/viewpoint_test.cpp
+    test/target_tracker_test.cpp
   LIBS nodsim_nav
   LABELS unit)

@@ -19,7 +19,7 @@ trials:
   seeds: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]
   min_success_rate: 0.8   # the paper's row (b): 80%
 assertions:
-  - reaches_goal: {x: 2.3, y: 0.0, yaw: 3.14159265, tolerance: 0.4, yaw_tolerance: 0.65, within: 45.0}   # behind it, facing back
+  - reaches_goal: {x: 2.5, y: 0.0, yaw: 3.14159265, tolerance: 0.3, yaw_tolerance: 0.5, within: 45.0}   # sec. 5: x_c + d_c + x_0 = 1.6 + 0.3 + 0.6, facing back
   - no_contact: {}
   - detects: {body: target, tolerance: 0.15, by: 10.0}
   - never_enters: {min: [1.45, -1.1], max: [1.75, -0.2]}   # under the bar: the blocked side

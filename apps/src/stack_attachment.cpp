@@ -43,15 +43,7 @@ class ViewpointProbe : public sim::StackProbe {
     return out;
   }
   bool reports_status() const override { return true; }
-  std::string status() const override {
-    switch (stack_->state()) {
-      case stack::ViewpointStack::State::kSearching: return "searching";
-      case stack::ViewpointStack::State::kDriving: return "driving";
-      case stack::ViewpointStack::State::kReached: return "reached";
-      case stack::ViewpointStack::State::kUnreachable: return "unreachable";
-    }
-    return "";
-  }
+  std::string status() const override { return std::string(stack_->status()); }
 
  private:
   const stack::ViewpointStack* stack_;

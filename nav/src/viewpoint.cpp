@@ -8,7 +8,8 @@
 namespace nav {
 
 ViewpointConfig load_viewpoint_config(const config::YamlNode& node) {
-  node.allow_only({"min_size", "max_size", "max_distance", "standoff", "replan_distance", "replan_yaw"});
+  node.allow_only({"min_size", "max_size", "max_distance", "standoff", "replan_distance", "replan_yaw", "switch_window",
+                   "search_delay", "search_step", "search_timeout", "max_retries", "retry_delay"});
   ViewpointConfig c;
   if (const auto n = node.optional("min_size")) c.min_size_m = n->vector3(0.0, 10.0, "m");
   if (const auto n = node.optional("max_size")) c.max_size_m = n->vector3(0.0, 10.0, "m");
@@ -19,6 +20,12 @@ ViewpointConfig load_viewpoint_config(const config::YamlNode& node) {
   c.standoff_m = node.number_or("standoff", c.standoff_m, 0.0, 10.0, "m");
   c.replan_distance_m = node.number_or("replan_distance", c.replan_distance_m, 0.0, 10.0, "m");
   c.replan_yaw_rad = node.number_or("replan_yaw", c.replan_yaw_rad, 0.0, 3.2, "rad");
+  c.switch_window_s = node.number_or("switch_window", c.switch_window_s, 0.0, 100.0, "s");
+  c.search_delay_s = node.number_or("search_delay", c.search_delay_s, 0.0, 100.0, "s");
+  c.search_step_rad = node.number_or("search_step", c.search_step_rad, 0.1, 3.2, "rad");
+  c.search_timeout_s = node.number_or("search_timeout", c.search_timeout_s, 0.0, 1000.0, "s");
+  if (const auto n = node.optional("max_retries")) c.max_retries = static_cast<int>(n->integer(0, 100));
+  c.retry_delay_s = node.number_or("retry_delay", c.retry_delay_s, 0.0, 100.0, "s");
   return c;
 }
 
@@ -53,6 +60,43 @@ drivers::Pose2D viewpoint_goal_in_robot_frame(const perception::DetectedObject& 
 drivers::Pose2D viewpoint_goal(const perception::DetectedObject& object, const drivers::Pose2D& odom_pose,
                                const ViewpointConfig& config) {
   drivers::Pose2D goal = drivers::compose(odom_pose, viewpoint_goal_in_robot_frame(object, config));
+  goal.yaw_rad = drivers::wrap_angle(goal.yaw_rad);
+  return goal;
+}
+
+bool track_fits(const Track& track, const drivers::Pose2D& robot, const TrackerConfig& tracker,
+                const ViewpointConfig& config) {
+  if (!track.confirmed || !track.seen_by_camera || !track.seen_whole) return false;
+  const Eigen::Vector3d size = track_extent(track, robot, tracker).size();
+  for (int i = 0; i < 3; ++i) {
+    if (size[i] < config.min_size_m[i] || size[i] > config.max_size_m[i]) return false;
+  }
+  return track_distance(track, {robot.x_m, robot.y_m}) <= config.max_distance_m;
+}
+
+std::optional<int> choose_target_track(const TargetTracker& tracker, const drivers::Pose2D& robot,
+                                       const ViewpointConfig& config) {
+  std::optional<int> best;
+  double best_d = 0.0;
+  for (const Track& t : tracker.tracks()) {
+    if (!track_fits(t, robot, tracker.config(), config)) continue;
+    const double d = track_distance(t, {robot.x_m, robot.y_m});
+    if (!best || d < best_d) {
+      best = t.id;
+      best_d = d;
+    }
+  }
+  return best;
+}
+
+drivers::Pose2D viewpoint_goal_from_extent(const TrackExtent& e, const drivers::Pose2D& frame,
+                                           const ViewpointConfig& config) {
+  const double depth = e.max.x() - e.min.x();  // d_c
+  drivers::Pose2D local;
+  local.x_m = e.centre().x() + depth + config.standoff_m;
+  local.y_m = e.centre().y();
+  local.yaw_rad = std::atan2(-local.y_m, -local.x_m);  // toward the frame's origin
+  drivers::Pose2D goal = drivers::compose(frame, local);
   goal.yaw_rad = drivers::wrap_angle(goal.yaw_rad);
   return goal;
 }

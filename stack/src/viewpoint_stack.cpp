@@ -1,17 +1,22 @@
 #include "stack/viewpoint_stack.h"
 
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
 #include "nav/area_of_interest.h"
 
 namespace stack {
 
 ViewpointStackConfig load_viewpoint_stack_config(const config::YamlNode& n) {
-  n.allow_only({"fusion", "detector", "costmap", "dwa", "viewpoint", "goal", "control_rate_hz", "latency"});
+  n.allow_only({"fusion", "detector", "costmap", "dwa", "viewpoint", "tracker", "goal", "control_rate_hz", "latency"});
   ViewpointStackConfig c;
   if (const auto f = n.optional("fusion")) c.fusion = perception::load_fusion_config(*f);
   if (const auto d = n.optional("detector")) c.detector = perception::load_detector_config(*d);
   if (const auto m = n.optional("costmap")) c.costmap = nav::load_local_costmap_config(*m);
   if (const auto d = n.optional("dwa")) c.dwa = nav::load_dwa_config(*d);
   if (const auto v = n.optional("viewpoint")) c.viewpoint = nav::load_viewpoint_config(*v);
+  if (const auto t = n.optional("tracker")) c.tracker = nav::load_tracker_config(*t);
   if (const auto g = n.optional("goal")) {
     g->allow_only({"x", "y", "yaw"});
     c.goal = drivers::Pose2D{(*g)["x"].number(-1e3, 1e3, "m"), (*g)["y"].number(-1e3, 1e3, "m"), g->number_or("yaw", 0.0, -10, 10, "rad")};
@@ -30,6 +35,7 @@ ViewpointStack::ViewpointStack(const ViewpointStackConfig& config, drivers::Lase
       fusion_(config.fusion, config.camera, config.laser),
       costmap_(config.costmap),
       dwa_(config.dwa),
+      tracker_(config.tracker),
       goal_(config.goal) {
   if (goal_) state_ = State::kDriving;
 }
@@ -48,15 +54,127 @@ void ViewpointStack::on_frame(const drivers::StereoFrame& frame) {
   costmap_.update(points, config_.camera.optical_in_base.translation().cast<float>(), odom, frame.stamp_ns);
   objects_ = perception::detect_objects(*cloud, config_.detector);
   objects_pose_ = odom;
-  if (config_.goal || state_ == State::kReached || state_ == State::kUnreachable) return;
-  // Section 5: the nearest object of the right size; its rear is the goal.
-  const auto target = nav::choose_viewpoint_target(objects_, config_.viewpoint);
-  if (!target) return;
-  const drivers::Pose2D goal = nav::viewpoint_goal(objects_[*target], odom, config_.viewpoint);
+  tracker_.update(objects_, odom, frame.stamp_ns);
+  if (!first_frame_ns_) first_frame_ns_ = frame.stamp_ns;
+  if (!config_.goal) plan_target(odom, frame.stamp_ns);
+}
+
+std::string_view ViewpointStack::status() const {
+  switch (state_) {
+    case State::kSearching: return "searching";
+    case State::kDriving: return "driving";
+    case State::kReached: return "reached";
+    case State::kUnreachable: return "unreachable";
+    case State::kNothingFound: return "nothing_found";
+  }
+  return "";
+}
+
+void ViewpointStack::commit(int track_id, const drivers::Pose2D& frame, drivers::TimeNs now) {
+  target_ = nav::CommittedTarget{};
+  target_->track_id = track_id;
+  target_->selected_at = frame;
+  selected_ns_ = now;
+  state_ = State::kDriving;
+  searching_ = false;
+  retries_ = 0;
+  goal_.reset();  // set from the estimate below
+}
+
+void ViewpointStack::plan_target(const drivers::Pose2D& odom, drivers::TimeNs now) {
+  if (state_ == State::kReached || state_ == State::kUnreachable || state_ == State::kNothingFound) return;
+  // Sec. 5: the nearest object of the right size, over all that was seen.
+  const std::optional<int> best = nav::choose_target_track(tracker_, odom, config_.viewpoint);
+  const drivers::TimeNs window = drivers::seconds_to_ns(config_.viewpoint.switch_window_s);
+  if (!target_) {
+    if (!best) return;
+    commit(*best, odom, now);
+  } else if (best && *best != target_->track_id && now - selected_ns_ <= window) {
+    const drivers::Pose2D frame = target_->selected_at;  // a nearer object right after selection: same frame
+    commit(*best, frame, selected_ns_);
+  }
+  const nav::Track* track = tracker_.find(target_->track_id);
+  if (track == nullptr) return;  // confirmed tracks are kept: only an unconfirmed one can vanish
+  const nav::TrackExtent e = nav::track_extent(*track, target_->selected_at, tracker_.config());
+  const drivers::Pose2D& frame = target_->selected_at;
+  const Eigen::Vector2d lo = drivers::apply(frame, e.min), hi = drivers::apply(frame, e.max);
+  const Eigen::Vector2d c = drivers::apply(frame, e.centre());
+  target_->centre_odom = {c.x(), c.y(), 0.5 * (e.min_z_m + e.max_z_m)};
+  target_->min_odom = {std::min(lo.x(), hi.x()), std::min(lo.y(), hi.y()), e.min_z_m};
+  target_->max_odom = {std::max(lo.x(), hi.x()), std::max(lo.y(), hi.y()), e.max_z_m};
+  const drivers::Pose2D goal = nav::viewpoint_goal_from_extent(e, frame, config_.viewpoint);
   if (!goal_ || nav::viewpoint_should_replan(*goal_, goal, config_.viewpoint)) {
     goal_ = goal;
-    state_ = State::kDriving;
+    target_->goal = goal;
   }
+}
+
+drivers::VelocityCommand ViewpointStack::drive(drivers::TimeNs now) {
+  drivers::VelocityCommand stop{now, "base_link", 0.0, 0.0};
+  if (now < retry_until_ns_) return stop;
+  const drivers::Odometry odom = base_->odometry();
+  const nav::DwaResult r = dwa_.compute(costmap_, odom.pose, odom.linear_mps, odom.angular_radps, *goal_, now);
+  if (r.status == nav::DwaResult::Status::kReached) state_ = State::kReached;
+  if (r.status == nav::DwaResult::Status::kUnreachable) {
+    // A blocked path is often a map that has not caught up (a cell that
+    // flickered, a side not yet seen): stand, let the map update, re-plan.
+    if (retries_ < config_.viewpoint.max_retries) {
+      ++retries_;
+      retry_until_ns_ = now + drivers::seconds_to_ns(config_.viewpoint.retry_delay_s);
+      dwa_.reset();
+      return stop;
+    }
+    state_ = State::kUnreachable;
+  }
+  drivers::VelocityCommand cmd = r.command;
+  cmd.stamp_ns = now;
+  return cmd;
+}
+
+std::optional<double> ViewpointStack::search_hint(const drivers::Pose2D& pose) {
+  // Laser-only tracks: something stands there that the camera has not seen.
+  const nav::Track* nearest = nullptr;
+  double nearest_d = 0.0;
+  for (const nav::Track& t : tracker_.tracks()) {
+    if (!t.confirmed || t.seen_by_camera || std::find(examined_.begin(), examined_.end(), t.id) != examined_.end()) continue;
+    const double d = nav::track_distance(t, {pose.x_m, pose.y_m});
+    if (d <= config_.viewpoint.max_distance_m && (nearest == nullptr || d < nearest_d)) {
+      nearest = &t;
+      nearest_d = d;
+    }
+  }
+  if (nearest == nullptr) return std::nullopt;
+  examined_.push_back(nearest->id);
+  const Eigen::Vector2d c = drivers::apply(pose, nav::track_extent(*nearest, pose, tracker_.config()).centre());
+  return std::atan2(c.y() - pose.y_m, c.x() - pose.x_m);
+}
+
+drivers::VelocityCommand ViewpointStack::search(drivers::TimeNs now) {
+  drivers::VelocityCommand stop{now, "base_link", 0.0, 0.0};
+  const drivers::TimeNs delay = drivers::seconds_to_ns(config_.viewpoint.search_delay_s);
+  if (!first_frame_ns_ || now - *first_frame_ns_ < delay) return stop;
+  const drivers::Odometry odom = base_->odometry();
+  if (!searching_) {
+    searching_ = true;
+    search_started_ns_ = now;
+    search_origin_ = odom.pose;
+    search_yaw_ = search_hint(odom.pose).value_or(odom.pose.yaw_rad + config_.viewpoint.search_step_rad);
+  }
+  if (now - search_started_ns_ > drivers::seconds_to_ns(config_.viewpoint.search_timeout_s)) {
+    state_ = State::kNothingFound;
+    return stop;
+  }
+  const drivers::Pose2D look{search_origin_.x_m, search_origin_.y_m, drivers::wrap_angle(search_yaw_)};
+  const nav::DwaResult r = dwa_.compute(costmap_, odom.pose, odom.linear_mps, odom.angular_radps, look, now);
+  if (r.status == nav::DwaResult::Status::kReached) {
+    search_yaw_ = search_hint(odom.pose).value_or(odom.pose.yaw_rad + config_.viewpoint.search_step_rad);
+  } else if (r.status == nav::DwaResult::Status::kUnreachable) {
+    state_ = State::kNothingFound;  // it cannot even turn where it stands
+    return stop;
+  }
+  drivers::VelocityCommand cmd = r.command;
+  cmd.stamp_ns = now;
+  return cmd;
 }
 
 void ViewpointStack::tick(drivers::TimeNs now) {
@@ -75,14 +193,8 @@ void ViewpointStack::tick(drivers::TimeNs now) {
   if (now >= next_control_ns_) {
     next_control_ns_ = now + config_.control_period_ns;
     drivers::VelocityCommand cmd{now, "base_link", 0.0, 0.0};
-    if (state_ == State::kDriving && goal_) {
-      const drivers::Odometry odom = base_->odometry();
-      const nav::DwaResult r = dwa_.compute(costmap_, odom.pose, odom.linear_mps, odom.angular_radps, *goal_, now);
-      cmd = r.command;
-      cmd.stamp_ns = now;
-      if (r.status == nav::DwaResult::Status::kReached) state_ = State::kReached;
-      if (r.status == nav::DwaResult::Status::kUnreachable) state_ = State::kUnreachable;
-    }
+    if (state_ == State::kDriving && goal_) cmd = drive(now);
+    else if (state_ == State::kSearching && !config_.goal) cmd = search(now);
     pending_.emplace_back(now + config_.latency_ns, cmd);
   }
   while (!pending_.empty() && pending_.front().first <= now) {

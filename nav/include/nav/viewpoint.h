@@ -21,6 +21,7 @@
 
 #include "config/yaml_node.h"
 #include "drivers/pose2d.h"
+#include "nav/target_tracker.h"
 #include "perception/object_detector.h"
 
 namespace nav {
@@ -32,6 +33,14 @@ struct ViewpointConfig {
   double standoff_m = 0.6;                       // x_0: the goal's distance beyond the object's depth (m)
   double replan_distance_m = 0.25;               // a new goal farther than this from the current one re-plans (m)
   double replan_yaw_rad = 0.5;                   // ... or turned by more than this (rad)
+  // The task around the formula (issue 13; the paper's sec. 6 only says "the
+  // search continues in other regions and directions").
+  double switch_window_s = 1.0;     // after selecting, a nearer object may still take over for this long (s)
+  double search_delay_s = 2.0;      // no target this long after the first frame: search (s)
+  double search_step_rad = 1.0;     // each search turn (rad)
+  double search_timeout_s = 40.0;   // searching longer than this: nothing found (s)
+  int max_retries = 3;              // unreachable goals re-planned before giving up (attempts)
+  double retry_delay_s = 1.0;       // standing still before each re-plan: the map updates (s)
 };
 
 // Reads a `viewpoint:` mapping; every field optional, unknown keys and values
@@ -55,6 +64,22 @@ drivers::Pose2D viewpoint_goal_in_robot_frame(const perception::DetectedObject& 
 // cloud of the detection was taken.
 drivers::Pose2D viewpoint_goal(const perception::DetectedObject& object, const drivers::Pose2D& odom_pose,
                                const ViewpointConfig& config);
+
+// Tracked objects (issue 13). A track qualifies when it is confirmed, was
+// seen by the camera (a laser-only track has no height), was once seen whole
+// (not cut by the view's side: a corner of a big table is not an object),
+// its estimate in the robot's frame fits [min_size, max_size] and it is
+// within max_distance of the robot.
+bool track_fits(const Track& track, const drivers::Pose2D& robot, const TrackerConfig& tracker,
+                const ViewpointConfig& config);
+// The qualifying track nearest to the robot (its box), over everything seen
+// so far; ties go to the older track. nullopt when none qualifies.
+std::optional<int> choose_target_track(const TargetTracker& tracker, const drivers::Pose2D& robot,
+                                       const ViewpointConfig& config);
+// Sec. 5's goal from an estimate in the axes of `frame` (the robot's pose at
+// selection): [x_c + d_c + x_0, y_c], facing the frame's origin, in odom.
+drivers::Pose2D viewpoint_goal_from_extent(const TrackExtent& extent, const drivers::Pose2D& frame,
+                                           const ViewpointConfig& config);
 
 // Whether a goal from a new detection should replace the current one: it
 // moved more than replan_distance or turned more than replan_yaw. Small

@@ -111,6 +111,10 @@ struct DetectedObject {
   bool cylinder_fit = false;        // completed as an upright cylinder
   double radius_m = 0.0;            // the cylinder's radius when cylinder_fit (m)
   bool radius_from_silhouette = false;  // the radius is the silhouette's, not a free circle's
+  // What the view could not show (issue 13): the tracker treats these sizes as lower bounds.
+  bool cut_side = false;              // the cluster touches the camera's horizontal field-of-view edge
+  bool laser_only = false;            // no camera point: seen by the laser's plane only, height unknown
+  bool depth_is_lower_bound = false;  // only a face was visible: the depth along x is at least max - min
 };
 
 // Algorithm 2 on `cloud`; the objects sorted by closest_distance_m, nearest

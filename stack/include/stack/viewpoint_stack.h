@@ -1,13 +1,16 @@
 #pragma once
 #include <deque>
 #include <optional>
+#include <string_view>
 #include <vector>
 
 #include "config/yaml_node.h"
 #include "drivers/base_driver.h"
 #include "drivers/sensor_drivers.h"
+#include "nav/committed_target.h"
 #include "nav/dwa_planner.h"
 #include "nav/local_costmap.h"
+#include "nav/target_tracker.h"
 #include "nav/viewpoint.h"
 #include "perception/cloud_fusion.h"
 #include "perception/object_detector.h"
@@ -26,6 +29,7 @@ struct ViewpointStackConfig {
   nav::LocalCostmapConfig costmap;
   nav::DwaConfig dwa;
   nav::ViewpointConfig viewpoint;
+  nav::TrackerConfig tracker;
   std::optional<drivers::Pose2D> goal;                  // a fixed goal (odom); none: viewpoint planning
   drivers::TimeNs control_period_ns = 100'000'000;      // DWA at 10 Hz (ns)
   drivers::TimeNs latency_ns = 0;                       // compute time charged to each command (ns)
@@ -34,9 +38,24 @@ ViewpointStackConfig load_viewpoint_stack_config(const config::YamlNode& node);
 
 // Robot code: tick() with the time, drivers only. The laser is held level:
 // the second paper's robot has a planar scanner.
+//
+// The task (sec. 5, and what the paper leaves open; docs/viewpoint.md):
+// - searching: objects are tracked in odom (nav::TargetTracker); the nearest
+//   qualifying one over everything seen becomes the committed target, and
+//   the robot's pose at that moment is the frame of sec. 5's formula, kept
+//   for good (never re-derived from later headings). With nothing qualifying
+//   search_delay after the first frame, the robot turns in place in steps
+//   (toward laser-only tracks first: the laser sees 180 degrees, the camera
+//   20) until something qualifies or search_timeout: nothing_found.
+// - driving: DWA to the goal; the goal follows the target's estimate only
+//   when it moves more than replan_distance / replan_yaw. A nearer object
+//   may take over within switch_window of the selection, not later.
+//   "Unreachable" stops the robot for retry_delay and re-plans, up to
+//   max_retries times: then unreachable for good.
+// - reached: stays (the task is to be there, not to pass by).
 class ViewpointStack {
  public:
-  enum class State { kSearching, kDriving, kReached, kUnreachable };
+  enum class State { kSearching, kDriving, kReached, kUnreachable, kNothingFound };
 
   ViewpointStack(const ViewpointStackConfig& config, drivers::LaserDriver* laser, drivers::StereoDriver* stereo,
                  drivers::BaseDriver* base);
@@ -44,7 +63,10 @@ class ViewpointStack {
   void tick(drivers::TimeNs now_ns);
 
   State state() const { return state_; }
-  const std::optional<drivers::Pose2D>& goal() const { return goal_; }
+  std::string_view status() const;  // searching, driving, reached, unreachable, nothing_found
+  const std::optional<drivers::Pose2D>& goal() const { return goal_; }  // the fixed goal or the target's (odom)
+  const std::optional<nav::CommittedTarget>& target() const { return target_; }
+  const nav::TargetTracker& tracker() const { return tracker_; }
   const std::vector<perception::DetectedObject>& objects() const { return objects_; }  // in base_link at objects_pose()
   const drivers::Pose2D& objects_pose() const { return objects_pose_; }                 // odometry when they were detected
   const nav::LocalCostmap& costmap() const { return costmap_; }
@@ -53,6 +75,11 @@ class ViewpointStack {
 
  private:
   void on_frame(const drivers::StereoFrame& frame);
+  void plan_target(const drivers::Pose2D& odom, drivers::TimeNs now);
+  void commit(int track_id, const drivers::Pose2D& frame, drivers::TimeNs now);
+  drivers::VelocityCommand drive(drivers::TimeNs now);
+  drivers::VelocityCommand search(drivers::TimeNs now);
+  std::optional<double> search_hint(const drivers::Pose2D& pose);
 
   ViewpointStackConfig config_;
   drivers::LaserDriver* laser_;
@@ -61,10 +88,23 @@ class ViewpointStack {
   perception::CloudFusion fusion_;
   nav::LocalCostmap costmap_;
   nav::DwaPlanner dwa_;
+  nav::TargetTracker tracker_;
   std::vector<perception::TimedScan> scans_;  // since the last stereo frame
   std::vector<perception::DetectedObject> objects_;
   drivers::Pose2D objects_pose_;
   std::optional<drivers::Pose2D> goal_;
+  std::optional<nav::CommittedTarget> target_;
+  drivers::TimeNs selected_ns_ = 0;
+  std::optional<drivers::TimeNs> first_frame_ns_;
+  // Search: turning in place about search_origin_ toward search_yaw_.
+  bool searching_ = false;
+  drivers::TimeNs search_started_ns_ = 0;
+  drivers::Pose2D search_origin_;
+  double search_yaw_ = 0.0;
+  std::vector<int> examined_;  // laser-only tracks already turned to
+  // Recovery from "unreachable".
+  int retries_ = 0;
+  drivers::TimeNs retry_until_ns_ = 0;
   State state_ = State::kSearching;
   bool servo_sent_ = false;
   std::size_t cycles_ = 0;

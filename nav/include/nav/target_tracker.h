@@ -1,0 +1,113 @@
+#pragma once
+// Objects tracked in the odometry frame across stereo cycles, so that the
+// viewpoint planner of paper 2 (sec. 5) chooses "the object closer to the
+// robot" among everything it has seen, not only among what the 20 degree
+// camera shows at one instant, and computes its goal from an estimate that
+// grows as the robot sees more of the object.
+//
+// Each detection (perception::DetectedObject, base_link at the detection's
+// odometry pose) becomes an observation: its bounding box's four corners in
+// odom, its height range, and where the robot saw it from. A detection joins
+// the track whose box is nearest, if within association_distance; otherwise
+// it starts a new track. A track is confirmed after confirm_observations
+// detections (one noisy cluster is not an object); an unconfirmed track that
+// is not seen again for forget_unconfirmed is dropped. Confirmed tracks are
+// kept: what the camera no longer shows is still there (a robot that has
+// turned away from an object has not made it vanish).
+//
+// The estimate in a frame (TrackExtent): the box, in that frame's axes, of the
+// observations' corners, each side trimmed of its most extreme trim_fraction
+// of observations, at least one once there are three (stray stereo points in
+// a few cycles must not grow the object for good). Observations made from
+// beyond the object's back (in the frame) are left out: the goal is defined
+// from the side the robot selected the object from, and the same object seen
+// from the viewpoint, through drifted odometry, must not move the goal the
+// robot has reached. Views accumulate: a side seen while driving
+// past extends the box. When only faces toward the frame's
+// origin were ever seen (every observation has depth_is_lower_bound and was
+// made from within depth_view_change of the frame's bearing to the object)
+// the depth is unknown; the estimate then takes the width as the depth (a
+// prior: the paper has no estimate of the hidden depth; its d_c is the depth
+// of the visible points) and marks it depth_assumed.
+#include <Eigen/Core>
+#include <array>
+#include <deque>
+#include <vector>
+
+#include "config/yaml_node.h"
+#include "drivers/pose2d.h"
+#include "drivers/sim_time.h"
+#include "perception/object_detector.h"
+
+namespace nav {
+
+struct TrackerConfig {
+  double association_distance_m = 0.2;  // a detection joins a track whose box is this close (m)
+  int confirm_observations = 3;         // detections before a track counts (detections)
+  double forget_unconfirmed_s = 2.0;    // an unconfirmed track unseen this long is dropped (s)
+  int max_observations = 80;            // observations kept per track, the newest (detections)
+  double depth_view_change_rad = 0.45;  // a view this far off the first bearing shows a side (rad)
+  double trim_fraction = 0.1;           // each side of the estimate leaves out this share of observations (1)
+};
+
+// Reads a `tracker:` mapping; every field optional, unknown keys and values
+// out of range rejected with file:line. Keys are the field names without the
+// unit suffix.
+TrackerConfig load_tracker_config(const config::YamlNode& node);
+
+struct TrackObservation {
+  std::array<Eigen::Vector2d, 4> corners;  // the detection's box in odom (m)
+  Eigen::Vector2d size = Eigen::Vector2d::Zero();  // its depth and width in base_link at detection (m)
+  double min_z_m = 0.0;                    // its height range in base_link (m)
+  double max_z_m = 0.0;
+  Eigen::Vector2d seen_from = Eigen::Vector2d::Zero();  // the robot's odom position (m)
+  bool depth_is_lower_bound = false;
+  bool cut_side = false;
+  bool laser_only = false;
+};
+
+struct Track {
+  int id = 0;
+  std::deque<TrackObservation> observations;  // the newest max_observations
+  int detections = 0;                          // all detections, also those dropped from the deque
+  drivers::TimeNs first_seen_ns = 0;
+  drivers::TimeNs last_seen_ns = 0;
+  bool confirmed = false;
+  bool seen_whole = false;     // some observation was not cut by the view's side
+  bool seen_by_camera = false; // some observation had camera points (its height is measured)
+};
+
+// A track's estimate in the axes of `frame` (a robot pose in odom).
+struct TrackExtent {
+  Eigen::Vector2d min = Eigen::Vector2d::Zero();  // (m), in the frame
+  Eigen::Vector2d max = Eigen::Vector2d::Zero();  // (m)
+  double min_z_m = 0.0;
+  double max_z_m = 0.0;
+  bool depth_assumed = false;  // x extent from the width prior, see above
+  Eigen::Vector2d centre() const { return 0.5 * (min + max); }
+  Eigen::Vector3d size() const { return {max.x() - min.x(), max.y() - min.y(), max_z_m - min_z_m}; }
+};
+TrackExtent track_extent(const Track& track, const drivers::Pose2D& frame, const TrackerConfig& config);
+
+// The horizontal distance from `from` (odom) to the track's box (m); 0 inside.
+double track_distance(const Track& track, const Eigen::Vector2d& from);
+
+class TargetTracker {
+ public:
+  explicit TargetTracker(TrackerConfig config = {}) : config_(config) {}
+
+  // One cycle's detections, in base_link at `odom_at_detection`.
+  void update(const std::vector<perception::DetectedObject>& objects, const drivers::Pose2D& odom_at_detection,
+              drivers::TimeNs stamp_ns);
+
+  const std::vector<Track>& tracks() const { return tracks_; }
+  const Track* find(int id) const;
+  const TrackerConfig& config() const { return config_; }
+
+ private:
+  TrackerConfig config_;
+  std::vector<Track> tracks_;
+  int next_id_ = 1;
+};
+
+}  // namespace nav

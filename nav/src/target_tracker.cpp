@@ -1,0 +1,198 @@
+#include "nav/target_tracker.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace nav {
+namespace {
+
+struct Box2 {
+  Eigen::Vector2d min{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
+  Eigen::Vector2d max{-std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
+  void add(const Eigen::Vector2d& p) {
+    min = min.cwiseMin(p);
+    max = max.cwiseMax(p);
+  }
+};
+
+Box2 odom_box(const Track& t) {
+  Box2 b;
+  for (const TrackObservation& o : t.observations) {
+    for (const Eigen::Vector2d& c : o.corners) b.add(c);
+  }
+  return b;
+}
+
+double box_distance(const Box2& b, const Eigen::Vector2d& p) {
+  const Eigen::Vector2d d = (b.min - p).cwiseMax(p - b.max).cwiseMax(Eigen::Vector2d::Zero());
+  return d.norm();
+}
+
+double box_gap(const Box2& a, const Box2& b) {
+  const Eigen::Vector2d d = (a.min - b.max).cwiseMax(b.min - a.max).cwiseMax(Eigen::Vector2d::Zero());
+  return d.norm();
+}
+
+// The low and high end of `v` without its `fraction` most extreme values on
+// that side, at least one once there are three.
+std::size_t trim_count(std::size_t n, double fraction) {
+  if (n < 3) return 0;
+  return std::max<std::size_t>(1, static_cast<std::size_t>(fraction * static_cast<double>(n)));
+}
+double trimmed_low(std::vector<double> v, double fraction) {
+  std::sort(v.begin(), v.end());
+  return v[trim_count(v.size(), fraction)];
+}
+double trimmed_high(std::vector<double> v, double fraction) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() - 1 - trim_count(v.size(), fraction)];
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+TrackObservation observe(const perception::DetectedObject& o, const drivers::Pose2D& odom) {
+  TrackObservation obs;
+  const double x0 = o.min.x(), x1 = o.max.x(), y0 = o.min.y(), y1 = o.max.y();
+  obs.corners = {drivers::apply(odom, {x0, y0}), drivers::apply(odom, {x1, y0}), drivers::apply(odom, {x1, y1}),
+                 drivers::apply(odom, {x0, y1})};
+  obs.size = {x1 - x0, y1 - y0};
+  obs.min_z_m = o.min.z();
+  obs.max_z_m = o.max.z();
+  obs.seen_from = {odom.x_m, odom.y_m};
+  obs.depth_is_lower_bound = o.depth_is_lower_bound;
+  obs.cut_side = o.cut_side;
+  obs.laser_only = o.laser_only;
+  return obs;
+}
+
+}  // namespace
+
+TrackerConfig load_tracker_config(const config::YamlNode& node) {
+  node.allow_only({"association_distance", "confirm_observations", "forget_unconfirmed", "max_observations",
+                   "depth_view_change", "trim_fraction"});
+  TrackerConfig c;
+  c.association_distance_m = node.number_or("association_distance", c.association_distance_m, 0.0, 5.0, "m");
+  if (const auto n = node.optional("confirm_observations")) c.confirm_observations = static_cast<int>(n->integer(1, 1000));
+  c.forget_unconfirmed_s = node.number_or("forget_unconfirmed", c.forget_unconfirmed_s, 0.0, 1000.0, "s");
+  if (const auto n = node.optional("max_observations")) c.max_observations = static_cast<int>(n->integer(1, 100000));
+  c.depth_view_change_rad = node.number_or("depth_view_change", c.depth_view_change_rad, 0.0, 3.2, "rad");
+  c.trim_fraction = node.number_or("trim_fraction", c.trim_fraction, 0.0, 0.45, "1");
+  return c;
+}
+
+double track_distance(const Track& track, const Eigen::Vector2d& from) { return box_distance(odom_box(track), from); }
+
+TrackExtent track_extent(const Track& track, const drivers::Pose2D& frame, const TrackerConfig& config) {
+  TrackExtent e;
+  if (track.observations.empty()) return e;
+  // Each observation's box in the frame's axes.
+  std::vector<Box2> local;
+  std::vector<double> mins, depths, widths;
+  for (const TrackObservation& o : track.observations) {
+    Box2 b;
+    for (const Eigen::Vector2d& c : o.corners) b.add(drivers::apply_inverse(frame, c));
+    local.push_back(b);
+    mins.push_back(b.min.x());
+    depths.push_back(b.max.x() - b.min.x());
+    widths.push_back(b.max.y() - b.min.y());
+  }
+  // Views from beyond the object's back do not set the estimate: the goal is
+  // defined from the side the robot selected it from, and seen from behind
+  // (the robot at the viewpoint, turning to face back) the same object,
+  // through drifted odometry, would move the goal the robot has reached.
+  const double back = median(mins) + std::max(median(depths), median(widths));
+  bool any_front = false;
+  for (const TrackObservation& o : track.observations) any_front = any_front || drivers::apply_inverse(frame, o.seen_from).x() < back;
+  std::vector<double> x0, x1, y0, y1, z0, z1;
+  for (std::size_t i = 0; i < local.size(); ++i) {
+    const TrackObservation& o = track.observations[i];
+    if (any_front && drivers::apply_inverse(frame, o.seen_from).x() >= back) continue;
+    const Box2& b = local[i];
+    x0.push_back(b.min.x());
+    x1.push_back(b.max.x());
+    y0.push_back(b.min.y());
+    y1.push_back(b.max.y());
+    z0.push_back(o.min_z_m);
+    z1.push_back(o.max_z_m);
+  }
+  const double f = config.trim_fraction;
+  e.min = {trimmed_low(x0, f), trimmed_low(y0, f)};
+  e.max = {std::max(trimmed_high(x1, f), e.min.x()), std::max(trimmed_high(y1, f), e.min.y())};
+  e.min_z_m = trimmed_low(z0, f);
+  e.max_z_m = std::max(trimmed_high(z1, f), e.min_z_m);
+
+  // Was a side ever in view? From the frame's origin the object lies at
+  // `bearing`; a view from elsewhere that looks at it from another bearing,
+  // or a detection whose depth was measured, shows its depth.
+  const Eigen::Vector2d centre = drivers::apply(frame, e.centre());
+  const Eigen::Vector2d origin{frame.x_m, frame.y_m};
+  const double bearing = std::atan2(centre.y() - origin.y(), centre.x() - origin.x());
+  bool depth_seen = false;
+  for (const TrackObservation& o : track.observations) {
+    const double b = std::atan2(centre.y() - o.seen_from.y(), centre.x() - o.seen_from.x());
+    depth_seen = depth_seen || !o.depth_is_lower_bound ||
+                 std::fabs(drivers::angle_diff(b, bearing)) > config.depth_view_change_rad;
+  }
+  const double width = e.max.y() - e.min.y();
+  if (!depth_seen && e.max.x() - e.min.x() < width) {
+    e.max.x() = e.min.x() + width;
+    e.depth_assumed = true;
+  }
+  return e;
+}
+
+const Track* TargetTracker::find(int id) const {
+  for (const Track& t : tracks_) {
+    if (t.id == id) return &t;
+  }
+  return nullptr;
+}
+
+void TargetTracker::update(const std::vector<perception::DetectedObject>& objects, const drivers::Pose2D& odom,
+                           drivers::TimeNs stamp_ns) {
+  // Each track takes at most one detection per cycle: two objects side by
+  // side are two detections, and must not both grow one track.
+  std::vector<bool> taken(tracks_.size(), false);
+  std::vector<Box2> boxes;
+  boxes.reserve(tracks_.size());
+  for (const Track& t : tracks_) boxes.push_back(odom_box(t));
+  for (const perception::DetectedObject& o : objects) {
+    TrackObservation obs = observe(o, odom);
+    Box2 b;
+    for (const Eigen::Vector2d& c : obs.corners) b.add(c);
+    std::size_t best = tracks_.size();
+    double best_gap = 0.0;
+    for (std::size_t i = 0; i < boxes.size(); ++i) {
+      const double gap = box_gap(boxes[i], b);
+      if (!taken[i] && gap <= config_.association_distance_m && (best == tracks_.size() || gap < best_gap)) {
+        best = i;
+        best_gap = gap;
+      }
+    }
+    if (best == tracks_.size()) {
+      Track t;
+      t.id = next_id_++;
+      t.first_seen_ns = stamp_ns;
+      tracks_.push_back(std::move(t));
+      taken.push_back(false);
+      boxes.push_back(b);
+    }
+    Track& t = tracks_[best];
+    taken[best] = true;
+    t.seen_whole = t.seen_whole || !obs.cut_side;
+    t.seen_by_camera = t.seen_by_camera || !obs.laser_only;
+    t.observations.push_back(std::move(obs));
+    if (static_cast<int>(t.observations.size()) > config_.max_observations) t.observations.pop_front();
+    ++t.detections;
+    t.last_seen_ns = stamp_ns;
+    t.confirmed = t.confirmed || t.detections >= config_.confirm_observations;
+  }
+  const drivers::TimeNs forget_ns = drivers::seconds_to_ns(config_.forget_unconfirmed_s);
+  std::erase_if(tracks_, [&](const Track& t) { return !t.confirmed && stamp_ns - t.last_seen_ns > forget_ns; });
+}
+
+}  // namespace nav

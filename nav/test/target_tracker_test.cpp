@@ -1,0 +1,133 @@
+#include "nav/target_tracker.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "nav/viewpoint.h"
+
+namespace nav {
+namespace {
+
+using drivers::Pose2D;
+
+perception::DetectedObject tracked_box(const Eigen::Vector3d& min, const Eigen::Vector3d& max) {
+  perception::DetectedObject o;
+  o.min = min;
+  o.max = max;
+  o.centroid = 0.5 * (min + max);
+  o.closest_distance_m = std::hypot(min.x(), 0.5 * (min.y() + max.y()));
+  o.points = 100;
+  return o;
+}
+
+drivers::TimeNs at_s(double s) { return drivers::seconds_to_ns(s); }
+
+TEST(TargetTracker, ADetectionSeenThriceIsOneConfirmedTrackInOdom) {
+  TargetTracker tracker;
+  const Pose2D pose{1.0, 2.0, std::numbers::pi / 2};  // robot x is odom +y
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_TRUE(tracker.tracks().empty() || !tracker.tracks()[0].confirmed);
+    tracker.update({tracked_box({1.4, -0.1, 0.0}, {1.6, 0.1, 0.5})}, pose, at_s(0.2 * i));
+  }
+  ASSERT_EQ(tracker.tracks().size(), 1u);
+  EXPECT_TRUE(tracker.tracks()[0].confirmed);
+  const TrackExtent odom_axes = track_extent(tracker.tracks()[0], Pose2D{}, tracker.config());
+  EXPECT_NEAR(odom_axes.centre().x(), 1.0, 1e-9);
+  EXPECT_NEAR(odom_axes.centre().y(), 3.5, 1e-9);
+  EXPECT_NEAR(track_distance(tracker.tracks()[0], {1.0, 2.0}), 1.4, 1e-9);
+}
+
+TEST(TargetTracker, ObjectsApartAreApartAndEachTrackTakesOneDetectionPerCycle) {
+  TargetTracker tracker;
+  const auto a = tracked_box({1.4, -0.1, 0.0}, {1.6, 0.1, 0.5});
+  const auto b = tracked_box({1.4, 0.15, 0.0}, {1.6, 0.35, 0.5});  // 5 cm beside a: within association distance
+  const auto c = tracked_box({3.0, -0.1, 0.0}, {3.2, 0.1, 0.5});
+  tracker.update({a, b, c}, Pose2D{}, 0);
+  tracker.update({a, b, c}, Pose2D{}, at_s(0.2));
+  ASSERT_EQ(tracker.tracks().size(), 3u);
+  for (const Track& t : tracker.tracks()) EXPECT_EQ(t.detections, 2);
+}
+
+TEST(TargetTracker, OneStrayObservationDoesNotGrowTheEstimate) {
+  TargetTracker tracker;
+  for (int i = 0; i < 5; ++i) tracker.update({tracked_box({1.4, -0.2, 0.0}, {1.8, 0.2, 0.5})}, Pose2D{}, at_s(0.2 * i));
+  tracker.update({tracked_box({1.4, -0.2, 0.0}, {2.1, 0.2, 0.5})}, Pose2D{}, at_s(1.2));  // one noisy cycle
+  EXPECT_NEAR(track_extent(tracker.tracks()[0], Pose2D{}, tracker.config()).max.x(), 1.8, 1e-9);
+  tracker.update({tracked_box({1.4, -0.2, 0.0}, {2.1, 0.2, 0.5})}, Pose2D{}, at_s(1.4));  // seen again: real
+  EXPECT_NEAR(track_extent(tracker.tracks()[0], Pose2D{}, tracker.config()).max.x(), 2.1, 1e-9);
+}
+
+TEST(TargetTracker, AFaceOnlyObjectGetsItsWidthAsDepthUntilASideIsSeen) {
+  TargetTracker tracker;
+  auto face = tracked_box({1.5, -0.25, 0.0}, {1.52, 0.25, 0.6});
+  face.depth_is_lower_bound = true;
+  for (int i = 0; i < 3; ++i) tracker.update({face}, Pose2D{}, at_s(0.2 * i));
+  TrackExtent e = track_extent(tracker.tracks()[0], Pose2D{}, tracker.config());
+  EXPECT_TRUE(e.depth_assumed);
+  EXPECT_NEAR(e.max.x() - e.min.x(), 0.5, 1e-9);
+  // From the side (the robot moved to (1.6, -1.2), looking at +y), the
+  // object's depth along the first frame's x is 0.3 m.
+  const Pose2D side{1.6, -1.2, std::numbers::pi / 2};
+  auto seen = tracked_box({0.95, -0.15, 0.0}, {1.45, 0.15, 0.6});  // in the side pose's frame
+  seen.depth_is_lower_bound = true;
+  for (int i = 0; i < 2; ++i) tracker.update({seen}, side, at_s(1.0 + 0.2 * i));
+  e = track_extent(tracker.tracks()[0], Pose2D{}, tracker.config());
+  EXPECT_FALSE(e.depth_assumed);
+  EXPECT_NEAR(e.max.x(), 1.75, 1e-9);
+}
+
+TEST(TargetTracker, UnconfirmedTracksAreForgottenConfirmedOnesKept) {
+  TargetTracker tracker;
+  const auto noise = tracked_box({2.0, 1.0, 0.0}, {2.05, 1.05, 0.2});
+  const auto real = tracked_box({1.4, -0.1, 0.0}, {1.6, 0.1, 0.5});
+  tracker.update({noise, real}, Pose2D{}, 0);
+  tracker.update({real}, Pose2D{}, at_s(0.2));
+  tracker.update({real}, Pose2D{}, at_s(0.4));
+  tracker.update({}, Pose2D{}, at_s(10.0));
+  ASSERT_EQ(tracker.tracks().size(), 1u);
+  EXPECT_TRUE(tracker.tracks()[0].confirmed);
+}
+
+TEST(TargetTracker, TheTargetIsTheNearestQualifyingTrackOverAllThatWasSeen) {
+  TargetTracker tracker;
+  const ViewpointConfig config;
+  auto near = tracked_box({1.2, -0.2, 0.0}, {1.6, 0.2, 0.6});
+  auto far = tracked_box({2.5, -0.2, 0.0}, {2.9, 0.2, 0.6});
+  auto laser = tracked_box({0.8, 1.0, 0.0}, {1.0, 1.2, 0.36});
+  laser.laser_only = true;
+  auto corner = tracked_box({1.0, -1.5, 0.0}, {1.3, -1.2, 0.7});
+  corner.cut_side = true;
+  auto big = tracked_box({0.9, 1.6, 0.0}, {2.3, 2.9, 0.7});
+  for (int i = 0; i < 3; ++i) tracker.update({near, far, laser, corner, big}, Pose2D{}, at_s(0.2 * i));
+  // Turned away: only the far box in view; the near one is still the target.
+  for (int i = 0; i < 3; ++i) tracker.update({far}, Pose2D{}, at_s(1.0 + 0.2 * i));
+  const auto chosen = choose_target_track(tracker, Pose2D{}, config);
+  ASSERT_TRUE(chosen.has_value());
+  const TrackExtent e = track_extent(*tracker.find(*chosen), Pose2D{}, tracker.config());
+  EXPECT_NEAR(e.min.x(), 1.2, 1e-9);
+  // Without the near box, neither the laser-only track, the corner cut by
+  // the view nor the big one qualifies: the far box does.
+  TargetTracker others;
+  for (int i = 0; i < 3; ++i) others.update({far, laser, corner, big}, Pose2D{}, at_s(0.2 * i));
+  const auto other = choose_target_track(others, Pose2D{}, config);
+  ASSERT_TRUE(other.has_value());
+  EXPECT_NEAR(track_extent(*others.find(*other), Pose2D{}, others.config()).min.x(), 2.5, 1e-9);
+}
+
+TEST(TargetTracker, TheGoalIsSectionFivesFormulaInTheSelectionFrame) {
+  TrackExtent e;
+  e.min = {1.3, 0.0};
+  e.max = {1.7, 0.4};
+  const ViewpointConfig config;  // standoff 0.6
+  const Pose2D frame{1.0, 2.0, std::numbers::pi / 2};
+  const Pose2D goal = viewpoint_goal_from_extent(e, frame, config);
+  // Local (1.5 + 0.4 + 0.6, 0.2) = (2.5, 0.2); robot x is odom +y.
+  EXPECT_NEAR(goal.x_m, 1.0 - 0.2, 1e-9);
+  EXPECT_NEAR(goal.y_m, 2.0 + 2.5, 1e-9);
+  EXPECT_NEAR(goal.yaw_rad, std::atan2(frame.y_m - goal.y_m, frame.x_m - goal.x_m), 1e-9);
+}
+
+}  // namespace
+}  // namespace nav
