@@ -73,7 +73,7 @@ TrackObservation observe(const perception::DetectedObject& o, const drivers::Pos
 
 TrackerConfig load_tracker_config(const config::YamlNode& node) {
   node.allow_only({"association_distance", "confirm_observations", "forget_unconfirmed", "max_observations",
-                   "depth_view_change", "trim_fraction"});
+                   "depth_view_change", "trim_fraction", "still_turn_rate"});
   TrackerConfig c;
   c.association_distance_m = node.number_or("association_distance", c.association_distance_m, 0.0, 5.0, "m");
   if (const auto n = node.optional("confirm_observations")) c.confirm_observations = static_cast<int>(n->integer(1, 1000));
@@ -81,6 +81,7 @@ TrackerConfig load_tracker_config(const config::YamlNode& node) {
   if (const auto n = node.optional("max_observations")) c.max_observations = static_cast<int>(n->integer(1, 100000));
   c.depth_view_change_rad = node.number_or("depth_view_change", c.depth_view_change_rad, 0.0, 3.2, "rad");
   c.trim_fraction = node.number_or("trim_fraction", c.trim_fraction, 0.0, 0.45, "1");
+  c.still_turn_rate_radps = node.number_or("still_turn_rate", c.still_turn_rate_radps, 0.0, 10.0, "rad/s");
   return c;
 }
 
@@ -92,10 +93,14 @@ TrackExtent track_extent(const Track& track, const drivers::Pose2D& frame, const
   // Each observation's box in the frame's axes.
   std::vector<Box2> local;
   std::vector<double> mins, depths, widths;
+  int still = 0;
+  for (const TrackObservation& o : track.observations) still += o.turning ? 0 : 1;
+  const bool still_only = still >= 3;
   for (const TrackObservation& o : track.observations) {
     Box2 b;
     for (const Eigen::Vector2d& c : o.corners) b.add(drivers::apply_inverse(frame, c));
     local.push_back(b);
+    if (still_only && o.turning) continue;
     mins.push_back(b.min.x());
     depths.push_back(b.max.x() - b.min.x());
     widths.push_back(b.max.y() - b.min.y());
@@ -106,10 +111,14 @@ TrackExtent track_extent(const Track& track, const drivers::Pose2D& frame, const
   // through drifted odometry, would move the goal the robot has reached.
   const double back = median(mins) + std::max(median(depths), median(widths));
   bool any_front = false;
-  for (const TrackObservation& o : track.observations) any_front = any_front || drivers::apply_inverse(frame, o.seen_from).x() < back;
+  for (const TrackObservation& o : track.observations) {
+    if (still_only && o.turning) continue;
+    any_front = any_front || drivers::apply_inverse(frame, o.seen_from).x() < back;
+  }
   std::vector<double> x0, x1, y0, y1, z0, z1;
   for (std::size_t i = 0; i < local.size(); ++i) {
     const TrackObservation& o = track.observations[i];
+    if (still_only && o.turning) continue;
     if (any_front && drivers::apply_inverse(frame, o.seen_from).x() >= back) continue;
     const Box2& b = local[i];
     x0.push_back(b.min.x());
@@ -145,6 +154,10 @@ TrackExtent track_extent(const Track& track, const drivers::Pose2D& frame, const
   return e;
 }
 
+Eigen::Vector2d track_centre(const Track& track, const drivers::Pose2D& frame, const TrackerConfig& config) {
+  return drivers::apply(frame, track_extent(track, frame, config).centre());
+}
+
 const Track* TargetTracker::find(int id) const {
   for (const Track& t : tracks_) {
     if (t.id == id) return &t;
@@ -153,7 +166,8 @@ const Track* TargetTracker::find(int id) const {
 }
 
 void TargetTracker::update(const std::vector<perception::DetectedObject>& objects, const drivers::Pose2D& odom,
-                           drivers::TimeNs stamp_ns) {
+                           drivers::TimeNs stamp_ns, double turn_rate_radps) {
+  const bool turning = std::fabs(turn_rate_radps) > config_.still_turn_rate_radps;
   // Each track takes at most one detection per cycle: two objects side by
   // side are two detections, and must not both grow one track.
   std::vector<bool> taken(tracks_.size(), false);
@@ -162,6 +176,7 @@ void TargetTracker::update(const std::vector<perception::DetectedObject>& object
   for (const Track& t : tracks_) boxes.push_back(odom_box(t));
   for (const perception::DetectedObject& o : objects) {
     TrackObservation obs = observe(o, odom);
+    obs.turning = turning;
     Box2 b;
     for (const Eigen::Vector2d& c : obs.corners) b.add(c);
     std::size_t best = tracks_.size();
@@ -188,6 +203,7 @@ void TargetTracker::update(const std::vector<perception::DetectedObject>& object
     t.observations.push_back(std::move(obs));
     if (static_cast<int>(t.observations.size()) > config_.max_observations) t.observations.pop_front();
     ++t.detections;
+    if (!turning) ++t.still_detections;
     t.last_seen_ns = stamp_ns;
     t.confirmed = t.confirmed || t.detections >= config_.confirm_observations;
   }

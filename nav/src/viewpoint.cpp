@@ -9,7 +9,7 @@ namespace nav {
 
 ViewpointConfig load_viewpoint_config(const config::YamlNode& node) {
   node.allow_only({"min_size", "max_size", "max_distance", "standoff", "replan_distance", "replan_yaw", "switch_window",
-                   "search_delay", "search_step", "search_timeout", "max_retries", "retry_delay"});
+                   "search_delay", "search_step", "search_timeout", "face_tolerance", "max_retries", "retry_delay"});
   ViewpointConfig c;
   if (const auto n = node.optional("min_size")) c.min_size_m = n->vector3(0.0, 10.0, "m");
   if (const auto n = node.optional("max_size")) c.max_size_m = n->vector3(0.0, 10.0, "m");
@@ -24,6 +24,7 @@ ViewpointConfig load_viewpoint_config(const config::YamlNode& node) {
   c.search_delay_s = node.number_or("search_delay", c.search_delay_s, 0.0, 100.0, "s");
   c.search_step_rad = node.number_or("search_step", c.search_step_rad, 0.1, 3.2, "rad");
   c.search_timeout_s = node.number_or("search_timeout", c.search_timeout_s, 0.0, 1000.0, "s");
+  c.face_tolerance_rad = node.number_or("face_tolerance", c.face_tolerance_rad, 0.01, 3.2, "rad");
   if (const auto n = node.optional("max_retries")) c.max_retries = static_cast<int>(n->integer(0, 100));
   c.retry_delay_s = node.number_or("retry_delay", c.retry_delay_s, 0.0, 100.0, "s");
   return c;

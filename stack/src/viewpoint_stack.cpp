@@ -54,7 +54,7 @@ void ViewpointStack::on_frame(const drivers::StereoFrame& frame) {
   costmap_.update(points, config_.camera.optical_in_base.translation().cast<float>(), odom, frame.stamp_ns);
   objects_ = perception::detect_objects(*cloud, config_.detector);
   objects_pose_ = odom;
-  tracker_.update(objects_, odom, frame.stamp_ns);
+  tracker_.update(objects_, odom, frame.stamp_ns, base_->odometry().angular_radps);
   if (!first_frame_ns_) first_frame_ns_ = frame.stamp_ns;
   if (!config_.goal) plan_target(odom, frame.stamp_ns);
 }
@@ -88,6 +88,17 @@ void ViewpointStack::plan_target(const drivers::Pose2D& odom, drivers::TimeNs no
   const drivers::TimeNs window = drivers::seconds_to_ns(config_.viewpoint.switch_window_s);
   if (!target_) {
     if (!best) return;
+    if (searching_) {
+      // Found while turning: face it first, so that the selection frame,
+      // which decides what "behind" is, looks at the object, and the object
+      // is whole in the view rather than smeared across a turning one.
+      const nav::Track& found = *tracker_.find(*best);
+      const Eigen::Vector2d c = nav::track_centre(found, odom, tracker_.config());
+      search_yaw_ = std::atan2(c.y() - odom.y_m, c.x() - odom.x_m);
+      facing_candidate_ = true;
+      if (found.still_detections < 3) return;
+      if (std::fabs(drivers::angle_diff(search_yaw_, odom.yaw_rad)) > config_.viewpoint.face_tolerance_rad) return;
+    }
     commit(*best, odom, now);
   } else if (best && *best != target_->track_id && now - selected_ns_ <= window) {
     const drivers::Pose2D frame = target_->selected_at;  // a nearer object right after selection: same frame
@@ -166,7 +177,7 @@ drivers::VelocityCommand ViewpointStack::search(drivers::TimeNs now) {
   }
   const drivers::Pose2D look{search_origin_.x_m, search_origin_.y_m, drivers::wrap_angle(search_yaw_)};
   const nav::DwaResult r = dwa_.compute(costmap_, odom.pose, odom.linear_mps, odom.angular_radps, look, now);
-  if (r.status == nav::DwaResult::Status::kReached) {
+  if (r.status == nav::DwaResult::Status::kReached && !facing_candidate_) {
     search_yaw_ = search_hint(odom.pose).value_or(odom.pose.yaw_rad + config_.viewpoint.search_step_rad);
   } else if (r.status == nav::DwaResult::Status::kUnreachable) {
     state_ = State::kNothingFound;  // it cannot even turn where it stands

@@ -22,7 +22,10 @@
 // beyond the object's back (in the frame) are left out: the goal is defined
 // from the side the robot selected the object from, and the same object seen
 // from the viewpoint, through drifted odometry, must not move the goal the
-// robot has reached. Views accumulate: a side seen while driving
+// robot has reached. Once there are three detections made while the robot
+// was not turning, those made while turning are left out too: the fused
+// cloud registers the last k stereo frames, and a turning robot smears an
+// object across its view. Views accumulate: a side seen while driving
 // past extends the box. When only faces toward the frame's
 // origin were ever seen (every observation has depth_is_lower_bound and was
 // made from within depth_view_change of the frame's bearing to the object)
@@ -48,6 +51,7 @@ struct TrackerConfig {
   int max_observations = 80;            // observations kept per track, the newest (detections)
   double depth_view_change_rad = 0.45;  // a view this far off the first bearing shows a side (rad)
   double trim_fraction = 0.1;           // each side of the estimate leaves out this share of observations (1)
+  double still_turn_rate_radps = 0.15;  // detections made turning faster only count while there are < 3 others (rad/s)
 };
 
 // Reads a `tracker:` mapping; every field optional, unknown keys and values
@@ -64,6 +68,7 @@ struct TrackObservation {
   bool depth_is_lower_bound = false;
   bool cut_side = false;
   bool laser_only = false;
+  bool turning = false;  // the robot turned faster than still_turn_rate: the k registered clouds smear
 };
 
 struct Track {
@@ -75,6 +80,7 @@ struct Track {
   bool confirmed = false;
   bool seen_whole = false;     // some observation was not cut by the view's side
   bool seen_by_camera = false; // some observation had camera points (its height is measured)
+  int still_detections = 0;    // detections made while not turning
 };
 
 // A track's estimate in the axes of `frame` (a robot pose in odom).
@@ -89,6 +95,9 @@ struct TrackExtent {
 };
 TrackExtent track_extent(const Track& track, const drivers::Pose2D& frame, const TrackerConfig& config);
 
+// The estimate's middle in odom, with the axes of `frame` for the extent.
+Eigen::Vector2d track_centre(const Track& track, const drivers::Pose2D& frame, const TrackerConfig& config);
+
 // The horizontal distance from `from` (odom) to the track's box (m); 0 inside.
 double track_distance(const Track& track, const Eigen::Vector2d& from);
 
@@ -96,9 +105,10 @@ class TargetTracker {
  public:
   explicit TargetTracker(TrackerConfig config = {}) : config_(config) {}
 
-  // One cycle's detections, in base_link at `odom_at_detection`.
+  // One cycle's detections, in base_link at `odom_at_detection`, and the
+  // robot's turn rate then.
   void update(const std::vector<perception::DetectedObject>& objects, const drivers::Pose2D& odom_at_detection,
-              drivers::TimeNs stamp_ns);
+              drivers::TimeNs stamp_ns, double turn_rate_radps = 0.0);
 
   const std::vector<Track>& tracks() const { return tracks_; }
   const Track* find(int id) const;

@@ -39,6 +39,7 @@ struct ViewpointConfig {
   double search_delay_s = 2.0;      // no target this long after the first frame: search (s)
   double search_step_rad = 1.0;     // each search turn (rad)
   double search_timeout_s = 40.0;   // searching longer than this: nothing found (s)
+  double face_tolerance_rad = 0.25; // an object found while searching is selected once faced this well (rad), above DWA's yaw tolerance
   int max_retries = 3;              // unreachable goals re-planned before giving up (attempts)
   double retry_delay_s = 1.0;       // standing still before each re-plan: the map updates (s)
 };

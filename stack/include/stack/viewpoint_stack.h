@@ -101,6 +101,7 @@ class ViewpointStack {
   drivers::TimeNs search_started_ns_ = 0;
   drivers::Pose2D search_origin_;
   double search_yaw_ = 0.0;
+  bool facing_candidate_ = false;  // turning to face an object that qualified
   std::vector<int> examined_;  // laser-only tracks already turned to
   // Recovery from "unreachable".
   int retries_ = 0;
