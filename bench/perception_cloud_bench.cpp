@@ -20,6 +20,7 @@
 #include <memory>
 #include <vector>
 
+#include "perception/camera_view.h"
 #include "perception/cloud_fusion.h"
 #include "perception/object_detector.h"
 #include "sim/package_resolver.h"
@@ -229,6 +230,34 @@ void BM_Cloud_DetectOnVoxels(benchmark::State& state) {
   state.counters["objects"] = static_cast<double>(objects);
 }
 
+// The same with the sensors' view (camera_view.h): the cut flags, the
+// completions and the merge of laser parts, in the same run as the above
+// for the time ratio.
+void BM_Cloud_DetectOnVoxelsWithView(benchmark::State& state) {
+  const Inputs& in = inputs(static_cast<int>(state.range(0)));
+  const auto fusion = primed_fusion(in);
+  const std::size_t k = static_cast<std::size_t>(fusion->config().k) - 1;
+  const Cloud::Ptr cloud = fusion->downsample(fusion->cycle(in.frames[k], in.scans[k], in.odometry[k]));
+  const perception::DetectorConfig config;
+  const perception::SensorView view =
+      perception::sensor_view(perception::CameraMount{}, in.frames[k], fusion->config(), perception::LaserMount{});
+  std::size_t objects = 0, laser_only = 0, cut = 0;
+  for (auto _ : state) {
+    const auto found = perception::detect_objects(*cloud, config, view);
+    objects = found.size();
+    benchmark::DoNotOptimize(found.data());
+    laser_only = cut = 0;
+    for (const auto& o : found) {
+      laser_only += o.laser_only;
+      cut += o.cut_side || o.cut_top || o.cut_bottom;
+    }
+  }
+  state.counters["points"] = static_cast<double>(cloud->size());
+  state.counters["objects"] = static_cast<double>(objects);
+  state.counters["laser_only"] = static_cast<double>(laser_only);
+  state.counters["cut"] = static_cast<double>(cut);
+}
+
 // FNV-1a over the bits of what the robot's path makes from the inputs (two
 // cycles after a full FIFO: the voxel cloud and the objects), folded to 48
 // bits (exact as a counter): equal across versions when the path is unchanged.
@@ -312,6 +341,7 @@ BENCHMARK(BM_Cloud_FullCycleK5)->ArgName("view")->Arg(0)->Arg(1)->Unit(benchmark
 BENCHMARK(BM_Cloud_Detect)->ArgName("view")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Cloud_DownsampleAccumulated)->ArgName("view")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Cloud_DetectOnVoxels)->ArgName("view")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Cloud_DetectOnVoxelsWithView)->ArgName("view")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Cloud_RobotCycle)->ArgName("view")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Cloud_CycleAndDetect)->ArgName("view")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Cloud_CycleAndDetectWithoutSor)->ArgName("view")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);

@@ -9,6 +9,7 @@ add_library(nodsim_perception
   src/scan_visibility.cpp
   src/perception_config.cpp
   src/cloud_fusion.cpp
+  src/camera_view.cpp
   src/object_detector.cpp)
 target_include_directories(nodsim_perception PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(nodsim_perception PUBLIC nodsim_drivers nodsim_config Eigen3::Eigen nodsim_pcl)
@@ -28,5 +29,7 @@ nodsim_gtest(perception_test
     test/scan_visibility_test.cpp
     test/cloud_fusion_test.cpp
     test/object_detector_test.cpp
+    test/camera_view_test.cpp
+    test/object_extent_test.cpp
   LIBS nodsim_perception
   LABELS unit)

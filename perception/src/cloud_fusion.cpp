@@ -37,6 +37,8 @@ constexpr std::uint8_t kLaserR = 255, kLaserG = 96, kLaserB = 0;
 
 }  // namespace
 
+bool is_laser_point(const pcl::PointXYZRGB& p) { return p.r == kLaserR && p.g == kLaserG && p.b == kLaserB; }
+
 Eigen::Isometry3d pioneer_stereo_left_optical_in_base() {
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
   // Columns: the optical axes in base_link (x_opt = -y, y_opt = -z, z_opt = x).

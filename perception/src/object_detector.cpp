@@ -10,6 +10,7 @@
 #include <pcl/segmentation/extract_clusters.h>
 #include <pcl/segmentation/sac_segmentation.h>
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -313,7 +314,8 @@ DetectorConfig load_detector_config(const config::YamlNode& n) {
                 "sac_max_tilt_deg", "voxel_leaf", "cluster_tolerance", "min_cluster_points", "max_cluster_points",
                 "min_size", "max_size", "extend_to_floor", "complete_upright_cylinders", "circle_inlier",
                 "circle_min_inlier_fraction", "circle_min_radius", "circle_max_radius", "circle_top_band",
-                "circle_max_iterations", "circle_silhouette_tolerance"});
+                "circle_max_iterations", "circle_silhouette_tolerance", "view_edge_tolerance",
+                "min_laser_only_points"});
   DetectorConfig c;
   c.use_known_floor = n.boolean_or("use_known_floor", c.use_known_floor);
   c.floor_height_m = n.number_or("floor_height", c.floor_height_m, -10.0, 10.0, "m");
@@ -341,6 +343,8 @@ DetectorConfig load_detector_config(const config::YamlNode& n) {
   c.circle_silhouette_tolerance_m =
       n.number_or("circle_silhouette_tolerance", c.circle_silhouette_tolerance_m, 0.0001, 1.0, "m");
   if (const auto v = n.optional("circle_max_iterations")) c.circle_max_iterations = static_cast<int>(v->integer(1, 100000));
+  c.view_edge_tolerance_m = n.number_or("view_edge_tolerance", c.view_edge_tolerance_m, 0.0, 1.0, "m");
+  if (const auto v = n.optional("min_laser_only_points")) c.min_laser_only_points = static_cast<int>(v->integer(1, 100000000));
   return c;
 }
 
@@ -385,17 +389,16 @@ std::vector<pcl::Indices> cluster_members(const PointCloud::Ptr& above, const De
   return members;
 }
 
-// Steps 3 and 4 for one cluster: its object, completed, if its size fits.
-std::optional<DetectedObject> measure_cluster(const PointCloud& cluster, const Floor& floor, const DetectorConfig& c) {
-  // Step 3 (lines 6-20): the cluster's closest point and its box.
+// Step 3 (lines 6-20) for one cluster: its box, centroid, size and closest
+// point; none when the box is already larger than max_size (walls,
+// furniture: no completion makes them smaller, so nothing more is computed).
+std::optional<DetectedObject> measure_box(const PointCloud& cluster, const DetectorConfig& c) {
   Point lo, hi;
   pcl::getMinMax3D(cluster, lo, hi);
   DetectedObject o;
   o.min = lo.getVector3fMap().cast<double>();
   o.max = hi.getVector3fMap().cast<double>();
-  if (((o.max - o.min).array() > c.max_size_m.array()).any()) {
-    return std::nullopt;  // larger than any object already (walls, furniture): skip the fit
-  }
+  if (((o.max - o.min).array() > c.max_size_m.array()).any()) return std::nullopt;
   Eigen::Vector4f centroid = Eigen::Vector4f::Zero();
   pcl::compute3DCentroid(cluster, centroid);
   o.centroid = centroid.head<3>().cast<double>();
@@ -404,26 +407,234 @@ std::optional<DetectedObject> measure_cluster(const PointCloud& cluster, const F
   for (const auto& p : cluster) {
     o.closest_distance_m = std::min(o.closest_distance_m, std::hypot(static_cast<double>(p.x), static_cast<double>(p.y)));
   }
+  return o;
+}
 
-  // Completions (header comment).
-  if (c.extend_to_floor && floor.known) {
-    const double floor_z = floor.height_at(o.centroid.x(), o.centroid.y());
-    if (o.min.z() <= floor_z + c.floor_tolerance_m + c.cluster_tolerance_m) o.min.z() = floor_z;
+// The old completion to the floor (header): the cluster reaches down to it.
+bool touches_floor(const DetectedObject& o, const Floor& floor, const DetectorConfig& c) {
+  return c.extend_to_floor && floor.known &&
+         o.min.z() <= floor.height_at(o.centroid.x(), o.centroid.y()) + c.floor_tolerance_m + c.cluster_tolerance_m;
+}
+
+// The upright-cylinder completion (header) applied to `o`.
+void complete_cylinder(const PointCloud& cluster, const DetectorConfig& c, DetectedObject* o) {
+  if (!c.complete_upright_cylinders) return;
+  if (const auto circle = fit_upright_cylinder(cluster, o->max.z(), o->closest_distance_m, c)) {
+    o->cylinder_fit = true;
+    o->radius_from_silhouette = circle->from_silhouette;
+    o->radius_m = circle->radius;
+    o->min.head<2>() = circle->centre.array() - circle->radius;
+    o->max.head<2>() = circle->centre.array() + circle->radius;
+    o->centroid.head<2>() = circle->centre;
+    o->centroid.z() = 0.5 * (o->min.z() + o->max.z());
   }
-  if (c.complete_upright_cylinders) {
-    if (const auto circle = fit_upright_cylinder(cluster, o.max.z(), o.closest_distance_m, c)) {
-      o.cylinder_fit = true;
-      o.radius_from_silhouette = circle->from_silhouette;
-      o.radius_m = circle->radius;
-      o.min.head<2>() = circle->centre.array() - circle->radius;
-      o.max.head<2>() = circle->centre.array() + circle->radius;
-      o.centroid.head<2>() = circle->centre;
-      o.centroid.z() = 0.5 * (o.min.z() + o.max.z());
+}
+
+// Steps 3 and 4 for one cluster: its object, completed, if its size fits.
+std::optional<DetectedObject> measure_cluster(const PointCloud& cluster, const Floor& floor, const DetectorConfig& c) {
+  std::optional<DetectedObject> o = measure_box(cluster, c);
+  if (!o) return std::nullopt;
+  // Completions (header comment).
+  if (touches_floor(*o, floor, c)) o->min.z() = floor.height_at(o->centroid.x(), o->centroid.y());
+  complete_cylinder(cluster, c, &*o);
+  // Step 4 (line 21): the object's size within the user's range.
+  if (!size_fits(o->max - o->min, c)) return std::nullopt;
+  return o;
+}
+
+// --- With a SensorView (header: "With a SensorView") -------------------------
+
+// One cluster of the floorless cloud and what the view says of it.
+struct Fragment {
+  pcl::Indices indices;  // into the floorless cloud
+  std::size_t laser = 0, camera = 0;  // points of each sensor
+  double min_z = std::numeric_limits<double>::infinity();  // all points (m)
+  double max_z = -std::numeric_limits<double>::infinity();
+  Eigen::AlignedBox2d xy;         // all points' x, y (m)
+  Eigen::AlignedBox2d camera_xy;  // the camera points' (m)
+  double camera_min_z = std::numeric_limits<double>::infinity();   // (m)
+  double camera_max_z = -std::numeric_limits<double>::infinity();  // (m)
+  bool cut_bottom = false, cut_top = false, cut_side = false;
+  // The lowest lower edge of the view among the cut_bottom points (m).
+  double bottom_edge_z = std::numeric_limits<double>::infinity();
+  bool merged = false;  // joined another fragment
+};
+
+// A camera point's place in the view: the cut flags of the header. Where
+// the laser hit the cluster and the view's lower edge lies in the band the
+// fusion clears of stereo points around the laser's plane, the camera's
+// points can start only at the band's top, and the laser's points fill it:
+// the band's top is then the edge the camera points are judged against.
+void judge_camera_point(const Point& p, const SensorView& view, const DetectorConfig& c, Fragment* f) {
+  const Eigen::Vector3d q(p.x, p.y, p.z);
+  const double tol = c.view_edge_tolerance_m;
+  if (view.camera.side_margin_m(q) <= tol) f->cut_side = true;
+  const std::optional<HeightRange> seen = view.camera.visible_heights(q.x(), q.y());
+  if (!seen) return;  // outside today's view in x, y: a past cloud's point (cut_side has it)
+  double edge = seen->min_z_m;
+  if (f->laser > 0 && view.laser_plane_z_m) {
+    const double band_top = *view.laser_plane_z_m + view.laser_priority_radius_m;
+    if (edge >= *view.laser_plane_z_m - view.laser_priority_radius_m - tol && edge <= band_top) edge = band_top;
+  }
+  if (q.z() - edge <= tol) {
+    f->cut_bottom = true;
+    f->bottom_edge_z = std::min(f->bottom_edge_z, seen->min_z_m);
+  }
+  if (seen->max_z_m - q.z() <= tol) f->cut_top = true;
+}
+
+// A fragment's counts and boxes (not yet its cut flags).
+Fragment fragment_of(const PointCloud& above, pcl::Indices indices) {
+  Fragment f;
+  f.indices = std::move(indices);
+  for (const auto i : f.indices) {
+    const Point& p = above[static_cast<std::size_t>(i)];
+    const double z = p.z;
+    f.min_z = std::min(f.min_z, z);
+    f.max_z = std::max(f.max_z, z);
+    f.xy.extend(Eigen::Vector2d(p.x, p.y));
+    if (is_laser_point(p)) {
+      ++f.laser;
+      continue;
+    }
+    ++f.camera;
+    f.camera_xy.extend(Eigen::Vector2d(p.x, p.y));
+    f.camera_min_z = std::min(f.camera_min_z, z);
+    f.camera_max_z = std::max(f.camera_max_z, z);
+  }
+  return f;
+}
+
+// `from` joins `into` (their boxes and counts; the cut flags come later).
+void absorb(Fragment* into, Fragment* from) {
+  into->indices.insert(into->indices.end(), from->indices.begin(), from->indices.end());
+  into->laser += from->laser;
+  into->camera += from->camera;
+  into->min_z = std::min(into->min_z, from->min_z);
+  into->max_z = std::max(into->max_z, from->max_z);
+  into->xy.extend(from->xy);
+  if (from->camera > 0) into->camera_xy.extend(from->camera_xy);
+  into->camera_min_z = std::min(into->camera_min_z, from->camera_min_z);
+  into->camera_max_z = std::max(into->camera_max_z, from->camera_max_z);
+  from->merged = true;
+}
+
+// The camera points' x, y box grown by the clustering's reach (m).
+Eigen::AlignedBox2d camera_reach(const Fragment& f, const DetectorConfig& c) {
+  Eigen::AlignedBox2d reach = f.camera_xy;
+  reach.min().array() -= c.cluster_tolerance_m;
+  reach.max().array() += c.cluster_tolerance_m;
+  return reach;
+}
+
+// The fusion clears the stereo points within laser_priority_radius of each
+// laser point, so an object the laser hits shows a gap of about that
+// radius between the laser's line and the camera's points above and below
+// it, and the clustering may split it there. A laser-only fragment and the
+// camera fragments it overlaps in x, y across no more than that gap (plus
+// cluster_tolerance) are one object again; not in the paper, whose
+// clustering sees the same gap.
+void bridge_laser_band(std::vector<Fragment>* fragments, const SensorView& view, const DetectorConfig& c) {
+  const double gap = view.laser_priority_radius_m + c.cluster_tolerance_m;
+  for (Fragment& line : *fragments) {
+    if (line.merged || line.camera != 0) continue;
+    Fragment* owner = nullptr;
+    for (Fragment& f : *fragments) {
+      if (&f == &line || f.merged || f.camera == 0) continue;
+      if (!camera_reach(f, c).intersects(line.xy)) continue;
+      if (f.camera_min_z - line.max_z > gap || line.min_z - f.camera_max_z > gap) continue;
+      if (!owner) {
+        owner = &f;
+        absorb(owner, &line);
+      } else {
+        absorb(owner, &f);  // the camera's parts above and below the line
+      }
     }
   }
-  // Step 4 (line 21): the object's size within the user's range.
-  if (!size_fits(o.max - o.min, c)) return std::nullopt;
-  return o;
+}
+
+// The cut flags of every camera point of `f`.
+void judge_fragment(const PointCloud& above, const SensorView& view, const DetectorConfig& c, Fragment* f) {
+  for (const auto i : f->indices) {
+    const Point& p = above[static_cast<std::size_t>(i)];
+    if (!is_laser_point(p)) judge_camera_point(p, view, c, f);
+  }
+}
+
+// A laser-only fragment under a cut_bottom camera fragment (within its
+// camera points' x, y box + cluster_tolerance, below them) is its lower
+// part, which the camera cannot see: they become one.
+void merge_laser_parts(std::vector<Fragment>* fragments, const DetectorConfig& c) {
+  for (Fragment& upper : *fragments) {
+    if (upper.camera == 0 || !upper.cut_bottom || upper.merged) continue;
+    const Eigen::AlignedBox2d reach = camera_reach(upper, c);
+    for (Fragment& lower : *fragments) {
+      if (&lower == &upper || lower.merged || lower.camera != 0) continue;
+      if (!reach.intersects(lower.xy) || !(lower.max_z < upper.camera_min_z)) continue;
+      absorb(&upper, &lower);
+    }
+  }
+}
+
+// Whether the laser saw what lies under the fragment's camera points.
+bool laser_under(const PointCloud& cluster, const Fragment& f) {
+  return std::any_of(cluster.begin(), cluster.end(),
+                     [&](const Point& p) { return is_laser_point(p) && static_cast<double>(p.z) < f.camera_min_z; });
+}
+
+// The completions of the header for a fragment's box `o`; sets its flags.
+void complete_in_view(const PointCloud& cluster, const Fragment& f, const Floor& floor, const SensorView& view,
+                      const DetectorConfig& c, DetectedObject* o) {
+  o->laser_points = f.laser;
+  o->camera_points = f.camera;
+  o->visible_min_z = o->min.z();
+  o->visible_max_z = o->max.z();
+  o->laser_only = f.camera == 0;
+  o->cut_bottom = f.cut_bottom;
+  o->cut_top = f.cut_top;
+  o->cut_side = f.cut_side;
+  const bool floor_known = c.extend_to_floor && floor.known;
+  const double floor_z = floor_known ? floor.height_at(o->centroid.x(), o->centroid.y()) : 0.0;
+  if (o->laser_only) {
+    // Hit at the laser's plane, nothing seen below it: floor .. the hits.
+    if (floor_known) o->min.z() = std::min(o->min.z(), floor_z);
+    o->height_is_lower_bound = true;
+  } else if (touches_floor(*o, floor, c)) {
+    o->min.z() = floor_z;  // the bottom is seen: it stands on the floor
+  } else if (f.cut_bottom) {
+    // Below the view's lower edge nothing is seen; where the laser's plane
+    // passes under that edge, the laser says whether something stands there.
+    const bool laser_below_edge = view.laser_plane_z_m && *view.laser_plane_z_m < f.bottom_edge_z;
+    if (floor_known && (!laser_below_edge || laser_under(cluster, f))) {
+      o->min.z() = std::min(o->min.z(), floor_z);
+      o->completed_to_floor = true;
+    } else {
+      o->height_is_lower_bound = true;  // an overhang, or no floor to extend to
+    }
+  }
+  if (f.cut_top) o->height_is_lower_bound = true;
+  complete_cylinder(cluster, c, o);
+  // A top face is seen only from above it, and not when the view cuts it.
+  const bool top_seen = !o->laser_only && !f.cut_top && f.camera_max_z <= view.camera.origin().z() - c.view_edge_tolerance_m;
+  o->depth_is_lower_bound = !o->cylinder_fit && !top_seen;
+}
+
+// Step 4 on the completed box: no side above max_size, none below min_size
+// unless that side is a lower bound (header).
+bool completed_size_fits(const DetectedObject& o, const DetectorConfig& c) {
+  const Eigen::Vector3d size = o.max - o.min;
+  const bool lower_bound[3] = {o.depth_is_lower_bound, o.cut_side, o.height_is_lower_bound};
+  for (int i = 0; i < 3; ++i) {
+    if (size[i] > c.max_size_m[i]) return false;
+    if (!lower_bound[i] && size[i] < c.min_size_m[i]) return false;
+  }
+  return true;
+}
+
+void sort_nearest_first(std::vector<DetectedObject>* objects) {
+  std::stable_sort(objects->begin(), objects->end(), [](const DetectedObject& a, const DetectedObject& b) {
+    return a.closest_distance_m < b.closest_distance_m;
+  });
 }
 
 }  // namespace
@@ -444,9 +655,40 @@ std::vector<DetectedObject> detect_objects(const pcl::PointCloud<pcl::PointXYZRG
     for (const auto i : indices) cluster.push_back((*above)[static_cast<std::size_t>(i)]);
     if (const std::optional<DetectedObject> o = measure_cluster(cluster, floor, c)) objects.push_back(*o);
   }
-  std::stable_sort(objects.begin(), objects.end(), [](const DetectedObject& a, const DetectedObject& b) {
-    return a.closest_distance_m < b.closest_distance_m;
-  });
+  sort_nearest_first(&objects);
+  return objects;
+}
+
+std::vector<DetectedObject> detect_objects(const pcl::PointCloud<pcl::PointXYZRGB>& input, const DetectorConfig& c,
+                                           const SensorView& view) {
+  std::vector<DetectedObject> objects;
+  Floor floor;
+  const PointCloud::Ptr above = remove_floor(borrow(input), c, &floor);
+  if (above->empty()) return objects;
+
+  std::vector<Fragment> fragments;
+  for (pcl::Indices& indices : cluster_members(above, c)) fragments.push_back(fragment_of(*above, std::move(indices)));
+  bridge_laser_band(&fragments, view, c);
+  for (Fragment& f : fragments) {
+    if (!f.merged && f.camera > 0) judge_fragment(*above, view, c, &f);
+  }
+  merge_laser_parts(&fragments, c);
+
+  PointCloud cluster;
+  for (const Fragment& f : fragments) {
+    const int min_points = f.camera == 0 ? c.min_laser_only_points : c.min_cluster_points;
+    if (f.merged || f.indices.size() < static_cast<std::size_t>(min_points) ||
+        f.indices.size() > static_cast<std::size_t>(c.max_cluster_points)) {
+      continue;  // part of another, noise, or more than any object
+    }
+    cluster.clear();
+    for (const auto i : f.indices) cluster.push_back((*above)[static_cast<std::size_t>(i)]);
+    std::optional<DetectedObject> o = measure_box(cluster, c);
+    if (!o) continue;
+    complete_in_view(cluster, f, floor, view, c, &*o);
+    if (completed_size_fits(*o, c)) objects.push_back(*o);
+  }
+  sort_nearest_first(&objects);
   return objects;
 }
 

@@ -42,10 +42,23 @@ using Cloud = pcl::PointCloud<pcl::PointXYZRGB>;
 // Section 3.1: the camera's extrinsics, from calibration on the real robot.
 Eigen::Isometry3d pioneer_stereo_left_optical_in_base();
 
-// Where the stereo pair's left optical frame sits on the robot.
+// Where the stereo pair's left optical frame sits on the robot, and what the
+// pair images (perception::CameraView turns this into a view volume; a
+// StereoFrame's intrinsics give the same more exactly, camera_view.h). The
+// defaults are the Pioneer's: sim's stereo config (320 x 240 pixels, hfov_deg
+// 20, square pixels) and the URDF's stereo_left/stereo_right 0.12 m apart.
 struct CameraMount {
   Eigen::Isometry3d optical_in_base = pioneer_stereo_left_optical_in_base();  // (m)
+  double hfov_deg = 20.0;     // horizontal field of view, image edge to edge (deg)
+  double vfov_deg = 15.0668;  // vertical: 2 atan(tan(hfov / 2) * height / width) (deg)
+  double baseline_m = 0.12;   // the right camera on the left optical frame's +x; 0: one camera (m)
 };
+
+// Whether `p` is a laser return in a fused cloud: CloudFusion colours them
+// (255, 96, 0), a colour the stereo pair's points keep only by chance. A
+// voxel mean of laser points alone keeps it (the mean of equal channels);
+// one that mixes both sensors' points does not, and counts as the camera's.
+bool is_laser_point(const pcl::PointXYZRGB& p);
 
 // Parameters of Algorithm 1. Defaults after section 3.2 (k, SOR, the near
 // cut) and the experiments of section 6 (5 m range as costmap_2d's

@@ -56,6 +56,56 @@
 //   noise, not the fit's precision); radius_from_silhouette marks it. Its
 //   limit: a small box seen face-on through coarse samples looks much the
 //   same, and is completed as a cylinder about as deep as it is wide.
+//
+// With a SensorView (camera_view.h; issue 13, "geometry from visible
+// fragments"), the detector also knows where the view ends, and tells an
+// object's end from the view's (the overload below; without a view it is the
+// paper's detector above, unchanged):
+// - The fusion clears stereo points within laser_priority_radius of the
+//   laser's points, so an object the laser hits shows a gap of that size
+//   around the laser's line, and the clustering may cut it there: a
+//   laser-only cluster and the camera clusters that overlap it in x, y
+//   (+ cluster_tolerance) across at most laser_priority_radius +
+//   cluster_tolerance in z are merged first.
+// - Each cluster counts its laser points (is_laser_point) and camera points.
+//   cut_bottom: one of its camera points lies within view_edge_tolerance of
+//   the lowest height the camera sees at that point's (x, y) (for a cluster
+//   with laser points, of the laser band's top when that lowest height lies
+//   in the band: the camera's points cannot start lower); cut_top: of
+//   the highest; cut_side: within view_edge_tolerance of a side edge of the
+//   view, or beyond it (a point of an accumulated past cloud outside today's
+//   view). visible_min_z / visible_max_z are the seen heights, before any
+//   completion.
+// - Completion to the floor: a cut_bottom cluster extends to the floor where
+//   the part below its lowest points is out of the camera's view, unless the
+//   laser's plane lies below the camera's lower edge there (nearer than
+//   ~1.2 m for the Pioneer) and no laser point lies under the cluster: the
+//   laser would have hit an object standing on the floor, so it is an
+//   overhang (a bar, a table's edge) and keeps its seen bottom (its height
+//   is then a lower bound). A laser-only cluster under a cut_bottom camera
+//   cluster (within its x, y box + cluster_tolerance, below its camera
+//   points) is that object's lower part: the two are merged, and the laser's
+//   outline joins the box.
+// - laser_only: no camera point (outside the camera's view, or textureless
+//   to the block matcher). Its height is unknown: seen at the laser's plane
+//   and nothing below it, its box spans floor .. its highest laser point, and
+//   height_is_lower_bound is set; it needs only min_laser_only_points points.
+//   Such objects are directions worth looking at, not targets by height: the
+//   tracker must not select them on this box's height.
+// - Size filtering (step 4) on the completed box: every side no larger
+//   than max_size (a cluster larger in any seen dimension is rejected before
+//   any completion: furniture, walls); no smaller than min_size except where
+//   that side is a lower bound: z when height_is_lower_bound (cut_top, an
+//   uncompleted cut_bottom, laser_only), x (the depth along the robot's
+//   heading, as section 5's d_c) when depth_is_lower_bound, y (the width)
+//   when cut_side. depth_is_lower_bound: only a front is seen, i.e. not a
+//   completed cylinder and either laser_only, cut_top, or its top not at
+//   least view_edge_tolerance below the camera (no top face seen from above).
+//   A cut_side cluster is kept and flagged: its width is a lower bound and
+//   it may be a corner of something larger (a table); the tracker selects
+//   only objects that are not cut_side.
+// Deviation from the paper (section 3.3 filters the visible cluster): the
+// size filter judges the completed estimate and spares lower-bound sides.
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 
@@ -64,6 +114,7 @@
 #include <vector>
 
 #include "config/yaml_node.h"
+#include "perception/camera_view.h"
 
 namespace perception {
 
@@ -94,6 +145,13 @@ struct DetectorConfig {
   int circle_max_iterations = 200;           // RANSAC iterations (iterations)
   // A point within this (in depth) of a silhouette circle fits it: about 2 sigma of a laser's range noise (m).
   double circle_silhouette_tolerance_m = 0.02;
+  // With a SensorView only (see above).
+  // A point this close to an edge of the view is at it: the voxel means the
+  // stack detects on lie up to half a 3 cm voxel inside it, plus noise (m).
+  double view_edge_tolerance_m = 0.04;
+  // A laser-only cluster needs this many points: the laser puts one row of
+  // 1 degree samples on an object, a few voxels at 3 cm (points).
+  int min_laser_only_points = 5;
 };
 
 // Reads a `detector:` mapping; every field optional, unknown keys and values
@@ -111,10 +169,27 @@ struct DetectedObject {
   bool cylinder_fit = false;        // completed as an upright cylinder
   double radius_m = 0.0;            // the cylinder's radius when cylinder_fit (m)
   bool radius_from_silhouette = false;  // the radius is the silhouette's, not a free circle's
+  // Filled by the SensorView overload only (header comment); the old one leaves them as here.
+  std::size_t laser_points = 0;       // points of the laser (is_laser_point) (points)
+  std::size_t camera_points = 0;      // the others: the stereo pair's (points)
+  double visible_min_z = 0.0;         // lowest seen point, before completion (m)
+  double visible_max_z = 0.0;         // highest (m)
+  bool cut_bottom = false;            // its lowest camera points lie at the view's lower edge
+  bool cut_top = false;               // its highest at the upper edge
+  bool cut_side = false;              // it touches (or crosses) a side edge: its width is a lower bound
+  bool completed_to_floor = false;    // cut_bottom, and min.z moved to the floor by the view geometry
+  bool laser_only = false;            // no camera point: height unknown, z spans floor .. laser hits
+  bool height_is_lower_bound = false; // cut_top, or cut_bottom not completed, or laser_only
+  bool depth_is_lower_bound = false;  // only a front is seen: max.x - min.x is at least the depth
 };
 
 // Algorithm 2 on `cloud`; the objects sorted by closest_distance_m, nearest
 // first. Deterministic (PCL's RANSAC runs with its fixed seed).
 std::vector<DetectedObject> detect_objects(const pcl::PointCloud<pcl::PointXYZRGB>& cloud, const DetectorConfig& config);
+
+// The same knowing what the sensors see (`view`, in the cloud's frame):
+// the cut flags, completions and size filter of the header comment.
+std::vector<DetectedObject> detect_objects(const pcl::PointCloud<pcl::PointXYZRGB>& cloud, const DetectorConfig& config,
+                                           const SensorView& view);
 
 }  // namespace perception
