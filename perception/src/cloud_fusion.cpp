@@ -232,6 +232,27 @@ Cloud::Ptr CloudFusion::downsample(const Cloud& cloud) const {
 
 namespace {
 
+// Whether PCL's ICP would stop at its first iteration for want of
+// correspondences: fewer than its minimum of 3 source points, moved by the
+// guess, have a target point within max_correspondence (its estimator's
+// nearest neighbour, from the same grid). It then returns unconverged, the
+// guess standing, after printing "Not enough correspondences found" on
+// stderr; the caller takes that outcome without the call.
+bool icp_would_starve(const Cloud& source, const Eigen::Isometry3d& guess, const detail::GridSearch& target,
+                      double max_correspondence_m) {
+  const Eigen::Matrix4f m = guess.matrix().cast<float>();
+  const auto max_d2 = static_cast<float>(max_correspondence_m * max_correspondence_m);
+  pcl::Indices index(1);
+  std::vector<float> d2(1);
+  int found = 0;
+  for (const auto& p : source) {
+    pcl::PointXYZRGB q = p;
+    q.getVector3fMap() = m.topLeftCorner<3, 3>() * p.getVector3fMap() + m.topRightCorner<3, 1>();
+    if (target.nearestKSearch(q, 1, index, d2) > 0 && d2[0] <= max_d2 && ++found >= 3) return false;
+  }
+  return true;
+}
+
 // The voxels above the floor: what ICP registers (FusionConfig::icp_planar).
 Cloud::Ptr above_floor(const Cloud& voxels, double min_height) {
   Cloud::Ptr out(new Cloud);
@@ -275,7 +296,8 @@ Registration CloudFusion::register_past(const Cloud& past_voxels, const Eigen::I
     source = thinned;
   }
   const auto min_points = static_cast<std::size_t>(std::max(config_.icp_min_points, 3));
-  if (config_.icp_max_iterations > 0 && source->size() >= min_points && t.structure->size() >= min_points) {
+  if (config_.icp_max_iterations > 0 && source->size() >= min_points && t.structure->size() >= min_points &&
+      !icp_would_starve(*source, guess, *t.structure_grid, config_.icp_max_correspondence_m)) {
     using Icp = pcl::IterativeClosestPoint<pcl::PointXYZRGB, pcl::PointXYZRGB>;
     Icp icp;
     if (config_.icp_planar) {
@@ -297,6 +319,8 @@ Registration CloudFusion::register_past(const Cloud& past_voxels, const Eigen::I
       // Keep the rotation orthonormal after the float round trip.
       r.past_in_current.linear() = Eigen::Quaterniond(r.past_in_current.linear()).normalized().toRotationMatrix();
     }
+  } else if (config_.icp_max_iterations > 0 && source->size() >= min_points && t.structure->size() >= min_points) {
+    r.icp_run = true;  // what PCL's ICP would report: run, not converged, the guess stands
   }
 
   // "points are associated using the PCL implementation of kd-tree ... If the

@@ -117,9 +117,32 @@ double depth_residual_sum_of_squares(const pcl::PointCloud<Point>& points, const
   return rss;
 }
 
+// Whether some of circle_max_iterations spread triples of the mantle's
+// points span a circle within the radius range. A flat face (a box's front)
+// spans none: every circle through three of its points is metres wide or
+// degenerate, and PCL's RANSAC, which would reject them all too, says so on
+// stderr ("RANSAC found no model", "Sample points too similar or
+// collinear") for every such cluster. A mantle that a circle explains has
+// most of its triples on it, so this probe does not change which circle the
+// RANSAC finds; it only spares the call that cannot find one.
+bool may_hold_a_circle(const PointCloud& mantle, const DetectorConfig& c) {
+  const std::size_t n = mantle.size();
+  for (std::size_t k = 0; k < static_cast<std::size_t>(c.circle_max_iterations); ++k) {
+    const std::size_t i = (k * 7919) % n, j = (i + n / 3 + k) % n, l = (i + 2 * n / 3 + 2 * k) % n;
+    if (i == j || j == l || i == l) continue;
+    const Eigen::Vector2d a(mantle[i].x, mantle[i].y), b(mantle[j].x, mantle[j].y), d(mantle[l].x, mantle[l].y);
+    const double cross = (b - a).x() * (d - a).y() - (b - a).y() * (d - a).x();  // twice the triangle's area
+    if (std::fabs(cross) < 1e-12) continue;
+    const double radius = (b - a).norm() * (d - b).norm() * (a - d).norm() / (2.0 * std::fabs(cross));
+    if (radius >= c.circle_min_radius_m && radius <= c.circle_max_radius_m) return true;
+  }
+  return false;
+}
+
 // The free circle of the header: RANSAC (PCL's SACMODEL_CIRCLE2D), least
 // squares on its inliers, and "most points within circle_inlier of it".
 std::optional<Circle> fit_free_circle(const PointCloud::Ptr& mantle, const DetectorConfig& c) {
+  if (!may_hold_a_circle(*mantle, c)) return std::nullopt;
   pcl::SampleConsensusModelCircle2D<Point>::Ptr model(new pcl::SampleConsensusModelCircle2D<Point>(mantle, false));
   model->setRadiusLimits(c.circle_min_radius_m, c.circle_max_radius_m);
   pcl::RandomSampleConsensus<Point> ransac(model, c.circle_inlier_m);

@@ -249,7 +249,14 @@ TEST(CloudFusion, APastCloudOfAnotherSceneFailsTheCorrespondenceCheck) {
     unrelated.push_back(point(x, y, z));
   }
   const RegistrationTarget target = fusion.prepare_target(fusion.downsample(current));
+  testing::internal::CaptureStderr();
   const Registration r = fusion.register_past(*fusion.downsample(unrelated), Eigen::Isometry3d::Identity(), target);
+  // Hardly a point of it within ICP's reach of the current structure: PCL's
+  // ICP would stop at once, unconverged, printing "Not enough
+  // correspondences found"; register_past takes that outcome without the call.
+  EXPECT_EQ(testing::internal::GetCapturedStderr(), "");
+  EXPECT_TRUE(r.icp_run);
+  EXPECT_FALSE(r.icp_converged);
   EXPECT_LT(r.correspondence_fraction, 0.1);
   EXPECT_FALSE(r.accepted);
 }

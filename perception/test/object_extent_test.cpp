@@ -152,6 +152,22 @@ TEST(ObjectExtent, ALaserOnlyClusterSpansFloorToTheLaserPlaneWithItsHeightUnknow
   EXPECT_NEAR(o.centroid.y(), 1.1, 0.1);
 }
 
+TEST(ObjectExtent, ADenselySeenFlatFaceIsNoCylinderAndPclSaysNothing) {
+  // Stereo points 3 mm apart on a flat face: no circle within the radius
+  // range passes through any three of them. PCL's RANSAC, asked anyway,
+  // printed "RANSAC found no model" (and, for exactly collinear points,
+  // "Sample points too similar or collinear!") for each such cluster.
+  const auto cloud = view_scene({view_box({1.65, 0.0, 0.25}, {0.3, 0.3, 0.5})}, extent_view().camera, 0.003);
+  testing::internal::CaptureStderr();
+  const auto plain = detect_objects(cloud, DetectorConfig{});
+  const auto in_view = detect_objects(cloud, DetectorConfig{}, extent_view());
+  EXPECT_EQ(testing::internal::GetCapturedStderr(), "");
+  ASSERT_EQ(plain.size(), 1u);
+  ASSERT_EQ(in_view.size(), 1u);
+  EXPECT_FALSE(plain[0].cylinder_fit);
+  EXPECT_FALSE(in_view[0].cylinder_fit);
+}
+
 TEST(ObjectExtent, WithoutAViewTheFlagsStayUnset) {
   const auto cloud = view_scene({view_box({1.65, 0.0, 0.25}, {0.3, 0.3, 0.5})}, extent_view().camera);
   const auto objects = detect_objects(cloud, DetectorConfig{});
