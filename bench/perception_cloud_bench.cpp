@@ -232,15 +232,17 @@ void BM_Cloud_DetectOnVoxels(benchmark::State& state) {
 
 // The same with the sensors' view (camera_view.h): the cut flags, the
 // completions and the merge of laser parts, in the same run as the above
-// for the time ratio.
+// for the time ratio. The recorded laser nods (it is not the viewpoint
+// stack's level one), so the view has no laser plane.
 void BM_Cloud_DetectOnVoxelsWithView(benchmark::State& state) {
   const Inputs& in = inputs(static_cast<int>(state.range(0)));
   const auto fusion = primed_fusion(in);
   const std::size_t k = static_cast<std::size_t>(fusion->config().k) - 1;
   const Cloud::Ptr cloud = fusion->downsample(fusion->cycle(in.frames[k], in.scans[k], in.odometry[k]));
   const perception::DetectorConfig config;
-  const perception::SensorView view =
+  perception::SensorView view =
       perception::sensor_view(perception::CameraMount{}, in.frames[k], fusion->config(), perception::LaserMount{});
+  view.laser_plane_z_m.reset();  // the recorded laser nods: its points measure heights
   std::size_t objects = 0, laser_only = 0, cut = 0;
   for (auto _ : state) {
     const auto found = perception::detect_objects(*cloud, config, view);
@@ -256,6 +258,9 @@ void BM_Cloud_DetectOnVoxelsWithView(benchmark::State& state) {
   state.counters["objects"] = static_cast<double>(objects);
   state.counters["laser_only"] = static_cast<double>(laser_only);
   state.counters["cut"] = static_cast<double>(cut);
+  std::size_t laser_voxels = 0;
+  for (const auto& p : *cloud) laser_voxels += perception::is_laser_point(p);
+  state.counters["laser_points"] = static_cast<double>(laser_voxels);
 }
 
 // FNV-1a over the bits of what the robot's path makes from the inputs (two

@@ -618,8 +618,8 @@ void complete_in_view(const PointCloud& cluster, const Fragment& f, const Floor&
   o->cut_side = f.cut_side;
   const bool floor_known = c.extend_to_floor && floor.known;
   const double floor_z = floor_known ? floor.height_at(o->centroid.x(), o->centroid.y()) : 0.0;
-  if (o->laser_only) {
-    // Hit at the laser's plane, nothing seen below it: floor .. the hits.
+  if (o->laser_only && view.laser_plane_z_m) {
+    // Hit at the level laser's plane, nothing seen below it: floor .. the hits.
     if (floor_known) o->min.z() = std::min(o->min.z(), floor_z);
     o->height_is_lower_bound = true;
   } else if (touches_floor(*o, floor, c)) {

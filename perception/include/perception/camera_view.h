@@ -79,7 +79,8 @@ class CameraView {
 // All the detector needs to know of the sensors (object_detector.h).
 struct SensorView {
   CameraView camera;
-  // Height of the level laser's plane in base_link; none: no laser (m).
+  // Height of the level laser's plane in base_link (m); none: no laser, or
+  // one that is not held level (a nodding scan's points measure heights).
   std::optional<double> laser_plane_z_m = LaserMount{}.translation.z();
   // The fusion drops stereo points this close to a laser point
   // (FusionConfig::laser_priority_radius_m): on an object the laser hits, the

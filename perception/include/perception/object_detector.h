@@ -87,9 +87,11 @@
 //   points) is that object's lower part: the two are merged, and the laser's
 //   outline joins the box.
 // - laser_only: no camera point (outside the camera's view, or textureless
-//   to the block matcher). Its height is unknown: seen at the laser's plane
-//   and nothing below it, its box spans floor .. its highest laser point, and
-//   height_is_lower_bound is set; it needs only min_laser_only_points points.
+//   to the block matcher); it needs only min_laser_only_points points. With
+//   a level laser (SensorView::laser_plane_z_m) its height is unknown: seen
+//   at the laser's plane and nothing below it, its box spans floor .. its
+//   highest laser point, and height_is_lower_bound is set. Without one (a
+//   nodding laser measures heights) its box is measured like any other.
 //   Such objects are directions worth looking at, not targets by height: the
 //   tracker must not select them on this box's height.
 // - Size filtering (step 4) on the completed box: every side no larger
