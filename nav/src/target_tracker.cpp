@@ -73,7 +73,7 @@ TrackObservation observe(const perception::DetectedObject& o, const drivers::Pos
 
 TrackerConfig load_tracker_config(const config::YamlNode& node) {
   node.allow_only({"association_distance", "confirm_observations", "forget_unconfirmed", "max_observations",
-                   "depth_view_change", "trim_fraction", "still_turn_rate"});
+                   "depth_view_change", "trim_fraction", "floor_tolerance", "still_turn_rate"});
   TrackerConfig c;
   c.association_distance_m = node.number_or("association_distance", c.association_distance_m, 0.0, 5.0, "m");
   if (const auto n = node.optional("confirm_observations")) c.confirm_observations = static_cast<int>(n->integer(1, 1000));
@@ -81,6 +81,7 @@ TrackerConfig load_tracker_config(const config::YamlNode& node) {
   if (const auto n = node.optional("max_observations")) c.max_observations = static_cast<int>(n->integer(1, 100000));
   c.depth_view_change_rad = node.number_or("depth_view_change", c.depth_view_change_rad, 0.0, 3.2, "rad");
   c.trim_fraction = node.number_or("trim_fraction", c.trim_fraction, 0.0, 0.45, "1");
+  c.floor_tolerance_m = node.number_or("floor_tolerance", c.floor_tolerance_m, 0.0, 1.0, "m");
   c.still_turn_rate_radps = node.number_or("still_turn_rate", c.still_turn_rate_radps, 0.0, 10.0, "rad/s");
   return c;
 }
@@ -177,6 +178,7 @@ void TargetTracker::update(const std::vector<perception::DetectedObject>& object
   for (const perception::DetectedObject& o : objects) {
     TrackObservation obs = observe(o, odom);
     obs.turning = turning;
+    obs.grounded = o.min.z() <= config_.floor_tolerance_m;
     Box2 b;
     for (const Eigen::Vector2d& c : obs.corners) b.add(c);
     std::size_t best = tracks_.size();
@@ -199,6 +201,7 @@ void TargetTracker::update(const std::vector<perception::DetectedObject>& object
     Track& t = tracks_[best];
     taken[best] = true;
     t.seen_whole = t.seen_whole || !obs.cut_side;
+    t.grounded = t.grounded || obs.grounded;
     t.seen_by_camera = t.seen_by_camera || !obs.laser_only;
     t.observations.push_back(std::move(obs));
     if (static_cast<int>(t.observations.size()) > config_.max_observations) t.observations.pop_front();

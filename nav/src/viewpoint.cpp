@@ -67,7 +67,10 @@ drivers::Pose2D viewpoint_goal(const perception::DetectedObject& object, const d
 
 bool track_fits(const Track& track, const drivers::Pose2D& robot, const TrackerConfig& tracker,
                 const ViewpointConfig& config) {
-  if (!track.confirmed || !track.seen_by_camera || !track.seen_whole) return false;
+  // Cut by the view's side and not standing on the floor: a corner of a big
+  // table's top, not an object (Figure 5's box, with the bar that leaves the
+  // view, stands on the floor).
+  if (!track.confirmed || !track.seen_by_camera || !(track.seen_whole || track.grounded)) return false;
   const Eigen::Vector3d size = track_extent(track, robot, tracker).size();
   for (int i = 0; i < 3; ++i) {
     if (size[i] < config.min_size_m[i] || size[i] > config.max_size_m[i]) return false;

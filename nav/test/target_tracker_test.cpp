@@ -97,7 +97,7 @@ TEST(TargetTracker, TheTargetIsTheNearestQualifyingTrackOverAllThatWasSeen) {
   auto far = tracked_box({2.5, -0.2, 0.0}, {2.9, 0.2, 0.6});
   auto laser = tracked_box({0.8, 1.0, 0.0}, {1.0, 1.2, 0.36});
   laser.laser_only = true;
-  auto corner = tracked_box({1.0, -1.5, 0.0}, {1.3, -1.2, 0.7});
+  auto corner = tracked_box({1.0, -1.5, 0.6}, {1.3, -1.2, 0.75});  // a table top's corner, cut by the view
   corner.cut_side = true;
   auto big = tracked_box({0.9, 1.6, 0.0}, {2.3, 2.9, 0.7});
   for (int i = 0; i < 3; ++i) tracker.update({near, far, laser, corner, big}, Pose2D{}, at_s(0.2 * i));
@@ -114,6 +114,15 @@ TEST(TargetTracker, TheTargetIsTheNearestQualifyingTrackOverAllThatWasSeen) {
   const auto other = choose_target_track(others, Pose2D{}, config);
   ASSERT_TRUE(other.has_value());
   EXPECT_NEAR(track_extent(*others.find(*other), Pose2D{}, others.config()).min.x(), 2.5, 1e-9);
+  // Cut by the view's side but standing on the floor (Figure 5's box, whose
+  // bar leaves the view), it qualifies.
+  TargetTracker standing;
+  auto cut_box = tracked_box({1.4, -0.3, 0.0}, {1.7, 0.1, 0.5});
+  cut_box.cut_side = true;
+  for (int i = 0; i < 3; ++i) standing.update({cut_box, corner}, Pose2D{}, at_s(0.2 * i));
+  const auto cut = choose_target_track(standing, Pose2D{}, config);
+  ASSERT_TRUE(cut.has_value());
+  EXPECT_NEAR(track_extent(*standing.find(*cut), Pose2D{}, standing.config()).min.x(), 1.4, 1e-9);
 }
 
 TEST(TargetTracker, TheGoalIsSectionFivesFormulaInTheSelectionFrame) {

@@ -52,7 +52,9 @@ void ViewpointStack::on_frame(const drivers::StereoFrame& frame) {
   points.reserve(cloud->size());
   for (const auto& p : *cloud) points.emplace_back(p.x, p.y, p.z);
   costmap_.update(points, config_.camera.optical_in_base.translation().cast<float>(), odom, frame.stamp_ns);
-  objects_ = perception::detect_objects(*cloud, config_.detector);
+  // What the camera and the laser could see decides which sizes are lower bounds (issue 13).
+  objects_ = perception::detect_objects(*cloud, config_.detector,
+                                        perception::sensor_view(config_.camera, frame, config_.fusion, config_.laser));
   objects_pose_ = odom;
   tracker_.update(objects_, odom, frame.stamp_ns, base_->odometry().angular_radps);
   if (!first_frame_ns_) first_frame_ns_ = frame.stamp_ns;

@@ -51,6 +51,7 @@ struct TrackerConfig {
   int max_observations = 80;            // observations kept per track, the newest (detections)
   double depth_view_change_rad = 0.45;  // a view this far off the first bearing shows a side (rad)
   double trim_fraction = 0.1;           // each side of the estimate leaves out this share of observations (1)
+  double floor_tolerance_m = 0.05;      // a box whose bottom is this near the floor stands on it (m)
   double still_turn_rate_radps = 0.15;  // detections made turning faster only count while there are < 3 others (rad/s)
 };
 
@@ -68,6 +69,7 @@ struct TrackObservation {
   bool depth_is_lower_bound = false;
   bool cut_side = false;
   bool laser_only = false;
+  bool grounded = false;  // its box reaches down to the floor (within floor_tolerance)
   bool turning = false;  // the robot turned faster than still_turn_rate: the k registered clouds smear
 };
 
@@ -79,6 +81,7 @@ struct Track {
   drivers::TimeNs last_seen_ns = 0;
   bool confirmed = false;
   bool seen_whole = false;     // some observation was not cut by the view's side
+  bool grounded = false;       // some observation stood on the floor (seen or completed down to it)
   bool seen_by_camera = false; // some observation had camera points (its height is measured)
   int still_detections = 0;    // detections made while not turning
 };

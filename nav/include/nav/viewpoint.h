@@ -68,7 +68,8 @@ drivers::Pose2D viewpoint_goal(const perception::DetectedObject& object, const d
 
 // Tracked objects (issue 13). A track qualifies when it is confirmed, was
 // seen by the camera (a laser-only track has no height), was once seen whole
-// (not cut by the view's side: a corner of a big table is not an object),
+// (not cut by the view's side: a corner of a big table is not an object) or
+// stands on the floor,
 // its estimate in the robot's frame fits [min_size, max_size] and it is
 // within max_distance of the robot.
 bool track_fits(const Track& track, const drivers::Pose2D& robot, const TrackerConfig& tracker,
