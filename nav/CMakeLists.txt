@@ -9,6 +9,8 @@ add_library(nodsim_nav
   src/footprint_sweep.cpp
   src/area_of_interest.cpp
   src/local_costmap.cpp
+  src/local_costmap_update.cpp
+  src/sensor_view.cpp
   src/grid_planner.cpp
   src/dwa_planner.cpp
   src/viewpoint.cpp)

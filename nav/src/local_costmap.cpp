@@ -10,7 +10,6 @@ namespace nav {
 namespace {
 
 constexpr double kBigDist2 = 1e12;  // "no obstacle" in the distance transform (cells^2)
-constexpr double kEdgeEps = 1e-9;   // a footprint edge on a cell border does not cover the cell (m)
 
 bool point_in_polygon(const Eigen::Vector2d* poly, std::size_t n, double x, double y) {
   bool inside = false;
@@ -52,19 +51,6 @@ bool segment_hits_box(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double
     }
   }
   return true;
-}
-
-// Largest t in [0, 1] with a + t (b - a) inside the box (a must be inside).
-double exit_parameter(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double x0, double x1, double y0,
-                      double y1) {
-  double t = 1.0;
-  const double dx = b.x() - a.x();
-  const double dy = b.y() - a.y();
-  if (dx > 0.0) t = std::min(t, (x1 - a.x()) / dx);
-  if (dx < 0.0) t = std::min(t, (x0 - a.x()) / dx);
-  if (dy > 0.0) t = std::min(t, (y1 - a.y()) / dy);
-  if (dy < 0.0) t = std::min(t, (y0 - a.y()) / dy);
-  return std::max(0.0, t);
 }
 
 double segment_distance(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& p) {
@@ -147,6 +133,7 @@ void validate(const LocalCostmapConfig& c) {
   if (!(c.obstacle_range_m >= 0.0) || !(c.raytrace_range_m >= 0.0)) fail("negative range");
   if (!(c.observation_persistence_s >= 0.0) || !(c.update_period_s >= 0.0)) fail("negative time");
   if (!(c.inflation_radius_m >= 0.0) || !(c.cost_scaling_factor >= 0.0)) fail("negative inflation parameter");
+  if (!(c.clearing_height_tolerance_m >= 0.0)) fail("negative clearing height tolerance");
   if (c.layers.empty()) fail("no footprint layers");
   for (std::size_t i = 0; i < c.layers.size(); ++i) {
     const FootprintLayer& l = c.layers[i];
@@ -168,7 +155,8 @@ std::vector<FootprintLayer> pioneer_footprint_layers() {
 
 LocalCostmapConfig load_local_costmap_config(const config::YamlNode& node) {
   node.allow_only({"width", "height", "resolution", "obstacle_range", "raytrace_range", "observation_persistence",
-                   "update_period", "inflation_radius", "cost_scaling_factor", "footprint_clearing", "layers"});
+                   "update_period", "inflation_radius", "cost_scaling_factor", "footprint_clearing",
+                   "clearing_height_tolerance", "layers"});
   LocalCostmapConfig c;
   c.width_m = node.number_or("width", c.width_m, 0.5, 100.0, "m");
   c.height_m = node.number_or("height", c.height_m, 0.5, 100.0, "m");
@@ -180,6 +168,8 @@ LocalCostmapConfig load_local_costmap_config(const config::YamlNode& node) {
   c.inflation_radius_m = node.number_or("inflation_radius", c.inflation_radius_m, 0.0, 5.0, "m");
   c.cost_scaling_factor = node.number_or("cost_scaling_factor", c.cost_scaling_factor, 0.0, 1000.0, "1/m");
   c.footprint_clearing = node.boolean_or("footprint_clearing", c.footprint_clearing);
+  c.clearing_height_tolerance_m =
+      node.number_or("clearing_height_tolerance", c.clearing_height_tolerance_m, 0.0, 1.0, "m");
   if (const auto layers = node.optional("layers")) {
     if (layers->size() == 0) layers->fail("at least one layer");
     c.layers.clear();
@@ -216,6 +206,8 @@ LocalCostmap::LocalCostmap(LocalCostmapConfig config) : config_(std::move(config
   for (const FootprintLayer& band : config_.layers) {
     Layer l;
     l.last_seen.assign(cells, kNever);
+    l.z_lo.assign(cells, 0.0f);
+    l.z_hi.assign(cells, 0.0f);
     l.cost.assign(cells, kCostFree);
     l.dist2_cells.assign(cells, static_cast<float>(kBigDist2));
     l.ray_end.assign(cells, 0);
@@ -253,7 +245,7 @@ LocalCostmap::LocalCostmap(LocalCostmapConfig config) : config_(std::move(config
     layers_.push_back(std::move(l));
   }
   combined_.assign(cells, kCostFree);
-  shift_buffer_.resize(cells);
+  ray_bins_.assign(cells, 0);
 }
 
 double LocalCostmap::origin_x_m() const { return static_cast<double>(origin_cx_) * config_.resolution_m; }
@@ -309,54 +301,6 @@ void LocalCostmap::recenter(const drivers::Pose2D& odom_pose) {
   recompute_costs();
 }
 
-// costmap_2d's updateOrigin: whole-cell shift, the overlap kept.
-void LocalCostmap::shift_to(std::int64_t origin_cx, std::int64_t origin_cy) {
-  const std::int64_t dx = origin_cx - origin_cx_;
-  const std::int64_t dy = origin_cy - origin_cy_;
-  origin_cx_ = origin_cx;
-  origin_cy_ = origin_cy;
-  for (Layer& l : layers_) {
-    std::fill(shift_buffer_.begin(), shift_buffer_.end(), kNever);
-    // New cell (x, y) was old cell (x + dx, y + dy).
-    const std::int64_t x_lo = std::max<std::int64_t>(0, -dx);
-    const std::int64_t x_hi = std::min<std::int64_t>(size_x_, size_x_ - dx);
-    const std::int64_t y_lo = std::max<std::int64_t>(0, -dy);
-    const std::int64_t y_hi = std::min<std::int64_t>(size_y_, size_y_ - dy);
-    for (std::int64_t y = y_lo; y < y_hi; ++y) {
-      for (std::int64_t x = x_lo; x < x_hi; ++x) {
-        shift_buffer_[index(static_cast<int>(x), static_cast<int>(y))] =
-            l.last_seen[index(static_cast<int>(x + dx), static_cast<int>(y + dy))];
-      }
-    }
-    l.last_seen.swap(shift_buffer_);
-  }
-}
-
-void LocalCostmap::clear_ray(Layer* layer, int x0, int y0, int x1, int y1) {
-  // Bresenham from the sensor's cell up to, not including, the end cell
-  // (costmap_2d's raytraceLine with ClearCell).
-  const int dx = std::abs(x1 - x0);
-  const int dy = std::abs(y1 - y0);
-  const int sx = x0 < x1 ? 1 : -1;
-  const int sy = y0 < y1 ? 1 : -1;
-  int err = dx - dy;
-  int x = x0;
-  int y = y0;
-  drivers::TimeNs* cells = layer->last_seen.data();
-  while (x != x1 || y != y1) {
-    cells[index(x, y)] = kNever;
-    const int e2 = 2 * err;
-    if (e2 > -dy) {
-      err -= dy;
-      x += sx;
-    }
-    if (e2 < dx) {
-      err += dx;
-      y += sy;
-    }
-  }
-}
-
 void LocalCostmap::clear_footprint(Layer* layer, const FootprintLayer& band, const drivers::Pose2D& pose) {
   const std::vector<Eigen::Vector2d> poly = transform_polygon(band.footprint, pose);
   const double res = config_.resolution_m;
@@ -375,110 +319,6 @@ void LocalCostmap::clear_footprint(Layer* layer, const FootprintLayer& band, con
     for (int ix = ix0; ix <= ix1; ++ix) {
       const Eigen::Vector2d c = cell_center(ix, iy);
       if (point_in_polygon(poly, c.x(), c.y())) layer->last_seen[index(ix, iy)] = kNever;
-    }
-  }
-}
-
-void LocalCostmap::update(const std::vector<Eigen::Vector3f>& points_base, const Eigen::Vector3f& sensor_origin_base,
-                          const drivers::Pose2D& odom_pose, drivers::TimeNs stamp_ns) {
-  const double res = config_.resolution_m;
-  {
-    const auto cx = static_cast<std::int64_t>(std::floor(odom_pose.x_m / res)) - size_x_ / 2;
-    const auto cy = static_cast<std::int64_t>(std::floor(odom_pose.y_m / res)) - size_y_ / 2;
-    if (cx != origin_cx_ || cy != origin_cy_) shift_to(cx, cy);
-  }
-
-  // Short-term memory (section 4): forget what was not seen for too long.
-  const drivers::TimeNs keep_after = stamp_ns - drivers::seconds_to_ns(config_.observation_persistence_s);
-  for (Layer& l : layers_) {
-    for (drivers::TimeNs& t : l.last_seen) {
-      if (t < keep_after) t = kNever;  // kNever is below anything
-    }
-  }
-
-  int origin_ix = 0;
-  int origin_iy = 0;
-  mark_and_collect_rays(points_base, sensor_origin_base, odom_pose, &origin_ix, &origin_iy);
-
-  // Clear first, then mark (costmap_2d's updateBounds order), so that a ray
-  // passing through an obstacle seen in the same cloud does not erase it.
-  for (Layer& layer : layers_) {
-    for (const std::int32_t e : layer.ray_ends) {
-      clear_ray(&layer, origin_ix, origin_iy, e % size_x_, e / size_x_);
-      layer.ray_end[static_cast<std::size_t>(e)] = 0;
-    }
-    layer.ray_ends.clear();
-  }
-  for (const auto& [li, cell] : marks_) layers_[li].last_seen[static_cast<std::size_t>(cell)] = stamp_ns;
-  if (config_.footprint_clearing) {
-    for (std::size_t li = 0; li < layers_.size(); ++li) clear_footprint(&layers_[li], config_.layers[li], odom_pose);
-  }
-  recompute_costs();
-  last_update_ns_ = stamp_ns;
-}
-
-void LocalCostmap::mark_and_collect_rays(const std::vector<Eigen::Vector3f>& points_base,
-                                         const Eigen::Vector3f& sensor_origin_base, const drivers::Pose2D& odom_pose,
-                                         int* origin_ix, int* origin_iy) {
-  const double res = config_.resolution_m;
-  const drivers::CachedPose2D base_in_odom(odom_pose);
-  const double ox = static_cast<double>(sensor_origin_base.x());
-  const double oy = static_cast<double>(sensor_origin_base.y());
-  const double oz = static_cast<double>(sensor_origin_base.z());
-  // The rays start at the sensor's place on the plane; its height only
-  // enters the range.
-  const Eigen::Vector2d origin = base_in_odom.apply({ox, oy});
-  const bool can_clear = world_to_cell(origin.x(), origin.y(), origin_ix, origin_iy);
-  const double wx0 = origin_x_m() + kEdgeEps;
-  const double wx1 = origin_x_m() + size_x_ * res - kEdgeEps;
-  const double wy0 = origin_y_m() + kEdgeEps;
-  const double wy1 = origin_y_m() + size_y_ * res - kEdgeEps;
-  const double obstacle_range2 = config_.obstacle_range_m * config_.obstacle_range_m;
-  const double raytrace_range = config_.raytrace_range_m;
-  marks_.clear();
-
-  for (const Eigen::Vector3f& p : points_base) {
-    const double px = static_cast<double>(p.x());
-    const double py = static_cast<double>(p.y());
-    const double pz = static_cast<double>(p.z());
-    if (!std::isfinite(px) || !std::isfinite(py) || !std::isfinite(pz)) continue;
-    // Section 4: a point counts only where it meets a part of the robot
-    // (floor and overhead points leave at once).
-    bool in_some_band = false;
-    for (const FootprintLayer& band : config_.layers) {
-      in_some_band = in_some_band || (pz >= band.min_height_m && pz < band.max_height_m);
-    }
-    if (!in_some_band) continue;
-    const Eigen::Vector2d w = base_in_odom.apply({px, py});
-    const double r2 = (px - ox) * (px - ox) + (py - oy) * (py - oy) + (pz - oz) * (pz - oz);
-    int ix = -1;
-    int iy = -1;
-    const bool inside = world_to_cell(w.x(), w.y(), &ix, &iy);
-    for (std::size_t li = 0; li < layers_.size(); ++li) {
-      const FootprintLayer& band = config_.layers[li];
-      if (pz < band.min_height_m || pz >= band.max_height_m) continue;
-      Layer& layer = layers_[li];
-      if (inside && r2 <= obstacle_range2) marks_.emplace_back(static_cast<std::uint32_t>(li), static_cast<std::int32_t>(index(ix, iy)));
-      if (!can_clear) continue;
-      // The ray's end: the point, cut at raytrace_range and at the window.
-      int ex = ix;
-      int ey = iy;
-      Eigen::Vector2d end = w;
-      const double len = (end - origin).norm();
-      const bool cut = len > raytrace_range;
-      if (cut) end = origin + (end - origin) * (raytrace_range / len);
-      if (cut || !inside) {
-        if (!(end.x() >= wx0 && end.x() <= wx1 && end.y() >= wy0 && end.y() <= wy1)) {
-          end = origin + (end - origin) * exit_parameter(origin, end, wx0, wx1, wy0, wy1);
-        }
-        if (!world_to_cell(end.x(), end.y(), &ex, &ey)) continue;
-      }
-      // Many points end in the same cell: trace each end cell once.
-      const std::size_t e = index(ex, ey);
-      if (layer.ray_end[e] == 0) {
-        layer.ray_end[e] = 1;
-        layer.ray_ends.push_back(static_cast<std::int32_t>(e));
-      }
     }
   }
 }

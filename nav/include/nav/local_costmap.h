@@ -15,24 +15,49 @@
 // may thus pass under a shelf that only its upper parts would hit.
 //
 // Per update (costmap_2d's order): re-centre the window on the robot
-// (whole-cell shifts, the data kept: the grid is fixed in odom), forget cells
-// older than the observation persistence, clear by 2D ray tracing (Bresenham,
-// costmap_2d's raytraceFreespace) from the sensor origin to every point of a
-// layer, cutting rays at raytrace_range and at the window, mark the cells of
-// the points within obstacle_range with the stamp, clear the cells under the
-// robot's own footprint (costmap_2d's footprint_clearing_enabled), inflate.
+// (whole-cell shifts, the data kept: the grid is fixed in odom), forget the
+// cells older than the observation persistence that some sensor observes now,
+// clear by 2D ray tracing (Bresenham, costmap_2d's raytraceFreespace) from
+// each sensor's origin to every point of its observation, cutting rays at
+// raytrace_range and at the window, mark the cells of the points within
+// obstacle_range with the stamp, clear the cells under the robot's own
+// footprint (costmap_2d's footprint_clearing_enabled), inflate.
+//
+// An update takes one observation per sensor: its points in base_link, its
+// origin (where the rays start) and its view model (nav/sensor_view.h: a
+// planar laser, a camera frustum, or "everything"). The single-cloud update()
+// is one observation that sees everything: the behaviour before views existed.
 //
 // Differences from costmap_2d, on purpose:
 // - Persistence is per cell (the time it was last marked), not per stored
 //   observation: a ray through a cell clears it at once, an unobserved cell
 //   is forgotten observation_persistence after it was last seen.
+// - ... and only where some sensor of the update observes the cell now, at
+//   the heights that marked it (each cell of each layer stores the height
+//   range of its marking points). A cell outside every sensor's current view
+//   keeps its mark for as long as it stays in the window: a box below the
+//   laser plane that has left the camera's view is not forgotten after 5 s
+//   (issue 13, item 3). Paper 2's Table 1 gives the 5 s for what the sensors
+//   see; it says nothing of what they cannot.
+// - Rays clear in 3D: a ray clears a cell of a layer only where it passes at
+//   a height within that cell's marked range +- clearing_height_tolerance (a
+//   level laser ray under a table top leaves the top; a camera ray through
+//   the space where a box was clears it). Rays of a viewed observation are
+//   traced for every point, those below and above every band (floor, ceiling)
+//   too, deduplicated by end cell and 64 height bins of one resolution.
+//   The "everything" view keeps the planar clearing: a ray of a point in a
+//   band clears that band's cells at any height.
+// - A planar laser's point marks its band and every band below it (the laser
+//   sees one height; what is under its return is not observed, so the base
+//   must not drive under it on the laser's word alone): a laser-only obstacle
+//   is checked against the chassis outline, not only the mast's. Those lower
+//   marks store the range [band min, point height], so the laser's own plane
+//   observes and clears them again.
 // - Inflation is per layer, with that layer's inscribed radius (Nav2's
 //   InflationLayer formula); the combined cost is the maximum over layers.
 // - Unknown space is free (costmap_2d's track_unknown_space: false); a query
 //   outside the window returns kCostNoInformation, but a footprint there
 //   covers nothing lethal.
-// - The sensor origin is one point for the whole cloud (the fused cloud of
-//   the paper, section 3.2, has one origin in base_link).
 #include <Eigen/Core>
 #include <cstddef>
 #include <cstdint>
@@ -43,6 +68,7 @@
 #include "config/yaml_node.h"
 #include "drivers/pose2d.h"
 #include "drivers/sim_time.h"
+#include "nav/sensor_view.h"
 
 namespace nav {
 
@@ -74,6 +100,8 @@ struct LocalCostmapConfig {
   double inflation_radius_m = 0.24;        // costs fall to 0 beyond this distance from an obstacle (m), Table 1
   double cost_scaling_factor = 10.0;       // exponential decay rate beyond the inscribed radius (1/m), costmap_2d default
   bool footprint_clearing = true;          // clear the cells under the robot's footprint at each update
+  double clearing_height_tolerance_m = 0.05;  // a ray clears a mark it passes within this of the mark's heights, and a
+                                              // view observes a mark within this of it (m); one resolution
   std::vector<FootprintLayer> layers = pioneer_footprint_layers();  // height bands, at least one
 };
 
@@ -84,6 +112,13 @@ struct LocalCostmapConfig {
 // and replaces the default layers as a whole.
 LocalCostmapConfig load_local_costmap_config(const config::YamlNode& node);
 
+// One sensor's contribution to an update.
+struct CostmapObservation {
+  std::vector<Eigen::Vector3f> points_base;                  // the sensor's points in base_link (m)
+  Eigen::Vector3f origin_base = Eigen::Vector3f::Zero();     // where its rays start, base_link (m)
+  SensorView view;                                           // what it observes now; default: everything
+};
+
 class LocalCostmap {
  public:
   // Throws std::invalid_argument on an inconsistent config (no layers, an
@@ -91,8 +126,15 @@ class LocalCostmap {
   // the base_link origin, non-positive sizes).
   explicit LocalCostmap(LocalCostmapConfig config = {});
 
-  // One observation: the cloud in base_link, the sensor origin in base_link,
-  // the robot's odometry pose and the time of the cloud.
+  // One update from the observations of all sensors at one time: every
+  // observation's rays clear before any marks (costmap_2d's order), each
+  // view decides what its sensor observes for the persistence. No
+  // observations: nothing is observed, nothing forgotten.
+  void update(const std::vector<CostmapObservation>& observations, const drivers::Pose2D& odom_pose,
+              drivers::TimeNs stamp_ns);
+  // One cloud that sees everything (the behaviour before views): the cloud in
+  // base_link, the sensor origin in base_link, the robot's odometry pose and
+  // the time of the cloud.
   void update(const std::vector<Eigen::Vector3f>& points_base, const Eigen::Vector3f& sensor_origin_base,
               const drivers::Pose2D& odom_pose, drivers::TimeNs stamp_ns);
   // True when update_period has passed since the last update (or there was none).
@@ -147,14 +189,23 @@ class LocalCostmap {
   double obstacle_distance_m(std::size_t layer, int ix, int iy) const;
   // When the cell was last marked; kNever when it is not an obstacle.
   drivers::TimeNs last_seen_ns(std::size_t layer, int ix, int iy) const { return layers_.at(layer).last_seen[index(ix, iy)]; }
+  // The base_link heights of the points that marked the cell at its last
+  // update of marks (m); meaningless where the cell is not an obstacle.
+  std::pair<float, float> marked_heights_m(std::size_t layer, int ix, int iy) const {
+    const Layer& l = layers_.at(layer);
+    return {l.z_lo[index(ix, iy)], l.z_hi[index(ix, iy)]};
+  }
   drivers::TimeNs last_update_ns() const { return last_update_ns_; }
   const LocalCostmapConfig& config() const { return config_; }
 
   static constexpr drivers::TimeNs kNever = std::numeric_limits<drivers::TimeNs>::min();
+  static constexpr int kRayHeightBins = 64;         // per end cell, one resolution each
+  static constexpr double kRayHeightBinsFrom_m = -0.4;  // the lowest bin's lower edge (m, base_link)
 
  private:
   struct Layer {
     std::vector<drivers::TimeNs> last_seen;  // mark stamp per cell; kNever = free
+    std::vector<float> z_lo, z_hi;           // heights of the marking points per cell (m, base_link)
     std::vector<std::uint8_t> cost;          // inflated cost per cell
     std::vector<float> dist2_cells;          // squared distance to the nearest lethal cell centre (cells^2)
     std::vector<std::uint8_t> cost_by_dist2; // inflation cost by integer squared cell distance
@@ -166,19 +217,54 @@ class LocalCostmap {
     std::vector<Eigen::Vector2d> miter;  // per footprint vertex: its offset for a padding of 1 m
   };
 
+  // One observation, borrowed: the wrapper's cloud is not copied.
+  struct ObservationRef {
+    const Eigen::Vector3f* points = nullptr;
+    std::size_t count = 0;
+    Eigen::Vector3f origin_base = Eigen::Vector3f::Zero();
+    const SensorView* view = nullptr;
+  };
+  // A clearing ray of a viewed observation: its end cell and height there.
+  struct HeightRay {
+    std::int32_t end_cell = 0;
+    float end_z = 0.0f;  // (m, base_link)
+    Eigen::Vector2d end_xy = Eigen::Vector2d::Zero();  // odom, after the cuts (m)
+  };
+  // A deferred mark: the cell of a layer and the heights of its point.
+  struct Mark {
+    std::uint32_t layer = 0;
+    std::int32_t cell = 0;
+    float z_lo = 0.0f;
+    float z_hi = 0.0f;
+  };
+
+  void update_from(const ObservationRef* observations, std::size_t count, const drivers::Pose2D& odom_pose,
+                   drivers::TimeNs stamp_ns);
   void shift_to(std::int64_t origin_cx, std::int64_t origin_cy);
+  // Forgets the marks older than keep_after that some view observes now.
+  void forget_observed(const ObservationRef* observations, std::size_t count, const drivers::Pose2D& odom_pose,
+                       drivers::TimeNs keep_after);
   void recompute_costs();
   void inflate(Layer* layer);
-  // One cloud's marks (into marks_) and its rays' end cells (into each
-  // layer's ray_ends); the sensor's cell into origin_ix, origin_iy when it
-  // is inside the window (else no rays).
-  void mark_and_collect_rays(const std::vector<Eigen::Vector3f>& points_base, const Eigen::Vector3f& sensor_origin_base,
-                             const drivers::Pose2D& odom_pose, int* origin_ix, int* origin_iy);
+  // An "everything" cloud's marks (into marks_) and its rays' end cells
+  // (into each layer's ray_ends), then its planar clearing; the sensor's cell
+  // into origin_ix, origin_iy when it is inside the window (else no rays).
+  void mark_and_clear_planar(const ObservationRef& obs, const drivers::Pose2D& odom_pose);
+  // A viewed observation's marks (into marks_; a laser's also into the
+  // bands below) and its height-aware clearing.
+  void mark_and_clear_viewed(const ObservationRef& obs, const drivers::Pose2D& odom_pose);
+  // The marks of a point at height z in `cell`: its band, and for a laser
+  // point the bands below it too.
+  void mark_point(std::int32_t cell, float z, bool laser);
+  // Bresenham from the sensor's cell (x0, y0) to the ray's end cell, clearing
+  // the marks of every layer the ray passes within their heights.
+  void clear_height_ray(const Eigen::Vector2d& origin, float origin_z, int x0, int y0, const HeightRay& ray);
   void clear_ray(Layer* layer, int x0, int y0, int x1, int y1);
   bool polygon_hits_lethal(const Layer& layer, const Eigen::Vector2d* polygon, std::size_t n) const;
   int quick_collision_test(const Layer& layer, std::ptrdiff_t cell, double padding_m) const;
   bool exact_collision_test(std::size_t layer, const drivers::Pose2D& pose, double padding_m) const;
   std::ptrdiff_t cell_of(double x_m, double y_m) const;  // index, or -1 outside
+  static constexpr double kEdgeEps = 1e-9;  // a footprint edge on a cell border does not cover the cell (m)
   void clear_footprint(Layer* layer, const FootprintLayer& band, const drivers::Pose2D& pose);
 
   LocalCostmapConfig config_;
@@ -190,8 +276,9 @@ class LocalCostmap {
   std::vector<Layer> layers_;
   std::vector<std::uint8_t> combined_;
   // Scratch, kept to avoid allocations per update.
-  std::vector<drivers::TimeNs> shift_buffer_;
-  std::vector<std::pair<std::uint32_t, std::int32_t>> marks_;  // (layer, cell)
+  std::vector<Mark> marks_;
+  std::vector<std::uint64_t> ray_bins_;  // per cell: the height bins of this observation's rays ending there
+  std::vector<HeightRay> height_rays_;
   std::vector<double> edt_f_, edt_d_, edt_z_, edt_col_;
   std::vector<int> edt_v_;
 };
