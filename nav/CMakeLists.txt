@@ -27,6 +27,7 @@ nodsim_gtest(nav_test
     test/reactive_config_test.cpp
     test/area_of_interest_test.cpp
     test/local_costmap_test.cpp
+    test/local_costmap_views_test.cpp
     test/grid_planner_test.cpp
     test/dwa_planner_test.cpp
     test/viewpoint_test.cpp
