@@ -1,5 +1,6 @@
 #include "stack/viewpoint_stack.h"
 
+#include "costmap_observations.h"
 #include "nav/area_of_interest.h"
 
 namespace stack {
@@ -40,12 +41,10 @@ void ViewpointStack::on_frame(const drivers::StereoFrame& frame) {
   // registration's voxel size: the full cloud holds k stereo frames, and
   // clustering it point by point would cost seconds per cycle.
   const perception::Cloud::Ptr cloud = fusion_.downsample(fusion_.cycle(frame, scans_, odom));
+  // Per sensor, with what each observes (issue 13, item 3).
+  costmap_.update(costmap_observations(*cloud, frame, scans_, config_), odom, frame.stamp_ns);
   scans_.clear();
   ++cycles_;
-  std::vector<Eigen::Vector3f> points;
-  points.reserve(cloud->size());
-  for (const auto& p : *cloud) points.emplace_back(p.x, p.y, p.z);
-  costmap_.update(points, config_.camera.optical_in_base.translation().cast<float>(), odom, frame.stamp_ns);
   objects_ = perception::detect_objects(*cloud, config_.detector);
   objects_pose_ = odom;
   if (config_.goal || state_ == State::kReached || state_ == State::kUnreachable) return;

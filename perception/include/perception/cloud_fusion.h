@@ -36,6 +36,11 @@ namespace perception {
 
 using Cloud = pcl::PointCloud<pcl::PointXYZRGB>;
 
+// True for the laser's points of a fused cloud: they carry one colour,
+// (255, 96, 0) (cloud_fusion.cpp's kLaserR/G/B). Costmap branch's stand-in
+// for the perception helper's declaration of the same function.
+inline bool is_laser_point(const pcl::PointXYZRGB& p) { return p.r == 255 && p.g == 96 && p.b == 0; }
+
 // The Pioneer's left camera optical frame (z forward, x right, y down) in
 // base_link: URDF link stereo_left (x forward, y left, z up) at
 // (-0.01, 0.06, 0.522) with x_opt = -y_link, y_opt = -z_link, z_opt = x_link.
