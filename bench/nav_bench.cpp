@@ -4,6 +4,7 @@
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <vector>
@@ -83,6 +84,70 @@ void BM_LocalCostmapUpdateMoving(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_LocalCostmapUpdateMoving)->Unit(benchmark::kMicrosecond);
+
+// The same room seen the way the viewpoint stack sees it (issue 13, item 3):
+// the cloud as the camera's observation with the Pioneer's frustum, plus a
+// level laser's returns (181 beams x 5 accumulated scans on the walls and the
+// boxes at 0.357 m) with the scanner's fan. The wrapper benches above are the
+// baseline: one observation that sees everything, the old costmap.
+std::vector<nav::CostmapObservation> viewed_observations() {
+  std::vector<nav::CostmapObservation> obs(2);
+  const std::vector<Eigen::Vector3f> room = cluttered_cloud();
+  for (int scan = 0; scan < 5; ++scan) {
+    for (int beam = 0; beam < 181; ++beam) {
+      const double a = (beam - 90) * std::numbers::pi / 180.0 + 0.001 * scan;
+      const double c = std::cos(a);
+      const double s = std::sin(a);
+      // The nearer of the far wall and the side walls.
+      double r = 8.0;
+      if (c > 1e-6) r = std::min(r, (4.6 - 0.12) / c);
+      if (std::fabs(s) > 1e-6) r = std::min(r, 2.8 / std::fabs(s));
+      obs[0].points_base.emplace_back(static_cast<float>(0.12 + r * c), static_cast<float>(r * s), 0.357f);
+    }
+  }
+  obs[0].origin_base = Eigen::Vector3f(0.12f, 0.0f, 0.357f);
+  obs[0].view = nav::SensorView::planar_laser(nav::PlanarLaserView{});
+  obs[1].points_base = room;
+  obs[1].origin_base = Eigen::Vector3f(-0.01f, 0.06f, 0.522f);
+  nav::CameraView camera;
+  camera.optical_in_base.linear() << 0, 0, 1, -1, 0, 0, 0, -1, 0;
+  camera.optical_in_base.translation() = Eigen::Vector3d(-0.01, 0.06, 0.522);
+  obs[1].view = nav::SensorView::camera(camera);
+  return obs;
+}
+
+// The old path with the same points: laser and camera in one cloud.
+void BM_LocalCostmapUpdateOldSamePoints(benchmark::State& state) {
+  const std::vector<nav::CostmapObservation> obs = viewed_observations();
+  std::vector<Eigen::Vector3f> cloud = obs[0].points_base;
+  cloud.insert(cloud.end(), obs[1].points_base.begin(), obs[1].points_base.end());
+  nav::LocalCostmap map;
+  drivers::TimeNs now = 0;
+  double x = 0.0;
+  for (auto _ : state) {
+    now += 200 * drivers::kNsPerMillisecond;
+    x += 0.04;
+    map.update(cloud, obs[1].origin_base, {x, 0.02 * x, 0.1}, now);
+    benchmark::DoNotOptimize(map.combined_costs().data());
+  }
+  state.counters["points"] = static_cast<double>(cloud.size());
+}
+BENCHMARK(BM_LocalCostmapUpdateOldSamePoints)->Unit(benchmark::kMicrosecond);
+
+void BM_LocalCostmapUpdateViews(benchmark::State& state) {
+  const std::vector<nav::CostmapObservation> obs = viewed_observations();
+  nav::LocalCostmap map;
+  drivers::TimeNs now = 0;
+  double x = 0.0;
+  for (auto _ : state) {
+    now += 200 * drivers::kNsPerMillisecond;
+    x += 0.04;
+    map.update(obs, {x, 0.02 * x, 0.1}, now);
+    benchmark::DoNotOptimize(map.combined_costs().data());
+  }
+  state.counters["points"] = static_cast<double>(obs[0].points_base.size() + obs[1].points_base.size());
+}
+BENCHMARK(BM_LocalCostmapUpdateViews)->Unit(benchmark::kMicrosecond);
 
 nav::LocalCostmap bench_costmap() {
   nav::LocalCostmap map;

@@ -133,7 +133,7 @@ void validate(const LocalCostmapConfig& c) {
   if (!(c.obstacle_range_m >= 0.0) || !(c.raytrace_range_m >= 0.0)) fail("negative range");
   if (!(c.observation_persistence_s >= 0.0) || !(c.update_period_s >= 0.0)) fail("negative time");
   if (!(c.inflation_radius_m >= 0.0) || !(c.cost_scaling_factor >= 0.0)) fail("negative inflation parameter");
-  if (!(c.clearing_height_tolerance_m >= 0.0)) fail("negative clearing height tolerance");
+  if (!(c.clearing_height_tolerance_m >= 0.0) || !(c.view_height_tolerance_m >= 0.0)) fail("negative height tolerance");
   if (c.layers.empty()) fail("no footprint layers");
   for (std::size_t i = 0; i < c.layers.size(); ++i) {
     const FootprintLayer& l = c.layers[i];
@@ -156,7 +156,7 @@ std::vector<FootprintLayer> pioneer_footprint_layers() {
 LocalCostmapConfig load_local_costmap_config(const config::YamlNode& node) {
   node.allow_only({"width", "height", "resolution", "obstacle_range", "raytrace_range", "observation_persistence",
                    "update_period", "inflation_radius", "cost_scaling_factor", "footprint_clearing",
-                   "clearing_height_tolerance", "layers"});
+                   "clearing_height_tolerance", "view_height_tolerance", "layers"});
   LocalCostmapConfig c;
   c.width_m = node.number_or("width", c.width_m, 0.5, 100.0, "m");
   c.height_m = node.number_or("height", c.height_m, 0.5, 100.0, "m");
@@ -170,6 +170,7 @@ LocalCostmapConfig load_local_costmap_config(const config::YamlNode& node) {
   c.footprint_clearing = node.boolean_or("footprint_clearing", c.footprint_clearing);
   c.clearing_height_tolerance_m =
       node.number_or("clearing_height_tolerance", c.clearing_height_tolerance_m, 0.0, 1.0, "m");
+  c.view_height_tolerance_m = node.number_or("view_height_tolerance", c.view_height_tolerance_m, 0.0, 1.0, "m");
   if (const auto layers = node.optional("layers")) {
     if (layers->size() == 0) layers->fail("at least one layer");
     c.layers.clear();
@@ -246,19 +247,11 @@ LocalCostmap::LocalCostmap(LocalCostmapConfig config) : config_(std::move(config
   }
   combined_.assign(cells, kCostFree);
   ray_bins_.assign(cells, 0);
+  marked_any_.assign(cells, 0);
 }
 
 double LocalCostmap::origin_x_m() const { return static_cast<double>(origin_cx_) * config_.resolution_m; }
 double LocalCostmap::origin_y_m() const { return static_cast<double>(origin_cy_) * config_.resolution_m; }
-
-bool LocalCostmap::world_to_cell(double x_m, double y_m, int* ix, int* iy) const {
-  const double gx = std::floor(x_m / config_.resolution_m) - static_cast<double>(origin_cx_);
-  const double gy = std::floor(y_m / config_.resolution_m) - static_cast<double>(origin_cy_);
-  if (!(gx >= 0.0 && gy >= 0.0 && gx < size_x_ && gy < size_y_)) return false;
-  *ix = static_cast<int>(gx);
-  *iy = static_cast<int>(gy);
-  return true;
-}
 
 Eigen::Vector2d LocalCostmap::cell_center(int ix, int iy) const {
   return {(static_cast<double>(origin_cx_ + ix) + 0.5) * config_.resolution_m,

@@ -10,6 +10,10 @@
 namespace nav {
 namespace {
 
+// Heights are stored as float and voxel means are rounded: a level laser's
+// ray and its own returns may differ by this much (m).
+constexpr double kHeightRoundingM = 1e-3;
+
 // Largest t in [0, 1] with a + t (b - a) inside the box (a must be inside).
 double exit_parameter(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double x0, double x1, double y0,
                       double y1) {
@@ -129,6 +133,12 @@ void LocalCostmap::update_from(const ObservationRef* observations, std::size_t c
   // Clear first, then mark (costmap_2d's updateBounds order), so that a ray
   // passing through an obstacle seen in the same update does not erase it.
   marks_.clear();
+  // Which cells hold a mark of any layer before the clearing (clearing only
+  // removes marks, so this stays a superset while the rays run).
+  std::fill(marked_any_.begin(), marked_any_.end(), 0);
+  for (const Layer& l : layers_) {
+    for (std::size_t i = 0; i < marked_any_.size(); ++i) marked_any_[i] |= static_cast<std::uint8_t>(l.last_seen[i] != kNever);
+  }
   for (std::size_t k = 0; k < count; ++k) {
     if (observations[k].view->kind() == SensorView::Kind::kEverything) {
       mark_and_clear_planar(observations[k], odom_pose);
@@ -171,7 +181,7 @@ void LocalCostmap::forget_observed(const ObservationRef* observations, std::size
   }
   if (count == 0) return;
   const drivers::CachedPose2D odom_to_base(drivers::inverse(odom_pose));
-  const double tol = config_.clearing_height_tolerance_m;
+  const double tol = config_.view_height_tolerance_m;
   for (Layer& l : layers_) {
     for (int iy = 0; iy < size_y_; ++iy) {
       for (int ix = 0; ix < size_x_; ++ix) {
@@ -304,9 +314,22 @@ void LocalCostmap::mark_and_clear_viewed(const ObservationRef& obs, const driver
     int iy = -1;
     const bool inside = world_to_cell(w.x(), w.y(), &ix, &iy);
     const double r2 = (px - ox) * (px - ox) + (py - oy) * (py - oy) + (pz - oz) * (pz - oz);
+    // The layers the point's ray may clear: its band's (as in the planar
+    // case), and for a laser point the bands below, which it marks too.
+    std::uint32_t layers = 0;
+    bool in_some_band = false;
+    for (const FootprintLayer& band : config_.layers) in_some_band = in_some_band || (pz >= band.min_height_m && pz < band.max_height_m);
+    for (std::size_t li = 0; li < config_.layers.size() && li < 32; ++li) {
+      const FootprintLayer& band = config_.layers[li];
+      if ((pz >= band.min_height_m && pz < band.max_height_m) || (laser && band.max_height_m <= pz)) layers |= 1u << li;
+    }
+    // Section 4: only what meets a part of the robot marks, and (as in the
+    // planar case) clears: rays to the floor and the ceiling would clear
+    // low objects the camera sees past, but the accumulated cloud holds
+    // points seen from the last k poses, and rays from here to them crossed
+    // a closed ring of boxes until the robot found a way in.
+    if (!in_some_band) continue;
     if (inside && r2 <= obstacle_range2) mark_point(static_cast<std::int32_t>(index(ix, iy)), p.z(), laser);
-    // Every point's ray clears, the floor's and the ceiling's too: in 3D,
-    // it passes through the bands on its way.
     if (!can_clear) continue;
     int ex = ix;
     int ey = iy;
@@ -323,7 +346,7 @@ void LocalCostmap::mark_and_clear_viewed(const ObservationRef& obs, const driver
     const std::uint64_t bit = std::uint64_t{1} << bin;
     if ((ray_bins_[e] & bit) == 0) {
       ray_bins_[e] |= bit;
-      height_rays_.push_back({static_cast<std::int32_t>(e), end_z, end});
+      height_rays_.push_back({static_cast<std::int32_t>(e), end_z, end, layers});
     }
   }
   for (const HeightRay& ray : height_rays_) {
@@ -333,9 +356,6 @@ void LocalCostmap::mark_and_clear_viewed(const ObservationRef& obs, const driver
 }
 
 void LocalCostmap::mark_point(std::int32_t cell, float z, bool laser) {
-  bool in_some_band = false;
-  for (const FootprintLayer& band : config_.layers) in_some_band = in_some_band || (z >= band.min_height_m && z < band.max_height_m);
-  if (!in_some_band) return;  // section 4: only what meets a part of the robot
   for (std::size_t li = 0; li < layers_.size(); ++li) {
     const FootprintLayer& band = config_.layers[li];
     if (z >= band.min_height_m && z < band.max_height_m) {
@@ -362,7 +382,7 @@ void LocalCostmap::clear_height_ray(const Eigen::Vector2d& origin, float origin_
   const double c0_major = (static_cast<double>(x_major ? origin_cx_ : origin_cy_) + 0.5) * res;
   const double dz = static_cast<double>(ray.end_z) - static_cast<double>(origin_z);
   const double inv = std::fabs(d_major) > 1e-12 ? 1.0 / d_major : 0.0;
-  const double tol = config_.clearing_height_tolerance_m + 0.5 * std::fabs(dz) * res * std::fabs(inv);
+  const double tol = config_.clearing_height_tolerance_m + kHeightRoundingM + 0.5 * std::fabs(dz) * res * std::fabs(inv);
   // Bresenham from the sensor's cell up to, not including, the end cell.
   const int adx = std::abs(x1 - x0);
   const int ady = std::abs(y1 - y0);
@@ -371,14 +391,19 @@ void LocalCostmap::clear_height_ray(const Eigen::Vector2d& origin, float origin_
   int err = adx - ady;
   int x = x0;
   int y = y0;
+  const std::uint8_t* marked = marked_any_.data();
   while (x != x1 || y != y1) {
-    const double c_major = c0_major + static_cast<double>(x_major ? x : y) * res;
-    const double t = inv != 0.0 ? std::clamp((c_major - o_major) * inv, 0.0, 1.0) : 1.0;
-    const double h = static_cast<double>(origin_z) + dz * t;
     const std::size_t i = index(x, y);
-    for (Layer& l : layers_) {
-      if (l.last_seen[i] != kNever && h >= static_cast<double>(l.z_lo[i]) - tol && h <= static_cast<double>(l.z_hi[i]) + tol) {
-        l.last_seen[i] = kNever;
+    if (marked[i] != 0) {  // most cells are free: the height only where a mark is
+      const double c_major = c0_major + static_cast<double>(x_major ? x : y) * res;
+      const double t = inv != 0.0 ? std::clamp((c_major - o_major) * inv, 0.0, 1.0) : 1.0;
+      const double h = static_cast<double>(origin_z) + dz * t;
+      for (std::size_t li = 0; li < layers_.size(); ++li) {
+        Layer& l = layers_[li];
+        if ((ray.layers >> li & 1u) != 0 && l.last_seen[i] != kNever && h >= static_cast<double>(l.z_lo[i]) - tol &&
+            h <= static_cast<double>(l.z_hi[i]) + tol) {
+          l.last_seen[i] = kNever;
+        }
       }
     }
     const int e2 = 2 * err;

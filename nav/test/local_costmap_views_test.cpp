@@ -173,33 +173,36 @@ TEST(LocalCostmapViews, ALevelLaserRayUnderATableTopLeavesIt) {
   views_old_update(&old, laser, {}, seconds_to_ns(0.2));
   EXPECT_EQ(map.layer_cost_at(1, 2.225, 0.025), kCostLethal);
   EXPECT_EQ(old.layer_cost_at(1, 2.225, 0.025), kCostFree);  // the old failure: the top erased
-  // A camera ray through the top's height (to a wall point behind it at
-  // that height) clears it.
+  // A camera ray over the top (to a wall point behind at the top's height:
+  // it passes the top at 0.48 m) leaves it; one through the top's height (to
+  // a wall point at 0.393 m) clears it.
   map.update({views_camera_obs(views_face(4.0, 0.0, 0.05, 0.45, 0.45))}, {}, seconds_to_ns(0.4));
+  EXPECT_TRUE(views_marked(map, 1, 2.225, 0.025));
+  map.update({views_camera_obs(views_face(4.0, 0.0, 0.05, 0.393, 0.393))}, {}, seconds_to_ns(0.6));
   EXPECT_FALSE(views_marked(map, 1, 2.225, 0.025));
   EXPECT_TRUE(views_marked(map, 1, 2.225, 0.275));  // off those rays
 }
 
+// A camera ray grazing over a box's top (to a wall point at 0.70 m behind it,
+// passing the box at 0.61 m) leaves the box: only a ray through the marked
+// heights clears. (Grown by 5 cm, such rays opened a ring of 0.6 m boxes.)
+TEST(LocalCostmapViews, ARayGrazingOverATopLeavesIt) {
+  LocalCostmap map = views_map();
+  map.update({views_camera_obs(views_face(2.0, -0.1, 0.1, 0.30, 0.59))}, {}, 0);
+  map.update({views_camera_obs(views_face(4.0, -0.1, 0.1, 0.70, 0.70))}, {}, seconds_to_ns(0.2));
+  EXPECT_TRUE(views_marked(map, 1, 2.0, 0.0));
+}
+
 // Item 3. A low box seen from 3 m has moved away: the camera's rays to the
-// floor behind its place pass through its heights and clear it; a ray over it
-// (the laser's) does not.
+// foot of a wall behind its place (0.035 m high at 4.5 m) pass through its
+// heights and clear it; a ray over it (the laser's) does not.
 TEST(LocalCostmapViews, ACameraRayThroughAMovedBoxClearsIt) {
   LocalCostmap map = views_map();
   map.update({views_camera_obs(views_face(3.0, -0.1, 0.1, 0.13, 0.2))}, {}, 0);
   map.update({views_laser_obs(views_laser_line(4.5, -1.0, 1.0))}, {}, seconds_to_ns(0.2));
-  ASSERT_EQ(map.layer_cost_at(0, 3.025, 0.025), kCostLethal);
-  std::vector<Eigen::Vector3f> floor;
-  for (double x = 4.0; x <= 4.5 + 1e-9; x += 0.05) {
-    for (const auto& p : views_face(x, -0.2, 0.2, 0.0, 0.0)) floor.push_back(p);
-  }
-  map.update({views_camera_obs(floor)}, {}, seconds_to_ns(0.4));
-  EXPECT_EQ(map.layer_cost_at(0, 3.025, 0.025), kCostFree);
-  // The old costmap traces no rays to floor points: the box stays until the
-  // persistence forgets it (and then forgets it wherever it is).
-  LocalCostmap old = views_map();
-  old.update(views_face(3.0, -0.1, 0.1, 0.13, 0.2), kViewsCameraOrigin, {}, 0);
-  old.update(floor, kViewsCameraOrigin, {}, seconds_to_ns(0.4));
-  EXPECT_EQ(old.layer_cost_at(0, 3.025, 0.025), kCostLethal);
+  ASSERT_TRUE(views_marked(map, 0, 3.025, 0.025));
+  map.update({views_camera_obs(views_face(4.5, -0.2, 0.2, 0.035, 0.035))}, {}, seconds_to_ns(0.4));
+  EXPECT_FALSE(views_marked(map, 0, 3.025, 0.025));
 }
 
 // Rays are deduplicated by end cell and height bin: two rays to one cell at
@@ -209,13 +212,14 @@ TEST(LocalCostmapViews, RaysToOneCellAtTwoHeightsEachClear) {
   LocalCostmap map(config);
   const Eigen::Vector3f origin(0.0f, 0.0f, 0.5f);
   const SensorView view = SensorView::camera(CameraView{});  // a level camera at the origin, looking down x
-  map.update({{{Eigen::Vector3f(1.025f, 0.025f, 0.45f), Eigen::Vector3f(1.525f, 0.025f, 0.1f)}, origin, view}}, {}, 0);
+  map.update({{{Eigen::Vector3f(1.025f, 0.025f, 0.45f), Eigen::Vector3f(1.525f, 0.025f, 0.2f)}, origin, view}}, {}, 0);
   ASSERT_EQ(map.layer_cost_at(1, 1.025, 0.025), kCostLethal);
   ASSERT_EQ(map.layer_cost_at(0, 1.525, 0.025), kCostLethal);
-  // Both end in the cell at x = 2.025: one passes x = 1.025 at 0.45 m and
-  // x = 1.525 at 0.42 m, the other x = 1.525 at 0.1 m and x = 1.025 at 0.24 m.
+  // Both end in the cell at x = 2.025 (at 0.40 and 0.10 m): one passes
+  // x = 1.025 at 0.45 m and x = 1.525 at 0.43 m, the other x = 1.525 at
+  // 0.2 m and x = 1.025 at 0.30 m.
   const auto z_at = [](double x_end, double x, double h) { return static_cast<float>(0.5 + (h - 0.5) * x_end / x); };
-  map.update({{{Eigen::Vector3f(2.025f, 0.025f, z_at(2.025, 1.025, 0.45)), Eigen::Vector3f(2.025f, 0.025f, z_at(2.025, 1.525, 0.1))},
+  map.update({{{Eigen::Vector3f(2.025f, 0.025f, z_at(2.025, 1.025, 0.45)), Eigen::Vector3f(2.025f, 0.025f, z_at(2.025, 1.525, 0.2))},
                origin, view}},
              {}, 1);
   EXPECT_EQ(map.layer_cost_at(1, 1.025, 0.025), kCostFree);

@@ -40,13 +40,19 @@
 //   (issue 13, item 3). Paper 2's Table 1 gives the 5 s for what the sensors
 //   see; it says nothing of what they cannot.
 // - Rays clear in 3D: a ray clears a cell of a layer only where it passes at
-//   a height within that cell's marked range +- clearing_height_tolerance (a
-//   level laser ray under a table top leaves the top; a camera ray through
-//   the space where a box was clears it). Rays of a viewed observation are
-//   traced for every point, those below and above every band (floor, ceiling)
-//   too, deduplicated by end cell and 64 height bins of one resolution.
-//   The "everything" view keeps the planar clearing: a ray of a point in a
-//   band clears that band's cells at any height.
+//   a height within that cell's marked range (its heights over the cell,
+//   +- clearing_height_tolerance, default 0, and 1 mm for rounding): a level
+//   laser ray under a table top leaves the top, a camera ray through the
+//   space where a box was clears it, and a ray grazing over a box's top
+//   leaves the box. As in the planar case only points in a band have rays,
+//   and a ray clears only its point's band (and a laser point's the bands
+//   below, which it marked): the height test only takes clearing away, so
+//   the map keeps at least what the planar costmap kept. (Tried: rays to the
+//   floor and the ceiling, and rays clearing every layer they pass; with
+//   the accumulated cloud's points from past poses and rays grazing box
+//   corners, they opened a closed ring of boxes.) Rays are deduplicated by
+//   end cell and 64 height bins of one resolution. The "everything" view keeps the planar clearing: a ray of a
+//   point in a band clears that band's cells at any height.
 // - A planar laser's point marks its band and every band below it (the laser
 //   sees one height; what is under its return is not observed, so the base
 //   must not drive under it on the laser's word alone): a laser-only obstacle
@@ -59,6 +65,7 @@
 //   outside the window returns kCostNoInformation, but a footprint there
 //   covers nothing lethal.
 #include <Eigen/Core>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
@@ -100,8 +107,9 @@ struct LocalCostmapConfig {
   double inflation_radius_m = 0.24;        // costs fall to 0 beyond this distance from an obstacle (m), Table 1
   double cost_scaling_factor = 10.0;       // exponential decay rate beyond the inscribed radius (1/m), costmap_2d default
   bool footprint_clearing = true;          // clear the cells under the robot's footprint at each update
-  double clearing_height_tolerance_m = 0.05;  // a ray clears a mark it passes within this of the mark's heights, and a
-                                              // view observes a mark within this of it (m); one resolution
+  double clearing_height_tolerance_m = 0.0;  // a ray clears a mark where its heights over the cell come within this of
+                                             // the mark's heights (m); 0: only through them (a ray grazing a top keeps it)
+  double view_height_tolerance_m = 0.05;     // a view observes a mark within this of the mark's heights (m), one resolution
   std::vector<FootprintLayer> layers = pioneer_footprint_layers();  // height bands, at least one
 };
 
@@ -169,7 +177,14 @@ class LocalCostmap {
   double resolution_m() const { return config_.resolution_m; }
   double origin_x_m() const;  // odom x of the window's lower-left corner (m)
   double origin_y_m() const;  // odom y of the window's lower-left corner (m)
-  bool world_to_cell(double x_m, double y_m, int* ix, int* iy) const;  // false outside the window
+  bool world_to_cell(double x_m, double y_m, int* ix, int* iy) const {  // false outside the window; inline: per point
+    const double gx = std::floor(x_m / config_.resolution_m) - static_cast<double>(origin_cx_);
+    const double gy = std::floor(y_m / config_.resolution_m) - static_cast<double>(origin_cy_);
+    if (!(gx >= 0.0 && gy >= 0.0 && gx < size_x_ && gy < size_y_)) return false;
+    *ix = static_cast<int>(gx);
+    *iy = static_cast<int>(gy);
+    return true;
+  }
   Eigen::Vector2d cell_center(int ix, int iy) const;                   // odom (m)
   std::size_t index(int ix, int iy) const {
     return static_cast<std::size_t>(iy) * static_cast<std::size_t>(size_x_) + static_cast<std::size_t>(ix);
@@ -229,6 +244,7 @@ class LocalCostmap {
     std::int32_t end_cell = 0;
     float end_z = 0.0f;  // (m, base_link)
     Eigen::Vector2d end_xy = Eigen::Vector2d::Zero();  // odom, after the cuts (m)
+    std::uint32_t layers = 0;  // bit per layer it may clear (the first 32)
   };
   // A deferred mark: the cell of a layer and the heights of its point.
   struct Mark {
@@ -279,6 +295,7 @@ class LocalCostmap {
   std::vector<Mark> marks_;
   std::vector<std::uint64_t> ray_bins_;  // per cell: the height bins of this observation's rays ending there
   std::vector<HeightRay> height_rays_;
+  std::vector<std::uint8_t> marked_any_;  // per cell: 1 where some layer held a mark when this update's clearing began
   std::vector<double> edt_f_, edt_d_, edt_z_, edt_col_;
   std::vector<int> edt_v_;
 };
