@@ -135,9 +135,14 @@ void LocalCostmap::update_from(const ObservationRef* observations, std::size_t c
   marks_.clear();
   // Which cells hold a mark of any layer before the clearing (clearing only
   // removes marks, so this stays a superset while the rays run).
-  std::fill(marked_any_.begin(), marked_any_.end(), 0);
-  for (const Layer& l : layers_) {
-    for (std::size_t i = 0; i < marked_any_.size(); ++i) marked_any_[i] |= static_cast<std::uint8_t>(l.last_seen[i] != kNever);
+  // Only the viewed observations' rays read it.
+  bool viewed = false;
+  for (std::size_t k = 0; k < count; ++k) viewed = viewed || observations[k].view->kind() != SensorView::Kind::kEverything;
+  if (viewed) {
+    std::fill(marked_any_.begin(), marked_any_.end(), 0);
+    for (const Layer& l : layers_) {
+      for (std::size_t i = 0; i < marked_any_.size(); ++i) marked_any_[i] |= static_cast<std::uint8_t>(l.last_seen[i] != kNever);
+    }
   }
   for (std::size_t k = 0; k < count; ++k) {
     if (observations[k].view->kind() == SensorView::Kind::kEverything) {
