@@ -9,6 +9,8 @@ add_library(nodsim_nav
   src/footprint_sweep.cpp
   src/area_of_interest.cpp
   src/local_costmap.cpp
+  src/local_costmap_update.cpp
+  src/sensor_view.cpp
   src/grid_planner.cpp
   src/dwa_planner.cpp
   src/viewpoint.cpp
@@ -26,6 +28,7 @@ nodsim_gtest(nav_test
     test/reactive_config_test.cpp
     test/area_of_interest_test.cpp
     test/local_costmap_test.cpp
+    test/local_costmap_views_test.cpp
     test/grid_planner_test.cpp
     test/dwa_planner_test.cpp
     test/viewpoint_test.cpp

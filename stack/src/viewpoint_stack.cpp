@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "costmap_observations.h"
 #include "nav/area_of_interest.h"
 
 namespace stack {
@@ -46,12 +47,10 @@ void ViewpointStack::on_frame(const drivers::StereoFrame& frame) {
   // registration's voxel size: the full cloud holds k stereo frames, and
   // clustering it point by point would cost seconds per cycle.
   const perception::Cloud::Ptr cloud = fusion_.downsample(fusion_.cycle(frame, scans_, odom));
+  // Per sensor, with what each observes (issue 13, item 3).
+  costmap_.update(costmap_observations(*cloud, frame, scans_, config_), odom, frame.stamp_ns);
   scans_.clear();
   ++cycles_;
-  std::vector<Eigen::Vector3f> points;
-  points.reserve(cloud->size());
-  for (const auto& p : *cloud) points.emplace_back(p.x, p.y, p.z);
-  costmap_.update(points, config_.camera.optical_in_base.translation().cast<float>(), odom, frame.stamp_ns);
   // What the camera and the laser could see decides which sizes are lower bounds (issue 13).
   objects_ = perception::detect_objects(*cloud, config_.detector,
                                         perception::sensor_view(config_.camera, frame, config_.fusion, config_.laser));
