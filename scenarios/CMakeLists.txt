@@ -1,5 +1,5 @@
 # Every scenario file is a CTest test, `scenario.NAME`, labelled `scenario`
-# (or `trials` for multi-seed files) and by the file's `family:` (tables, drawers, cans, stairs, paper, demo),
+# (or `trials` for multi-seed files) and by the file's `family:` (tables, drawers, cans, stairs, paper, demo, viewpoint),
 # so `ctest -L cans` runs one family. `nodsim run` must exit 0: every
 # assertion held. A second test per scenario, `scenario_rerun.NAME`, runs it
 # again with one ray-casting thread instead of two and requires the same

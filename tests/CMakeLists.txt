@@ -86,14 +86,18 @@ set_tests_properties(layering.link_check_catches_a_violation PROPERTIES LABELS "
 
 # --- CLI contract ---------------------------------------------------------
 function(nodsim_cli_test name exit regex)
-  cmake_parse_arguments(C "" "FILE" "ARGS;ENV" ${ARGN})
+  cmake_parse_arguments(C "" "FILE;FORBID" "ARGS;ENV" ${ARGN})
   set(file_arg "")
   if(C_FILE)
     set(file_arg "-DEXPECT_FILE=${C_FILE}")
   endif()
+  set(forbid_arg "")
+  if(C_FORBID)
+    set(forbid_arg "-DFORBID_OUTPUT=${C_FORBID}")
+  endif()
   add_test(NAME cli.${name}
            COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:nodsim>;${C_ARGS}" -DEXPECT_EXIT=${exit}
-                   "-DEXPECT_OUTPUT=${regex}" "-DENV_VARS=${C_ENV}" ${file_arg} -P ${expect}
+                   "-DEXPECT_OUTPUT=${regex}" "-DENV_VARS=${C_ENV}" ${file_arg} ${forbid_arg} -P ${expect}
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(cli.${name} PROPERTIES LABELS "cli")
 endfunction()
@@ -193,6 +197,18 @@ add_test(NAME cli.render_same_png_bytes_1_and_2_threads
          COMMAND ${CMAKE_COMMAND} -DNODSIM=$<TARGET_FILE:nodsim> -DSCENARIO=${PROJECT_SOURCE_DIR}/scenarios/demo.yaml
                  -DAT=2.0 -DCAMERA=world -DOUT=${render_out}/same_bytes -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/same_png_twice.cmake)
 set_tests_properties(cli.render_same_png_bytes_1_and_2_threads PROPERTIES LABELS "cli;determinism;render")
+
+# Issue 13: a stack on a robot without a sensor it reads is bad configuration
+# (exit 2, naming the fields), not an internal error (exit 3).
+nodsim_cli_test(viewpoint_without_laser 2
+                "viewpoint_without_laser.yaml:[0-9]+: field 'stack.viewpoint': expected a robot with its laser.*sensors.laser.enabled: false"
+                ARGS run ${fixtures}/viewpoint_without_laser.yaml --out ${CMAKE_BINARY_DIR}/cli_out/viewpoint_without_laser)
+# PCL's console is silenced: the Figure 5 run (the first trials of it, short) prints
+# no "RANSAC found no model", ICP or other PCL message on stderr or stdout.
+nodsim_cli_test(figure5_no_pcl_output 0 "paper_figure5_viewpoint.*trials 2"
+                ARGS run ${fixtures}/figure5_two_trials.yaml --out ${CMAKE_BINARY_DIR}/cli_out/figure5_no_pcl
+                FORBID "RANSAC|ICP|\\[pcl|pcl::")
+set_tests_properties(cli.figure5_no_pcl_output PROPERTIES LABELS "cli;viewpoint")
 
 nodsim_cli_test(bad_snapshot_camera 2 "bad_camera.yaml:10: field 'snapshots\\[0\\]\\.camera': expected a camera \\(world, chase, top, stereo_left, stereo_right\\), got 'drone'"
                 ARGS run ${fixtures}/bad_camera.yaml --out ${CMAKE_BINARY_DIR}/cli_out/bad_camera)

@@ -1,12 +1,18 @@
 // nodsim: run, inspect and render scenarios. Exit codes in exit_codes.h.
 #include <CLI/CLI.hpp>
 #include <iostream>
+#include <pcl/console/print.h>
 
 #include "apps/commands.h"
 #include "apps/exit_codes.h"
 #include "config/load_error.h"
 
 int main(int argc, char** argv) {
+  // PCL reports on stderr what the stack handles itself ("RANSAC found no
+  // model" on a cloud without a floor, ICP's warnings); the verdicts and
+  // events.log say what matters. The process owns PCL's console: only
+  // messages at PCL's "always" level still print.
+  pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
   CLI::App app{"nodsim: deterministic simulation testbed for a nodding-laser service robot"};
   app.require_subcommand(1);
 

@@ -42,23 +42,33 @@ TEST(TrialStats, OnlyPassedTrialsCountTowardTheTimes) {
   EXPECT_DOUBLE_EQ(*s.mean_s, 17.0);
 }
 
-TEST(TrialStats, ATrialWithoutAGoalTakesItsWholeRun) {
+TEST(TrialStats, ATrialTakesUntilItsGoalsHeldAndWithoutAGoalHasNoTime) {
   sim::RunResult r;
   r.sim_time_ns = drivers::seconds_to_ns(12.5);
-  EXPECT_DOUBLE_EQ(execution_time_s(r), 12.5);
+  EXPECT_FALSE(execution_time_s(r).has_value());  // not the run's 12.5 s
   r.goal_time_ns = drivers::seconds_to_ns(3.25);
-  EXPECT_DOUBLE_EQ(execution_time_s(r), 3.25);
+  ASSERT_TRUE(execution_time_s(r).has_value());
+  EXPECT_DOUBLE_EQ(*execution_time_s(r), 3.25);
+}
+
+TEST(TrialStats, TrialsWithoutAGoalReportNoTimeNotAMeanOverNothing) {
+  std::vector<RunRecord> runs(4);
+  for (auto& run : runs) run.result.sim_time_ns = drivers::seconds_to_ns(30.0);  // every one passed, none has a goal
+  const TrialStats s = trial_stats(runs);
+  EXPECT_DOUBLE_EQ(s.success_rate, 1.0);
+  EXPECT_FALSE(s.mean_s.has_value());
+  EXPECT_FALSE(s.stddev_s.has_value());
 }
 
 TEST(TrialStats, OnePassedTrialHasAMeanButNoStddev) {
-  const TrialStats s = trial_stats(4, {7.5});
+  const TrialStats s = trial_stats(4, 1, {7.5});
   EXPECT_DOUBLE_EQ(s.success_rate, 0.25);
   EXPECT_DOUBLE_EQ(*s.mean_s, 7.5);
   EXPECT_FALSE(s.stddev_s.has_value());
 }
 
 TEST(TrialStats, NoPassedTrialHasNeitherMeanNorStddev) {
-  const TrialStats s = trial_stats(3, {});
+  const TrialStats s = trial_stats(3, 0, {});
   EXPECT_EQ(s.success_rate, 0.0);
   EXPECT_FALSE(s.mean_s.has_value());
   EXPECT_FALSE(s.stddev_s.has_value());

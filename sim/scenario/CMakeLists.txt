@@ -13,6 +13,8 @@ add_library(nodsim_sim_scenario
   src/verdict.cpp
   src/planar_geometry.cpp
   src/out_of_world.cpp
+  src/end_pose.cpp
+  src/body_extent.cpp
   src/judges/no_contact.cpp
   src/judges/touches.cpp
   src/judges/min_clearance.cpp
@@ -30,6 +32,9 @@ add_library(nodsim_sim_scenario
   src/judges/never_crosses.cpp
   src/judges/stack_status.cpp
   src/judges/reaches.cpp
+  src/judges/ends_at.cpp
+  src/judges/ends_at_viewpoint.cpp
+  src/judges/targets.cpp
   src/runner.cpp)
 target_include_directories(nodsim_sim_scenario PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(nodsim_sim_scenario
@@ -49,5 +54,6 @@ nodsim_gtest(sim_scenario_test
     test/region_assertions_test.cpp
     test/edge_assertions_test.cpp
     test/world_exit_test.cpp
+    test/viewpoint_assertions_test.cpp
   LIBS nodsim_sim_scenario nodsim_testing
   LABELS unit)

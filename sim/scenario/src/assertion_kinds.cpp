@@ -23,13 +23,17 @@ AssertionKind progress_kind();
 AssertionKind never_crosses_kind();
 AssertionKind stack_status_kind();
 AssertionKind reaches_kind();
+AssertionKind ends_at_kind();
+AssertionKind ends_at_viewpoint_kind();
+AssertionKind targets_kind();
 
 const std::vector<AssertionKind>& assertion_kinds() {
   static const std::vector<AssertionKind> kinds = {
       no_contact_kind(),   touches_kind(),     min_clearance_kind(), never_falls_kind(), stops_before_edge_kind(),
       passes_under_kind(), reaches_goal_kind(), detects_kind(),      obstacle_at_kind(), visible_kind(),
       not_visible_kind(),  final_pose_in_kind(), never_enters_kind(), moved_kind(),        progress_kind(),
-      never_crosses_kind(), stack_status_kind(), reaches_kind(),
+      never_crosses_kind(), stack_status_kind(), reaches_kind(),        ends_at_kind(),      ends_at_viewpoint_kind(),
+      targets_kind(),
   };
   return kinds;
 }

@@ -45,21 +45,20 @@ void AssertionMonitor::poll() {
   for (std::size_t i = 0; i < judges_.size(); ++i) {
     if (!verdicts_[i].decided()) judges_[i]->on_poll(info, verdicts_[i]);
   }
-  update_goal_time(info.now_ns);
+  update_goal_time();
 }
 
-void AssertionMonitor::update_goal_time(drivers::TimeNs now_ns) {
-  bool all_goals = false;
+// Every goal has held once the last of them did: the execution time is the
+// latest of their first times (the same poll the old all-at-once check found).
+void AssertionMonitor::update_goal_time() {
+  drivers::TimeNs latest = -1;
   for (const auto& j : judges_) {
-    const GoalState g = j->goal();
-    if (g == GoalState::kNotAGoal) continue;
-    if (g != GoalState::kMet) {
-      all_goals = false;
-      break;
-    }
-    all_goals = true;
+    if (!j->is_goal()) continue;
+    const drivers::TimeNs t = j->goal_met_ns();
+    if (t < 0) return;
+    latest = std::max(latest, t);
   }
-  if (all_goals && goal_time_ns_ < 0) goal_time_ns_ = now_ns;
+  goal_time_ns_ = latest;
 }
 
 void AssertionMonitor::finish() {
@@ -67,6 +66,7 @@ void AssertionMonitor::finish() {
   for (std::size_t i = 0; i < judges_.size(); ++i) {
     if (!verdicts_[i].decided()) judges_[i]->on_finish(verdicts_[i]);
   }
+  update_goal_time();
 }
 
 bool AssertionMonitor::passed() const {

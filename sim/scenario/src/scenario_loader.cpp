@@ -126,8 +126,8 @@ void load_header(const config::YamlNode& root, Scenario* s) {
   s->name = root["name"].string();
   s->family = root.string_or("family", "");
   if (root.has("family")) {
-    const std::set<std::string> families = {"tables", "drawers", "cans", "stairs", "paper", "demo"};
-    if (!families.count(s->family)) root["family"].fail("one of tables, drawers, cans, stairs, paper, demo, got '" + s->family + "'");
+    const std::set<std::string> families = {"tables", "drawers", "cans", "stairs", "paper", "demo", "viewpoint"};
+    if (!families.count(s->family)) root["family"].fail("one of tables, drawers, cans, stairs, paper, demo, viewpoint, got '" + s->family + "'");
   }
   s->description = root.string_or("description", "");
 }
@@ -225,7 +225,8 @@ void load_snapshots(const config::YamlNode& root, Scenario* s) {
   }
 }
 
-// assertions, and end_on_goal, which needs a reaches_goal among them.
+// assertions, and end_on_goal, which needs a reaches_goal among them and
+// no ends_at kind.
 void load_assertions(const config::YamlNode& root, const std::vector<std::string>& bodies, Scenario* s) {
   if (const auto list = root.optional("assertions")) {
     if (!s->robot) list->fail("no assertions without a robot (add 'robot')");
@@ -236,6 +237,14 @@ void load_assertions(const config::YamlNode& root, const std::vector<std::string
         return std::any_cast<ReachesGoal>(&a.check) != nullptr;
       })) {
     root["end_on_goal"].fail("a reaches_goal assertion to end on");
+  }
+  // The ends_at kinds judge where the robot is when the run ends: ending it
+  // as the goals first hold would make them hold by construction.
+  for (const Assertion& a : s->assertions) {
+    if (s->end_on_goal && (a.kind == "ends_at" || a.kind == "ends_at_viewpoint")) {
+      root["end_on_goal"].fail("no end_on_goal with '" + a.kind + "' (line " + std::to_string(a.line) +
+                               "), which judges the pose at the end of the whole run");
+    }
   }
 }
 

@@ -40,6 +40,9 @@ const std::map<std::string, std::string>& samples() {
       {"never_crosses", "{from: [1.35, -1], to: [1.6, 1]}"},
       {"stack_status", "{is: blocked}"},
       {"reaches", "{min: [0, -1], max: [2, 1]}"},
+      {"ends_at", "{x: 0, y: 0, yaw: 0}"},
+      {"ends_at_viewpoint", "{body: box}"},
+      {"targets", "{body: box, by: 0.3}"},
   };
   return s;
 }
@@ -69,7 +72,8 @@ TEST_F(AssertionKinds, TheTableListsEachKindOnceInTheMessagesOrder) {
   // The CLI's tests and the scenario summaries hold this list.
   EXPECT_EQ(assertion_kind_names(),
             "no_contact, touches, min_clearance, never_falls, stops_before_edge, passes_under, reaches_goal, detects, "
-            "obstacle_at, visible, not_visible, final_pose_in, never_enters, moved, progress, never_crosses, stack_status, reaches");
+            "obstacle_at, visible, not_visible, final_pose_in, never_enters, moved, progress, never_crosses, stack_status, reaches, "
+            "ends_at, ends_at_viewpoint, targets");
   for (const auto& k : assertion_kinds()) {
     EXPECT_EQ(find_assertion_kind(k.name), &k);
     EXPECT_NE(k.load, nullptr);

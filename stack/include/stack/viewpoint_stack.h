@@ -6,6 +6,7 @@
 #include "config/yaml_node.h"
 #include "drivers/base_driver.h"
 #include "drivers/sensor_drivers.h"
+#include "nav/committed_target.h"
 #include "nav/dwa_planner.h"
 #include "nav/local_costmap.h"
 #include "nav/viewpoint.h"
@@ -36,7 +37,7 @@ ViewpointStackConfig load_viewpoint_stack_config(const config::YamlNode& node);
 // the second paper's robot has a planar scanner.
 class ViewpointStack {
  public:
-  enum class State { kSearching, kDriving, kReached, kUnreachable };
+  enum class State { kSearching, kDriving, kReached, kUnreachable, kNothingFound };
 
   ViewpointStack(const ViewpointStackConfig& config, drivers::LaserDriver* laser, drivers::StereoDriver* stereo,
                  drivers::BaseDriver* base);
@@ -45,6 +46,8 @@ class ViewpointStack {
 
   State state() const { return state_; }
   const std::optional<drivers::Pose2D>& goal() const { return goal_; }
+  // STAND-IN (scenarios branch): empty until the lead's committed target lands.
+  const std::optional<nav::CommittedTarget>& target() const { return target_; }
   const std::vector<perception::DetectedObject>& objects() const { return objects_; }  // in base_link at objects_pose()
   const drivers::Pose2D& objects_pose() const { return objects_pose_; }                 // odometry when they were detected
   const nav::LocalCostmap& costmap() const { return costmap_; }
@@ -65,6 +68,7 @@ class ViewpointStack {
   std::vector<perception::DetectedObject> objects_;
   drivers::Pose2D objects_pose_;
   std::optional<drivers::Pose2D> goal_;
+  std::optional<nav::CommittedTarget> target_;  // STAND-IN: never set on this branch
   State state_ = State::kSearching;
   bool servo_sent_ = false;
   std::size_t cycles_ = 0;

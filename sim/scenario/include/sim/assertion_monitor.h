@@ -33,13 +33,15 @@ class AssertionMonitor {
 
   const std::vector<AssertionResult>& results() const { return results_; }
   bool passed() const;
-  // First sim time at which every reaches_goal assertion had held (ns); -1 if not all did.
+  // First sim time at which every goal assertion (reaches_goal, ends_at,
+  // ends_at_viewpoint) had held (ns); -1 if not all did, or there is none.
+  // The ends_at kinds know theirs only after finish().
   drivers::TimeNs goal_time_ns() const { return goal_time_ns_; }
 
   static constexpr drivers::TimeNs kPollPeriodNs = 10 * drivers::kNsPerMillisecond;
 
  private:
-  void update_goal_time(drivers::TimeNs now_ns);
+  void update_goal_time();
 
   SnapshotHooks hooks_;
   JudgeContext context_;

@@ -56,9 +56,6 @@ class Verdict {
   bool decided_ = false;
 };
 
-// Whether a judge is one of the goals end_on_goal and goal_time_ns wait for.
-enum class GoalState { kNotAGoal, kPending, kMet };
-
 // Judges one assertion while the scenario runs, from ground truth (and the
 // stack's reports for detects / obstacle_at). Lifecycle, in this order; a
 // decided judge is called no more:
@@ -72,6 +69,8 @@ enum class GoalState { kNotAGoal, kPending, kMet };
 //                 and once more at the end.
 //   on_finish()   at the end, after that last poll; must decide.
 // The defaults do nothing, except on_finish(), which fails as undecided.
+// Goals (reaches_goal, ends_at, ends_at_viewpoint) also say when they first
+// held: a trial's execution time is when every goal had (Table 3).
 class Judge {
  public:
   virtual ~Judge() = default;
@@ -79,7 +78,12 @@ class Judge {
   virtual void on_step(const StepInfo&, Verdict&) {}
   virtual void on_poll(const PollInfo&, Verdict&) {}
   virtual void on_finish(Verdict& verdict) { verdict.fail("undecided at the end of the run"); }
-  virtual GoalState goal() const { return GoalState::kNotAGoal; }
+  // Whether this judge is a goal the execution time (and end_on_goal) waits for.
+  virtual bool is_goal() const { return false; }
+  // When the goal first held (ns); -1: not (yet). reaches_goal knows it as
+  // it happens; the ends_at kinds after their on_finish (the pose they judge
+  // may be known only then).
+  virtual drivers::TimeNs goal_met_ns() const { return -1; }
 };
 
 }  // namespace sim

@@ -62,7 +62,7 @@ struct RunResult {
   std::vector<std::string> failures;     // what did not hold, with sim times
   std::vector<AssertionResult> assertions;  // in file order
   std::vector<SnapshotRecord> snapshots;    // requested ones, in the order taken
-  drivers::TimeNs goal_time_ns = -1;        // when every reaches_goal first held (ns); -1: never
+  drivers::TimeNs goal_time_ns = -1;        // when every goal (reaches_goal, ends_at, ends_at_viewpoint) first held (ns); -1: never, or no goal
   std::uint64_t seed = 0;                   // the seed run
   std::uint64_t final_hash = 0;          // state hash after the last step
   drivers::TimeNs sim_time_ns = 0;       // simulated time reached (ns)

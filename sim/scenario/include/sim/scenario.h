@@ -84,7 +84,7 @@ struct Scenario {
   std::uint64_t seed = 0;               // seeds every random stream of the run
   drivers::TimeNs duration_ns = 0;      // run length (ns)
   drivers::TimeNs step_ns = drivers::kNsPerMillisecond;  // physics step (ns)
-  std::string family;                   // CTest label (tables, drawers, cans, stairs, paper, demo)
+  std::string family;                   // CTest label (tables, drawers, cans, stairs, paper, demo, viewpoint)
   std::string description;
   Task task;                            // default: stand still
   std::vector<ScenarioEvent> events;    // in file order

@@ -1,7 +1,10 @@
 #pragma once
 #include <Eigen/Core>
+#include <optional>
 #include <string>
 #include <vector>
+
+#include "drivers/pose2d.h"
 
 namespace sim {
 
@@ -19,8 +22,18 @@ class StackProbe {
   virtual std::vector<Eigen::Vector3d> obstacle_points() const { return {}; }
   virtual bool reports_status() const { return false; }
   // A word on what the stack is doing (searching, driving, reached,
-  // unreachable); the runner logs each change as an event.
+  // unreachable, nothing_found, blocked, ...); the runner logs each change as an event.
   virtual std::string status() const { return ""; }
+  // Every word status() can return (empty: not said), so that stack_status
+  // refuses a word the stack never reports (a typo) at once.
+  virtual std::vector<std::string> status_words() const { return {}; }
+  // The object the stack committed to (paper 2, sec. 5: "the object
+  // selected"), for `targets` and `ends_at_viewpoint: {from: selection}`.
+  virtual bool reports_target() const { return false; }
+  // Its centre, in the stack's odometry frame (which starts at the start pose) (m); none: no target now.
+  virtual std::optional<Eigen::Vector3d> committed_target() const { return std::nullopt; }
+  // The robot's odometry pose when it selected that object (m, rad); none: no target now.
+  virtual std::optional<drivers::Pose2D> target_selected_at() const { return std::nullopt; }
 };
 
 }  // namespace sim

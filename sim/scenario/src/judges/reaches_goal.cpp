@@ -24,7 +24,7 @@ class ReachesGoalJudge : public Judge {
       yaw_error_at_closest_rad_ = dyaw;
     }
     if (d <= g.tolerance_m && dyaw <= g.yaw_tolerance_rad) {
-      met_ = true;
+      met_ns_ = poll.now_ns;
       verdict.pass("reached the goal at " + text::seconds(poll.now_ns) + " (" + fmt(d) + " m, " + fmt(dyaw) + " rad off)");
     } else if (poll.now_ns >= g.within_ns) {
       verdict.fail("the goal (" + fmt(g.goal.x_m) + ", " + fmt(g.goal.y_m) + ") was not reached by the deadline (closest " +
@@ -32,13 +32,14 @@ class ReachesGoalJudge : public Judge {
                    fmt(g.tolerance_m) + " m, " + fmt(g.yaw_tolerance_rad) + " rad)");
     }
   }
-  GoalState goal() const override { return met_ ? GoalState::kMet : GoalState::kPending; }
+  bool is_goal() const override { return true; }
+  drivers::TimeNs goal_met_ns() const override { return met_ns_; }
 
  private:
   const ReachesGoal& check_;
   double closest_m_ = std::numeric_limits<double>::infinity();  // closest approach so far (m)
   double yaw_error_at_closest_rad_ = 0.0;                       // heading error there (rad)
-  bool met_ = false;
+  drivers::TimeNs met_ns_ = -1;  // when it held (ns); -1: not yet
 };
 
 AssertionCheck load_reaches_goal(const AssertionInput& in) {

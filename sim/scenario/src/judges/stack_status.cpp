@@ -1,5 +1,7 @@
 // stack_status: the stack reports a status (blocked, unreachable, reached,
 // ...) by `by` s, read through StackProbe::status().
+#include <algorithm>
+
 #include "../assertion_fields.h"
 #include "../judge_text.h"
 #include "sim/assertion_kinds.h"
@@ -17,7 +19,14 @@ class StackStatusJudge : public Judge {
   StackStatusJudge(const StackStatus& check, const JudgeContext& context) : check_(check), probe_(context.probe) {}
 
   void initialize(Verdict& verdict) override {
-    if (probe_ == nullptr || !probe_->reports_status()) verdict.fail("the stack reports no status (use stack: viewpoint)");
+    if (probe_ == nullptr || !probe_->reports_status()) {
+      verdict.fail("the stack reports no status (use stack: viewpoint)");
+      return;
+    }
+    const std::vector<std::string> words = probe_->status_words();
+    if (!words.empty() && std::find(words.begin(), words.end(), check_.is) == words.end()) {
+      verdict.fail("'" + check_.is + "' is no status this stack reports (it reports " + text::quoted(words) + ")");
+    }
   }
   void on_poll(const PollInfo& poll, Verdict& verdict) override {
     const std::string now = probe_->status();
