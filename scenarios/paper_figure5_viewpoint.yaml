@@ -2,7 +2,9 @@
 # a viewpoint behind it and get there by the free side, never touching the
 # protruding bar only the stereo pair sees. Ten trials over seeds; the
 # summary has the success rate and the execution time (mean, stddev), as
-# Table 3 row (b) (the load off the robot: commands without delay).
+# Table 3 row (b) (the load off the robot: commands without delay). The
+# robot must still be at the viewpoint when the run ends (no end_on_goal,
+# issue 13), and the box be the stack's committed target.
 name: paper_figure5_viewpoint
 family: paper
 world: package://nodsim_worlds/figure5_box.yaml
@@ -12,14 +14,14 @@ seed: 1
 duration: 45.0
 start: {x: 0.0, y: 0.0, yaw: 0.0}
 task: {viewpoint: {}}
-end_on_goal: true
 stack:
   viewpoint: {}
 trials:
   seeds: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]
   min_success_rate: 0.8   # the paper's row (b): 80%
 assertions:
-  - reaches_goal: {x: 2.3, y: 0.0, yaw: 3.14159265, tolerance: 0.4, yaw_tolerance: 0.65, within: 45.0}   # behind it, facing back
+  - ends_at: {x: 2.3, y: 0.0, yaw: 3.14159265, tolerance: 0.4, yaw_tolerance: 0.65}   # behind it, facing back, still there at the end
+  - targets: {body: target, tolerance: 0.1}   # the box committed to, not the bar
   - no_contact: {}
   - detects: {body: target, tolerance: 0.15, by: 10.0}
   - never_enters: {min: [1.45, -1.1], max: [1.75, -0.2]}   # under the bar: the blocked side

@@ -1,4 +1,4 @@
-# The scenario families of issue 12, each in its own world
+# The scenario families of issues 12 and 13, each in its own world
 # (worlds/families/): speeds 0.3-1.2 m/s toward tables, drawers, cans and
 # stairs, obstacles 0-15 cm beside the path, drops approached at 15-60 deg.
 # scripts/make_scenario_families writes them; `family.files_as_generated`
@@ -12,6 +12,12 @@
 # written to fail on the stack before issue 12's fixes, and 19 of the 28 did
 # (docs/scenario_families_old_verdicts.md); a failure now goes on that file's
 # `known_failures` list, which is empty.
+#
+# The viewpoint family of issue 13 (viewpoint_*.yaml, `family: viewpoint`)
+# are trials over ten seeds each (labels trials, family, viewpoint; no
+# scenario_long): `ctest -L viewpoint -L '^trials$' -LE determinism` runs
+# the trials alone, without their rerun and motionless controls
+# (docs/scenario_families.md).
 file(GLOB family_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.yaml)
 foreach(file IN LISTS family_files)
   file(STRINGS ${file} duration_line REGEX "^duration: *[0-9.]+")
