@@ -10,11 +10,6 @@ materials:
   laminate: {rgba: [0.9, 0.9, 0.86, 1], reflectivity: 0.5, friction: 0.5}
   plastic_grey: {rgba: [0.35, 0.37, 0.4, 1], reflectivity: 0.5, friction: 0.5}
   steel: {rgba: [0.35, 0.38, 0.42, 1], reflectivity: 0.5, friction: 0.5}
-walls:
-  - {name: wall_back, from: [-1.75, -3.75], to: [-1.75, 2.55], height: 2.5, base: 0, material: wall_paint}
-  - {name: wall_front, from: [4.5621, -3.75], to: [4.5621, 2.55], height: 2.5, base: 0, material: wall_paint}
-  - {name: wall_right, from: [-1.7, -3.7], to: [4.5121, -3.7], height: 2.5, base: 0, material: wall_paint}
-  - {name: wall_left, from: [-1.7, 2.5], to: [4.5121, 2.5], height: 2.5, base: 0, material: wall_paint}
 bodies:
   - name: target
     static: true

@@ -10,11 +10,6 @@ materials:
   laminate: {rgba: [0.9, 0.9, 0.86, 1], reflectivity: 0.5, friction: 0.5}
   plastic_grey: {rgba: [0.35, 0.37, 0.4, 1], reflectivity: 0.5, friction: 0.5}
   steel: {rgba: [0.35, 0.38, 0.42, 1], reflectivity: 0.5, friction: 0.5}
-walls:
-  - {name: wall_back, from: [3.877, 1.6778], to: [-0.5778, -2.777], height: 2.5, base: 0, material: wall_paint}
-  - {name: wall_front, from: [-0.9399, 6.4947], to: [-5.3947, 2.0399], height: 2.5, base: 0, material: wall_paint}
-  - {name: wall_right, from: [3.8062, 1.6778], to: [-0.9399, 6.424], height: 2.5, base: 0, material: wall_paint}
-  - {name: wall_left, from: [-0.5778, -2.7062], to: [-5.324, 2.0399], height: 2.5, base: 0, material: wall_paint}
 bodies:
   - name: target
     static: true

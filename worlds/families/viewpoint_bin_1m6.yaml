@@ -9,11 +9,6 @@ materials:
   laminate: {rgba: [0.9, 0.9, 0.86, 1], reflectivity: 0.5, friction: 0.5}
   plastic_grey: {rgba: [0.35, 0.37, 0.4, 1], reflectivity: 0.5, friction: 0.5}
   steel: {rgba: [0.35, 0.38, 0.42, 1], reflectivity: 0.5, friction: 0.5}
-walls:
-  - {name: wall_back, from: [-0.4754, -3.2767], to: [-3.0754, 1.2267], height: 2.5, base: 0, material: wall_paint}
-  - {name: wall_front, from: [4.6029, -0.3447], to: [2.0029, 4.1586], height: 2.5, base: 0, material: wall_paint}
-  - {name: wall_right, from: [-0.4571, -3.2084], to: [4.5346, -0.3264], height: 2.5, base: 0, material: wall_paint}
-  - {name: wall_left, from: [-3.0071, 1.2084], to: [1.9846, 4.0903], height: 2.5, base: 0, material: wall_paint}
 bodies:
   - name: target
     static: true

@@ -9,11 +9,6 @@ materials:
   laminate: {rgba: [0.9, 0.9, 0.86, 1], reflectivity: 0.5, friction: 0.5}
   plastic_grey: {rgba: [0.35, 0.37, 0.4, 1], reflectivity: 0.5, friction: 0.5}
   steel: {rgba: [0.35, 0.38, 0.42, 1], reflectivity: 0.5, friction: 0.5}
-walls:
-  - {name: wall_back, from: [-2.488, 0.4111], to: [1.1889, 4.088], height: 2.5, base: 0, material: wall_paint}
-  - {name: wall_front, from: [2.6269, -4.7038], to: [6.3038, -1.0269], height: 2.5, base: 0, material: wall_paint}
-  - {name: wall_right, from: [-2.4173, 0.4111], to: [2.6269, -4.6331], height: 2.5, base: 0, material: wall_paint}
-  - {name: wall_left, from: [1.1889, 4.0173], to: [6.2331, -1.0269], height: 2.5, base: 0, material: wall_paint}
 bodies:
   - name: target
     static: true

@@ -9,11 +9,6 @@ materials:
   laminate: {rgba: [0.9, 0.9, 0.86, 1], reflectivity: 0.5, friction: 0.5}
   plastic_grey: {rgba: [0.35, 0.37, 0.4, 1], reflectivity: 0.5, friction: 0.5}
   steel: {rgba: [0.35, 0.38, 0.42, 1], reflectivity: 0.5, friction: 0.5}
-walls:
-  - {name: wall_back, from: [2.1617, 2.9515], to: [4.091, -2.3492], height: 2.5, base: 0, material: wall_paint}
-  - {name: wall_front, from: [-4.9306, 0.3701], to: [-3.0013, -4.9306], height: 2.5, base: 0, material: wall_paint}
-  - {name: wall_right, from: [2.1319, 2.8874], to: [-4.8665, 0.3402], height: 2.5, base: 0, material: wall_paint}
-  - {name: wall_left, from: [4.0269, -2.3193], to: [-2.9715, -4.8665], height: 2.5, base: 0, material: wall_paint}
 bodies:
   - name: bin
     static: true

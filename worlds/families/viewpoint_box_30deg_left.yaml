@@ -9,11 +9,6 @@ materials:
   laminate: {rgba: [0.9, 0.9, 0.86, 1], reflectivity: 0.5, friction: 0.5}
   plastic_grey: {rgba: [0.35, 0.37, 0.4, 1], reflectivity: 0.5, friction: 0.5}
   steel: {rgba: [0.35, 0.38, 0.42, 1], reflectivity: 0.5, friction: 0.5}
-walls:
-  - {name: wall_back, from: [1.374, -3.9491], to: [-4.424, -0.6016], height: 2.5, base: 0, material: wall_paint}
-  - {name: wall_front, from: [4.4138, 1.3159], to: [-1.3842, 4.6634], height: 2.5, base: 0, material: wall_paint}
-  - {name: wall_right, from: [1.3557, -3.8808], to: [4.3455, 1.2976], height: 2.5, base: 0, material: wall_paint}
-  - {name: wall_left, from: [-4.3557, -0.5833], to: [-1.3659, 4.5951], height: 2.5, base: 0, material: wall_paint}
 bodies:
   - name: target
     static: true

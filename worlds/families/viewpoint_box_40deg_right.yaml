@@ -9,11 +9,6 @@ materials:
   laminate: {rgba: [0.9, 0.9, 0.86, 1], reflectivity: 0.5, friction: 0.5}
   plastic_grey: {rgba: [0.35, 0.37, 0.4, 1], reflectivity: 0.5, friction: 0.5}
   steel: {rgba: [0.35, 0.38, 0.42, 1], reflectivity: 0.5, friction: 0.5}
-walls:
-  - {name: wall_back, from: [-1.8462, 4.7217], to: [4.8962, 0.829], height: 2.5, base: 0, material: wall_paint}
-  - {name: wall_front, from: [-4.9404, -0.6377], to: [1.8019, -4.5304], height: 2.5, base: 0, material: wall_paint}
-  - {name: wall_right, from: [-1.8279, 4.6534], to: [-4.8721, -0.6194], height: 2.5, base: 0, material: wall_paint}
-  - {name: wall_left, from: [4.8279, 0.8107], to: [1.7836, -4.4621], height: 2.5, base: 0, material: wall_paint}
 bodies:
   - name: target
     static: true

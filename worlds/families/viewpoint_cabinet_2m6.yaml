@@ -9,11 +9,6 @@ materials:
   laminate: {rgba: [0.9, 0.9, 0.86, 1], reflectivity: 0.5, friction: 0.5}
   plastic_grey: {rgba: [0.35, 0.37, 0.4, 1], reflectivity: 0.5, friction: 0.5}
   steel: {rgba: [0.35, 0.38, 0.42, 1], reflectivity: 0.5, friction: 0.5}
-walls:
-  - {name: wall_back, from: [-2.9497, 3.85], to: [2.3497, 3.85], height: 2.5, base: 0, material: wall_paint}
-  - {name: wall_front, from: [-2.9497, -3.3074], to: [2.3497, -3.3074], height: 2.5, base: 0, material: wall_paint}
-  - {name: wall_right, from: [-2.8997, 3.8], to: [-2.8997, -3.2574], height: 2.5, base: 0, material: wall_paint}
-  - {name: wall_left, from: [2.2997, 3.8], to: [2.2997, -3.2574], height: 2.5, base: 0, material: wall_paint}
 bodies:
   - name: target
     static: true

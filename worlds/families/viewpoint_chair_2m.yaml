@@ -9,11 +9,6 @@ materials:
   laminate: {rgba: [0.9, 0.9, 0.86, 1], reflectivity: 0.5, friction: 0.5}
   plastic_grey: {rgba: [0.35, 0.37, 0.4, 1], reflectivity: 0.5, friction: 0.5}
   steel: {rgba: [0.35, 0.38, 0.42, 1], reflectivity: 0.5, friction: 0.5}
-walls:
-  - {name: wall_back, from: [3.55, 2.9], to: [3.55, -2.3], height: 2.5, base: 0, material: wall_paint}
-  - {name: wall_front, from: [-2.8601, 2.9], to: [-2.8601, -2.3], height: 2.5, base: 0, material: wall_paint}
-  - {name: wall_right, from: [3.5, 2.85], to: [-2.8101, 2.85], height: 2.5, base: 0, material: wall_paint}
-  - {name: wall_left, from: [3.5, -2.25], to: [-2.8101, -2.25], height: 2.5, base: 0, material: wall_paint}
 bodies:
   - name: target
     static: true

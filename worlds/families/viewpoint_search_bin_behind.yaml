@@ -9,11 +9,6 @@ materials:
   laminate: {rgba: [0.9, 0.9, 0.86, 1], reflectivity: 0.5, friction: 0.5}
   plastic_grey: {rgba: [0.35, 0.37, 0.4, 1], reflectivity: 0.5, friction: 0.5}
   steel: {rgba: [0.35, 0.38, 0.42, 1], reflectivity: 0.5, friction: 0.5}
-walls:
-  - {name: wall_back, from: [-2.1943, 5.0362], to: [4.4236, 3.8693], height: 2.5, base: 0, material: wall_paint}
-  - {name: wall_front, from: [-3.2649, -1.0354], to: [3.353, -2.2023], height: 2.5, base: 0, material: wall_paint}
-  - {name: wall_right, from: [-2.1538, 4.9783], to: [-3.207, -0.9948], height: 2.5, base: 0, material: wall_paint}
-  - {name: wall_left, from: [4.3656, 3.8287], to: [3.3124, -2.1444], height: 2.5, base: 0, material: wall_paint}
 bodies:
   - name: target
     static: true

@@ -9,11 +9,6 @@ materials:
   laminate: {rgba: [0.9, 0.9, 0.86, 1], reflectivity: 0.5, friction: 0.5}
   plastic_grey: {rgba: [0.35, 0.37, 0.4, 1], reflectivity: 0.5, friction: 0.5}
   steel: {rgba: [0.35, 0.38, 0.42, 1], reflectivity: 0.5, friction: 0.5}
-walls:
-  - {name: wall_back, from: [1.0678, -5.309], to: [-4.709, 0.4678], height: 2.5, base: 0, material: wall_paint}
-  - {name: wall_front, from: [4.3379, -2.0388], to: [-1.4388, 3.7379], height: 2.5, base: 0, material: wall_paint}
-  - {name: wall_right, from: [1.0678, -5.2383], to: [4.2672, -2.0388], height: 2.5, base: 0, material: wall_paint}
-  - {name: wall_left, from: [-4.6383, 0.4678], to: [-1.4388, 3.6672], height: 2.5, base: 0, material: wall_paint}
 bodies:
   - name: target
     static: true

@@ -9,11 +9,6 @@ materials:
   laminate: {rgba: [0.9, 0.9, 0.86, 1], reflectivity: 0.5, friction: 0.5}
   plastic_grey: {rgba: [0.35, 0.37, 0.4, 1], reflectivity: 0.5, friction: 0.5}
   steel: {rgba: [0.35, 0.38, 0.42, 1], reflectivity: 0.5, friction: 0.5}
-walls:
-  - {name: wall_back, from: [-3.05, -2.1], to: [-3.05, 3.1], height: 2.5, base: 0, material: wall_paint}
-  - {name: wall_front, from: [2.4268, -2.1], to: [2.4268, 3.1], height: 2.5, base: 0, material: wall_paint}
-  - {name: wall_right, from: [-3, -2.05], to: [2.3768, -2.05], height: 2.5, base: 0, material: wall_paint}
-  - {name: wall_left, from: [-3, 3.05], to: [2.3768, 3.05], height: 2.5, base: 0, material: wall_paint}
 bodies:
   - name: target
     static: true

@@ -9,11 +9,6 @@ materials:
   laminate: {rgba: [0.9, 0.9, 0.86, 1], reflectivity: 0.5, friction: 0.5}
   plastic_grey: {rgba: [0.35, 0.37, 0.4, 1], reflectivity: 0.5, friction: 0.5}
   steel: {rgba: [0.35, 0.38, 0.42, 1], reflectivity: 0.5, friction: 0.5}
-walls:
-  - {name: wall_back, from: [3.1, -4.05], to: [-2.1, -4.05], height: 2.5, base: 0, material: wall_paint}
-  - {name: wall_front, from: [3.1, 3.7573], to: [-2.1, 3.7573], height: 2.5, base: 0, material: wall_paint}
-  - {name: wall_right, from: [3.05, -4], to: [3.05, 3.7073], height: 2.5, base: 0, material: wall_paint}
-  - {name: wall_left, from: [-2.05, -4], to: [-2.05, 3.7073], height: 2.5, base: 0, material: wall_paint}
 bodies:
   - name: target
     static: true

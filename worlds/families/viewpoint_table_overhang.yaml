@@ -10,11 +10,6 @@ materials:
   laminate: {rgba: [0.9, 0.9, 0.86, 1], reflectivity: 0.5, friction: 0.5}
   plastic_grey: {rgba: [0.35, 0.37, 0.4, 1], reflectivity: 0.5, friction: 0.5}
   steel: {rgba: [0.35, 0.38, 0.42, 1], reflectivity: 0.5, friction: 0.5}
-walls:
-  - {name: wall_back, from: [-4.5552, -0.2164], to: [1.3052, 3.1671], height: 2.5, base: 0, material: wall_paint}
-  - {name: wall_front, from: [-1.1007, -6.1998], to: [4.7597, -2.8162], height: 2.5, base: 0, material: wall_paint}
-  - {name: wall_right, from: [-4.4869, -0.2347], to: [-1.0824, -6.1315], height: 2.5, base: 0, material: wall_paint}
-  - {name: wall_left, from: [1.2869, 3.0988], to: [4.6914, -2.7979], height: 2.5, base: 0, material: wall_paint}
 bodies:
   - name: target
     static: true

@@ -9,11 +9,6 @@ materials:
   laminate: {rgba: [0.9, 0.9, 0.86, 1], reflectivity: 0.5, friction: 0.5}
   plastic_grey: {rgba: [0.35, 0.37, 0.4, 1], reflectivity: 0.5, friction: 0.5}
   steel: {rgba: [0.35, 0.38, 0.42, 1], reflectivity: 0.5, friction: 0.5}
-walls:
-  - {name: wall_back, from: [-2.0914, -2.901], to: [-3.4689, 2.2398], height: 2.5, base: 0, material: wall_paint}
-  - {name: wall_front, from: [4.9898, -1.0036], to: [3.6124, 4.1372], height: 2.5, base: 0, material: wall_paint}
-  - {name: wall_right, from: [-2.0561, -2.8397], to: [4.9286, -0.9682], height: 2.5, base: 0, material: wall_paint}
-  - {name: wall_left, from: [-3.4076, 2.2045], to: [3.577, 4.076], height: 2.5, base: 0, material: wall_paint}
 bodies:
   - name: near_box
     static: true
