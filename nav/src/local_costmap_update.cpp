@@ -3,6 +3,7 @@
 // costmap_2d are listed in local_costmap.h).
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <cstring>
 
 #include "nav/local_costmap.h"
@@ -185,6 +186,27 @@ void LocalCostmap::forget_observed(const ObservationRef* observations, std::size
     return;
   }
   if (count == 0) return;
+  // Occlusion: a sensor observes a cell only up to its farthest return in the
+  // cell's bearing (0.5 degree bins; no return: nothing observed there). The
+  // far side of a ring of boxes is in the laser's aperture and range, but
+  // hidden by its near side; forgetting it opened a way in that was never seen.
+  constexpr int kBins = 720;
+  const double bin_per_rad = kBins / (2.0 * std::numbers::pi);
+  auto bin_of = [&](double dx, double dy) {
+    const int b = static_cast<int>(std::floor((std::atan2(dy, dx) + std::numbers::pi) * bin_per_rad));
+    return std::clamp(b, 0, kBins - 1);
+  };
+  reach_.assign(count * kBins, -1.0f);
+  for (std::size_t k = 0; k < count; ++k) {
+    const Eigen::Vector3f& o = observations[k].origin_base;
+    for (std::size_t j = 0; j < observations[k].count; ++j) {
+      const Eigen::Vector3f& p = observations[k].points[j];
+      const float dx = p.x() - o.x(), dy = p.y() - o.y();
+      float& r = reach_[k * kBins + static_cast<std::size_t>(bin_of(dx, dy))];
+      r = std::max(r, std::sqrt(dx * dx + dy * dy));
+    }
+  }
+  const double margin = 2.0 * config_.resolution_m;
   const drivers::CachedPose2D odom_to_base(drivers::inverse(odom_pose));
   const double tol = config_.view_height_tolerance_m;
   for (Layer& l : layers_) {
@@ -194,6 +216,10 @@ void LocalCostmap::forget_observed(const ObservationRef* observations, std::size
         if (l.last_seen[i] == kNever || l.last_seen[i] >= keep_after) continue;
         const Eigen::Vector2d b = odom_to_base.apply(cell_center(ix, iy));
         for (std::size_t k = 0; k < count; ++k) {
+          const Eigen::Vector3f& o = observations[k].origin_base;
+          const double dx = b.x() - o.x(), dy = b.y() - o.y();
+          const float r = reach_[k * kBins + static_cast<std::size_t>(bin_of(dx, dy))];
+          if (r < 0.0f || std::hypot(dx, dy) > r + margin) continue;  // hidden, or nothing returned there
           if (observations[k].view->observes(b.x(), b.y(), l.z_lo[i], l.z_hi[i], tol)) {
             l.last_seen[i] = kNever;
             break;

@@ -142,13 +142,24 @@ TEST(LocalCostmapViews, AMarkNoSensorObservesIsKept) {
 TEST(LocalCostmapViews, AMarkASensorObservesIsForgottenAfterThePersistence) {
   LocalCostmap map = views_map();
   map.update({views_camera_obs(views_face(3.0, -0.1, 0.1, 0.13, 0.2))}, {}, 0);
-  // The camera keeps looking at the place (nothing there any more, no ray
-  // reaches it); the laser passes over it.
-  const std::vector<CostmapObservation> obs = {views_camera_obs({}), views_laser_obs({})};
+  // The camera keeps looking at the place (nothing there any more: it sees a
+  // face behind it, high enough that its rays pass over the mark); the laser
+  // passes over it.
+  const std::vector<CostmapObservation> obs = {views_camera_obs(views_face(4.5, -0.3, 0.3, 0.45, 0.55)), views_laser_obs({})};
   map.update(obs, {}, seconds_to_ns(5.0));
   EXPECT_EQ(map.layer_cost_at(0, 3.0, 0.0), kCostLethal);
   map.update(obs, {}, seconds_to_ns(5.2));
   EXPECT_EQ(map.layer_cost_at(0, 3.0, 0.0), kCostFree);
+  // A camera with no return in that bearing has not observed it (no depth:
+  // unknown), nor one whose returns there stop short of it (hidden).
+  LocalCostmap no_return = views_map();
+  no_return.update({views_camera_obs(views_face(3.0, -0.1, 0.1, 0.13, 0.2))}, {}, 0);
+  no_return.update({views_camera_obs({})}, {}, seconds_to_ns(5.2));
+  EXPECT_EQ(no_return.layer_cost_at(0, 3.0, 0.0), kCostLethal);
+  LocalCostmap hidden = views_map();
+  hidden.update({views_camera_obs(views_face(3.0, -0.1, 0.1, 0.13, 0.2))}, {}, 0);
+  hidden.update({views_camera_obs(views_face(2.0, -0.3, 0.3, 0.45, 0.55))}, {}, seconds_to_ns(5.2));
+  EXPECT_EQ(hidden.layer_cost_at(0, 3.0, 0.0), kCostLethal);
   // With no observation at all nothing is observed: nothing is forgotten.
   LocalCostmap blind = views_map();
   blind.update({views_camera_obs(views_face(3.0, -0.1, 0.1, 0.13, 0.2))}, {}, 0);

@@ -297,6 +297,7 @@ class LocalCostmap {
   std::vector<HeightRay> height_rays_;
   std::vector<std::uint8_t> marked_any_;  // per cell: 1 where some layer held a mark when this update's clearing began
   std::vector<double> edt_f_, edt_d_, edt_z_, edt_col_;
+  std::vector<float> reach_;  // per observation and bearing bin: the farthest return (m), -1 none
   std::vector<int> edt_v_;
 };
 
