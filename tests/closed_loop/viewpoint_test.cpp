@@ -85,5 +85,48 @@ TEST(Goal, AnUnreachableGoalIsReportedAndTheRobotStops) {
   EXPECT_TRUE(loop.touched().empty());
 }
 
+// Issue 13, class 5: a goal that is unreachable for a moment (a box across
+// the corridor, carried away at 1.5 s) is reached after re-planning; with
+// max_retries 0 (the old behaviour: the first "unreachable" ends the task)
+// the robot never leaves.
+sim::WorldModel blocked_corridor() {
+  sim::WorldModel w = sim::test::empty_room();
+  sim::test::add_box(&w, "wall_left", {0.6, 0.65, 0.3}, {7.0, 0.1, 0.6}, "grey");
+  sim::test::add_box(&w, "wall_right", {0.6, -0.65, 0.3}, {7.0, 0.1, 0.6}, "grey");
+  sim::test::add_box(&w, "end_wall", {4.2, 0.0, 0.3}, {0.1, 1.4, 0.6}, "grey");
+  sim::test::add_box(&w, "blocker", {1.5, 0.0, 0.3}, {0.3, 1.2, 0.6}, "grey");
+  w.bodies.back().is_static = false;  // carried away: a body with mass
+  w.bodies.back().mass_kg = 5.0;
+  return w;
+}
+
+drivers::Pose2D run_blocked_corridor(int max_retries, stack::ViewpointStack::State* state) {
+  stack::ViewpointStackConfig config;
+  config.goal = drivers::Pose2D{3.0, 0.0, 0.0};
+  config.viewpoint.max_retries = max_retries;
+  ViewpointLoop loop(blocked_corridor(), config);
+  bool moved = false;
+  loop.loop.on_step([&moved, &loop](const sim::World& world) {
+    if (!moved && world.time_ns() >= drivers::seconds_to_ns(1.5)) {
+      loop.loop.world().set_body_pose("blocker", Eigen::Isometry3d(Eigen::Translation3d(1.5, 8.0, 0.3)));
+      moved = true;
+    }
+  });
+  loop.run_until_done(40.0);
+  *state = loop.stack->state();
+  EXPECT_TRUE(loop.touched().empty());
+  return loop.pose();
+}
+
+TEST(Goal, AMomentarilyBlockedGoalIsReachedAfterReplanning) {
+  stack::ViewpointStack::State state{};
+  const drivers::Pose2D p = run_blocked_corridor(3, &state);
+  EXPECT_EQ(state, stack::ViewpointStack::State::kReached);
+  EXPECT_NEAR(p.x_m, 3.0, 0.3);
+  const drivers::Pose2D old = run_blocked_corridor(0, &state);
+  EXPECT_EQ(state, stack::ViewpointStack::State::kUnreachable);
+  EXPECT_LT(old.x_m, 0.5);
+}
+
 }  // namespace
 }  // namespace nodsim_test
