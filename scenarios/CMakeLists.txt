@@ -72,6 +72,16 @@ function(nodsim_scenario_tests file labels)
                    -DEXPECT_EXIT=${exit} -P ${expect_run})
   set_tests_properties(scenario.${name} PROPERTIES LABELS "${kind};${tags}" TIMEOUT 300 COST ${cost}
                        FIXTURES_SETUP scenario_${name})
+  # The viewpoint family's trials are ten runs each: their reruns and
+  # motionless controls run for the files in `viewpoint_controls` only (one
+  # per kind of task), so that CI stays within its budget.
+  set(controls ON)
+  if(trials_line AND family STREQUAL "viewpoint" AND NOT name IN_LIST viewpoint_controls)
+    set(controls OFF)
+  endif()
+  if(NOT controls)
+    return()
+  endif()
   add_test(NAME scenario_rerun.${name}
            COMMAND ${CMAKE_COMMAND} -DNODSIM=$<TARGET_FILE:nodsim> -DSCENARIO=${file} -DFIRST=${out}
                    -DOUT=${CMAKE_BINARY_DIR}/scenario_rerun/${name} -P ${PROJECT_SOURCE_DIR}/scenarios/rerun_same_hash.cmake)

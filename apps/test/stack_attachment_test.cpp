@@ -90,7 +90,8 @@ sim::Scenario figure5_viewpoint(const std::string& sensors, const std::string& a
 }
 
 TEST(ViewpointProbe, ReportsItsStatusWordAndATarget) {
-  const sim::Scenario s = figure5_viewpoint("", "  - stack_status: {is: driving, by: 0.2}\n", 0.2);
+  // Three detections (0.4 s at 5 Hz) confirm the box; then it drives.
+  const sim::Scenario s = figure5_viewpoint("", "  - stack_status: {is: driving, by: 1.0}\n", 1.0);
   AttachedStack holder;
   const sim::RunResult r = run(s, &holder);
   ASSERT_TRUE(holder.probe);
@@ -98,6 +99,7 @@ TEST(ViewpointProbe, ReportsItsStatusWordAndATarget) {
   EXPECT_TRUE(holder.probe->reports_target());
   EXPECT_TRUE(r.passed) << (r.failures.empty() ? "" : r.failures.front());
   // What it reports is the stack's own committed target, in odom.
+  ASSERT_TRUE(holder.viewpoint->target().has_value());
   EXPECT_EQ(holder.probe->committed_target().has_value(), holder.viewpoint->target().has_value());
   EXPECT_EQ(holder.probe->target_selected_at().has_value(), holder.viewpoint->target().has_value());
 }
@@ -110,9 +112,9 @@ TEST(ViewpointProbe, KnowsItsStatusWordsAndRefusesOthersAtOnce) {
                                                      "'reached', 'unreachable', 'nothing_found')"));
   EXPECT_EQ(typo.assertions.at(0).at_ns, 0);
   // A word it has, but does not report in this run, fails at the deadline.
-  const sim::RunResult later = run(figure5_viewpoint("", "  - stack_status: {is: nothing_found, by: 0.2}\n", 0.2), &holder);
+  const sim::RunResult later = run(figure5_viewpoint("", "  - stack_status: {is: nothing_found, by: 1.0}\n", 1.0), &holder);
   ASSERT_EQ(later.failures.size(), 1u);
-  EXPECT_THAT(later.failures[0], ::testing::HasSubstr("never reported 'nothing_found' by the deadline (it reported 'driving'"));
+  EXPECT_THAT(later.failures[0], ::testing::HasSubstr("never reported 'nothing_found' by the deadline (it reported 'searching', 'driving')"));
 }
 
 TEST(StackAttachment, TheViewpointStackOnARobotWithoutItsLaserIsBadConfiguration) {

@@ -73,7 +73,7 @@ TrackObservation observe(const perception::DetectedObject& o, const drivers::Pos
 
 TrackerConfig load_tracker_config(const config::YamlNode& node) {
   node.allow_only({"association_distance", "confirm_observations", "forget_unconfirmed", "max_observations",
-                   "depth_view_change", "trim_fraction", "floor_tolerance", "still_turn_rate"});
+                   "depth_view_change", "trim_fraction", "max_assumed_depth", "floor_tolerance", "still_turn_rate"});
   TrackerConfig c;
   c.association_distance_m = node.number_or("association_distance", c.association_distance_m, 0.0, 5.0, "m");
   if (const auto n = node.optional("confirm_observations")) c.confirm_observations = static_cast<int>(n->integer(1, 1000));
@@ -81,6 +81,7 @@ TrackerConfig load_tracker_config(const config::YamlNode& node) {
   if (const auto n = node.optional("max_observations")) c.max_observations = static_cast<int>(n->integer(1, 100000));
   c.depth_view_change_rad = node.number_or("depth_view_change", c.depth_view_change_rad, 0.0, 3.2, "rad");
   c.trim_fraction = node.number_or("trim_fraction", c.trim_fraction, 0.0, 0.45, "1");
+  c.max_assumed_depth_m = node.number_or("max_assumed_depth", c.max_assumed_depth_m, 0.0, 10.0, "m");
   c.floor_tolerance_m = node.number_or("floor_tolerance", c.floor_tolerance_m, 0.0, 1.0, "m");
   c.still_turn_rate_radps = node.number_or("still_turn_rate", c.still_turn_rate_radps, 0.0, 10.0, "rad/s");
   return c;
@@ -148,8 +149,9 @@ TrackExtent track_extent(const Track& track, const drivers::Pose2D& frame, const
                  std::fabs(drivers::angle_diff(b, bearing)) > config.depth_view_change_rad;
   }
   const double width = e.max.y() - e.min.y();
-  if (!depth_seen && e.max.x() - e.min.x() < width) {
-    e.max.x() = e.min.x() + width;
+  const double assumed = std::min(width, config.max_assumed_depth_m);
+  if (!depth_seen && e.max.x() - e.min.x() < assumed) {
+    e.max.x() = e.min.x() + assumed;
     e.depth_assumed = true;
   }
   return e;

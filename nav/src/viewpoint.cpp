@@ -9,7 +9,7 @@ namespace nav {
 
 ViewpointConfig load_viewpoint_config(const config::YamlNode& node) {
   node.allow_only({"min_size", "max_size", "max_distance", "standoff", "replan_distance", "replan_yaw", "switch_window",
-                   "search_delay", "search_step", "search_timeout", "face_tolerance", "max_retries", "retry_delay"});
+                   "search_delay", "search_step", "search_timeout", "face_tolerance", "max_retries", "retry_delay", "goal_tolerance"});
   ViewpointConfig c;
   if (const auto n = node.optional("min_size")) c.min_size_m = n->vector3(0.0, 10.0, "m");
   if (const auto n = node.optional("max_size")) c.max_size_m = n->vector3(0.0, 10.0, "m");
@@ -27,6 +27,7 @@ ViewpointConfig load_viewpoint_config(const config::YamlNode& node) {
   c.face_tolerance_rad = node.number_or("face_tolerance", c.face_tolerance_rad, 0.01, 3.2, "rad");
   if (const auto n = node.optional("max_retries")) c.max_retries = static_cast<int>(n->integer(0, 100));
   c.retry_delay_s = node.number_or("retry_delay", c.retry_delay_s, 0.0, 100.0, "s");
+  c.goal_tolerance_m = node.number_or("goal_tolerance", c.goal_tolerance_m, 0.0, 5.0, "m");
   return c;
 }
 
@@ -103,6 +104,27 @@ drivers::Pose2D viewpoint_goal_from_extent(const TrackExtent& e, const drivers::
   drivers::Pose2D goal = drivers::compose(frame, local);
   goal.yaw_rad = drivers::wrap_angle(goal.yaw_rad);
   return goal;
+}
+
+std::optional<drivers::Pose2D> nearest_free_goal(const LocalCostmap& costmap, const drivers::Pose2D& goal,
+                                                 double max_shift_m) {
+  const double res = costmap.resolution_m();
+  const int reach = static_cast<int>(std::ceil(max_shift_m / res));
+  std::optional<drivers::Pose2D> best;
+  double best_d = 0.0;
+  // Offsets in whole cells, nearest first; ties: the first in scan order.
+  for (int dy = -reach; dy <= reach; ++dy) {
+    for (int dx = -reach; dx <= reach; ++dx) {
+      const double d = res * std::hypot(dx, dy);
+      if (d > max_shift_m || (best && d >= best_d)) continue;
+      const drivers::Pose2D p{goal.x_m + res * dx, goal.y_m + res * dy, goal.yaw_rad};
+      const std::uint8_t cost = costmap.cost_at(p.x_m, p.y_m);
+      if (cost >= kCostInscribed || costmap.footprint_in_collision(p)) continue;  // also outside the window
+      best = p;
+      best_d = d;
+    }
+  }
+  return best;
 }
 
 bool viewpoint_should_replan(const drivers::Pose2D& current_goal, const drivers::Pose2D& new_goal,

@@ -18,6 +18,16 @@
 # scenario_long): `ctest -L viewpoint -L '^trials$' -LE determinism` runs
 # the trials alone, without their rerun and motionless controls
 # (docs/scenario_families.md).
+#
+# Known failures of issue 13 (each fails, exit 1; the issue's note has the why):
+# - viewpoint_two_boxes (1/10): the near box is the target, but the robot
+#   stops short of its viewpoint, which lies 0.45 m from the far box.
+# - viewpoint_box_against_wall (0/10): the stack reports `unreachable`
+#   without going to look (the retries stand still), and in 2 of 10 seeds
+#   the target's estimate takes in part of the wall.
+set(known_failures viewpoint_two_boxes viewpoint_box_against_wall)
+# One file per kind of viewpoint task keeps its rerun and motionless control.
+set(viewpoint_controls viewpoint_bin_1m6 viewpoint_search_box_left viewpoint_bar_040_right)
 file(GLOB family_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.yaml)
 foreach(file IN LISTS family_files)
   file(STRINGS ${file} duration_line REGEX "^duration: *[0-9.]+")

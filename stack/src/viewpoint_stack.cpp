@@ -125,6 +125,19 @@ drivers::VelocityCommand ViewpointStack::drive(drivers::TimeNs now) {
   drivers::VelocityCommand stop{now, "base_link", 0.0, 0.0};
   if (now < retry_until_ns_) return stop;
   const drivers::Odometry odom = base_->odometry();
+  if (approach_) {
+    // Going to look (after the first "unreachable"): in front of the target,
+    // facing it, where the sensors see what blocks the way.
+    const nav::DwaResult a = dwa_.compute(costmap_, odom.pose, odom.linear_mps, odom.angular_radps, *approach_, now);
+    if (a.status == nav::DwaResult::Status::kDriving) {
+      drivers::VelocityCommand cmd = a.command;
+      cmd.stamp_ns = now;
+      return cmd;
+    }
+    approach_.reset();  // there, or that too is blocked: the viewpoint again
+    dwa_.reset();
+    return stop;
+  }
   const nav::DwaResult r = dwa_.compute(costmap_, odom.pose, odom.linear_mps, odom.angular_radps, *goal_, now);
   if (r.status == nav::DwaResult::Status::kReached) state_ = State::kReached;
   if (r.status == nav::DwaResult::Status::kUnreachable) {
@@ -134,6 +147,11 @@ drivers::VelocityCommand ViewpointStack::drive(drivers::TimeNs now) {
       ++retries_;
       retry_until_ns_ = now + drivers::seconds_to_ns(config_.viewpoint.retry_delay_s);
       dwa_.reset();
+      // A viewpoint in another object's band: the nearest pose that is not.
+      if (target_) {
+        if (const auto free = nav::nearest_free_goal(costmap_, target_->goal, config_.viewpoint.goal_tolerance_m)) goal_ = *free;
+        if (retries_ == 1) approach_ = look_pose(odom.pose);
+      }
       return stop;
     }
     state_ = State::kUnreachable;
@@ -141,6 +159,19 @@ drivers::VelocityCommand ViewpointStack::drive(drivers::TimeNs now) {
   drivers::VelocityCommand cmd = r.command;
   cmd.stamp_ns = now;
   return cmd;
+}
+
+std::optional<drivers::Pose2D> ViewpointStack::look_pose(const drivers::Pose2D& robot) const {
+  // On the line from the target to where the robot selected it, standoff in
+  // front of its near face, facing it; not worth a trip when nearly there.
+  const drivers::Pose2D& frame = target_->selected_at;
+  const Eigen::Vector2d c = target_->centre_odom.head<2>();
+  const Eigen::Vector2d back = Eigen::Vector2d(frame.x_m, frame.y_m) - c;
+  if (back.norm() < 1e-6) return std::nullopt;
+  const double half = 0.5 * (target_->max_odom - target_->min_odom).head<2>().norm();
+  const Eigen::Vector2d p = c + back.normalized() * std::min(back.norm(), half + config_.viewpoint.standoff_m);
+  if (std::hypot(p.x() - robot.x_m, p.y() - robot.y_m) < 0.5) return std::nullopt;
+  return drivers::Pose2D{p.x(), p.y(), std::atan2(-back.y(), -back.x())};
 }
 
 std::optional<double> ViewpointStack::search_hint(const drivers::Pose2D& pose) {

@@ -29,9 +29,10 @@
 // past extends the box. When only faces toward the frame's
 // origin were ever seen (every observation has depth_is_lower_bound and was
 // made from within depth_view_change of the frame's bearing to the object)
-// the depth is unknown; the estimate then takes the width as the depth (a
-// prior: the paper has no estimate of the hidden depth; its d_c is the depth
-// of the visible points) and marks it depth_assumed.
+// the depth is unknown; the estimate then takes the width as the depth, at
+// most max_assumed_depth (a prior, about a cabinet's or a chair's depth: the
+// paper has no estimate of the hidden depth; its d_c is the depth of the
+// visible points) and marks it depth_assumed.
 #include <Eigen/Core>
 #include <array>
 #include <deque>
@@ -51,6 +52,7 @@ struct TrackerConfig {
   int max_observations = 80;            // observations kept per track, the newest (detections)
   double depth_view_change_rad = 0.45;  // a view this far off the first bearing shows a side (rad)
   double trim_fraction = 0.1;           // each side of the estimate leaves out this share of observations (1)
+  double max_assumed_depth_m = 0.5;     // an unseen depth is taken as the width, at most this (m)
   double floor_tolerance_m = 0.05;      // a box whose bottom is this near the floor stands on it (m)
   double still_turn_rate_radps = 0.15;  // detections made turning faster only count while there are < 3 others (rad/s)
 };

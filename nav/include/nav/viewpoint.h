@@ -21,6 +21,7 @@
 
 #include "config/yaml_node.h"
 #include "drivers/pose2d.h"
+#include "nav/local_costmap.h"
 #include "nav/target_tracker.h"
 #include "perception/object_detector.h"
 
@@ -42,6 +43,7 @@ struct ViewpointConfig {
   double face_tolerance_rad = 0.25; // an object found while searching is selected once faced this well (rad), above DWA's yaw tolerance
   int max_retries = 3;              // unreachable goals re-planned before giving up (attempts)
   double retry_delay_s = 1.0;       // standing still before each re-plan: the map updates (s)
+  double goal_tolerance_m = 0.25;   // a blocked viewpoint moves to the nearest free pose this near (m), move_base's default_tolerance
 };
 
 // Reads a `viewpoint:` mapping; every field optional, unknown keys and values
@@ -82,6 +84,14 @@ std::optional<int> choose_target_track(const TargetTracker& tracker, const drive
 // selection): [x_c + d_c + x_0, y_c], facing the frame's origin, in odom.
 drivers::Pose2D viewpoint_goal_from_extent(const TrackExtent& extent, const drivers::Pose2D& frame,
                                            const ViewpointConfig& config);
+
+// The pose nearest to `goal` (same heading, at most max_shift_m away, on
+// the costmap's cells) where no layer's inflated cost reaches the inscribed
+// radius and the footprint is clear: a viewpoint beside another object may
+// lie in that object's band although a pose a few centimetres off does not.
+// nullopt when there is none.
+std::optional<drivers::Pose2D> nearest_free_goal(const LocalCostmap& costmap, const drivers::Pose2D& goal,
+                                                 double max_shift_m);
 
 // Whether a goal from a new detection should replace the current one: it
 // moved more than replan_distance or turned more than replan_yaw. Small

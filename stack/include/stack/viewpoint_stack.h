@@ -51,7 +51,9 @@ ViewpointStackConfig load_viewpoint_stack_config(const config::YamlNode& node);
 //   when it moves more than replan_distance / replan_yaw. A nearer object
 //   may take over within switch_window of the selection, not later.
 //   "Unreachable" stops the robot for retry_delay and re-plans, up to
-//   max_retries times: then unreachable for good.
+//   max_retries times: then unreachable for good. Each re-plan aims at the
+//   nearest free pose within goal_tolerance of the viewpoint; the first one
+//   goes to look first, standoff in front of the target.
 // - reached: stays (the task is to be there, not to pass by).
 class ViewpointStack {
  public:
@@ -80,6 +82,7 @@ class ViewpointStack {
   drivers::VelocityCommand drive(drivers::TimeNs now);
   drivers::VelocityCommand search(drivers::TimeNs now);
   std::optional<double> search_hint(const drivers::Pose2D& pose);
+  std::optional<drivers::Pose2D> look_pose(const drivers::Pose2D& robot) const;
 
   ViewpointStackConfig config_;
   drivers::LaserDriver* laser_;
@@ -106,6 +109,7 @@ class ViewpointStack {
   // Recovery from "unreachable".
   int retries_ = 0;
   drivers::TimeNs retry_until_ns_ = 0;
+  std::optional<drivers::Pose2D> approach_;  // going to look before re-planning (odom)
   State state_ = State::kSearching;
   bool servo_sent_ = false;
   std::size_t cycles_ = 0;
