@@ -22,5 +22,6 @@ assertions:
   - ends_at_viewpoint: {body: target, standoff: 0.6, tolerance: 0.3, yaw_tolerance: 0.5, from: start}   # sec. 5: (1.6 + 0.3 + 0.6, 0), facing back, still there at the end
   - targets: {body: target, tolerance: 0.1}   # the box committed to, not the bar
   - no_contact: {}
+  - progress: {min_distance: 2.0, within: 45.0}   # round the box: at least the 2.5 m straight to its viewpoint, less the tolerance
   - detects: {body: target, tolerance: 0.15, by: 10.0}
   - never_enters: {min: [1.45, -1.1], max: [1.75, -0.2]}   # under the bar: the blocked side
