@@ -90,6 +90,15 @@ void shift_grid(std::vector<T>* grid, int sx, int sy, std::int64_t dx, std::int6
 
 }  // namespace
 
+struct LocalCostmap::RayStart {
+  double ox = 0.0, oy = 0.0, oz = 0.0;  // the sensor in base_link (m)
+  Eigen::Vector2d origin = Eigen::Vector2d::Zero();  // ... on the plane, in odom (m)
+  int ix = 0, iy = 0;      // its cell
+  bool can_clear = false;  // the cell is in the window: rays start there
+  RayWindow win{};
+  double obstacle_range2 = 0.0;  // (m^2)
+};
+
 void LocalCostmap::shift_to(std::int64_t origin_cx, std::int64_t origin_cy) {
   const std::int64_t dx = origin_cx - origin_cx_;
   const std::int64_t dy = origin_cy - origin_cy_;
@@ -230,21 +239,32 @@ void LocalCostmap::forget_observed(const ObservationRef* observations, std::size
   }
 }
 
-void LocalCostmap::mark_and_clear_planar(const ObservationRef& obs, const drivers::Pose2D& odom_pose) {
+// What both ray passes start from: the sensor's place on the plane (its
+// height only enters the range and, for viewed observations, the rays'
+// heights), its cell, and the window the rays are cut at.
+LocalCostmap::RayStart LocalCostmap::ray_start(const ObservationRef& obs, const drivers::CachedPose2D& base_in_odom) const {
   const double res = config_.resolution_m;
+  RayStart r;
+  r.ox = static_cast<double>(obs.origin_base.x());
+  r.oy = static_cast<double>(obs.origin_base.y());
+  r.oz = static_cast<double>(obs.origin_base.z());
+  r.origin = base_in_odom.apply({r.ox, r.oy});
+  r.can_clear = world_to_cell(r.origin.x(), r.origin.y(), &r.ix, &r.iy);
+  r.win = {origin_x_m() + kEdgeEps, origin_x_m() + size_x_ * res - kEdgeEps, origin_y_m() + kEdgeEps,
+           origin_y_m() + size_y_ * res - kEdgeEps, config_.raytrace_range_m};
+  r.obstacle_range2 = config_.obstacle_range_m * config_.obstacle_range_m;
+  return r;
+}
+
+void LocalCostmap::mark_and_clear_planar(const ObservationRef& obs, const drivers::Pose2D& odom_pose) {
   const drivers::CachedPose2D base_in_odom(odom_pose);
-  const double ox = static_cast<double>(obs.origin_base.x());
-  const double oy = static_cast<double>(obs.origin_base.y());
-  const double oz = static_cast<double>(obs.origin_base.z());
-  // The rays start at the sensor's place on the plane; its height only
-  // enters the range.
-  const Eigen::Vector2d origin = base_in_odom.apply({ox, oy});
-  int origin_ix = 0;
-  int origin_iy = 0;
-  const bool can_clear = world_to_cell(origin.x(), origin.y(), &origin_ix, &origin_iy);
-  const RayWindow win{origin_x_m() + kEdgeEps, origin_x_m() + size_x_ * res - kEdgeEps, origin_y_m() + kEdgeEps,
-                      origin_y_m() + size_y_ * res - kEdgeEps, config_.raytrace_range_m};
-  const double obstacle_range2 = config_.obstacle_range_m * config_.obstacle_range_m;
+  const RayStart start = ray_start(obs, base_in_odom);
+  const double ox = start.ox, oy = start.oy, oz = start.oz;
+  const Eigen::Vector2d& origin = start.origin;
+  const int origin_ix = start.ix, origin_iy = start.iy;
+  const bool can_clear = start.can_clear;
+  const RayWindow& win = start.win;
+  const double obstacle_range2 = start.obstacle_range2;
   for (std::size_t k = 0; k < obs.count; ++k) {
     const Eigen::Vector3f& p = obs.points[k];
     const double px = static_cast<double>(p.x());
@@ -320,19 +340,16 @@ void LocalCostmap::clear_ray(Layer* layer, int x0, int y0, int x1, int y1) {
 }
 
 void LocalCostmap::mark_and_clear_viewed(const ObservationRef& obs, const drivers::Pose2D& odom_pose) {
-  const double res = config_.resolution_m;
+  const double res = config_.resolution_m;  // also the rays' height bins
   const bool laser = obs.view->kind() == SensorView::Kind::kPlanarLaser;
   const drivers::CachedPose2D base_in_odom(odom_pose);
-  const double ox = static_cast<double>(obs.origin_base.x());
-  const double oy = static_cast<double>(obs.origin_base.y());
-  const double oz = static_cast<double>(obs.origin_base.z());
-  const Eigen::Vector2d origin = base_in_odom.apply({ox, oy});
-  int origin_ix = 0;
-  int origin_iy = 0;
-  const bool can_clear = world_to_cell(origin.x(), origin.y(), &origin_ix, &origin_iy);
-  const RayWindow win{origin_x_m() + kEdgeEps, origin_x_m() + size_x_ * res - kEdgeEps, origin_y_m() + kEdgeEps,
-                      origin_y_m() + size_y_ * res - kEdgeEps, config_.raytrace_range_m};
-  const double obstacle_range2 = config_.obstacle_range_m * config_.obstacle_range_m;
+  const RayStart start = ray_start(obs, base_in_odom);
+  const double ox = start.ox, oy = start.oy, oz = start.oz;
+  const Eigen::Vector2d& origin = start.origin;
+  const int origin_ix = start.ix, origin_iy = start.iy;
+  const bool can_clear = start.can_clear;
+  const RayWindow& win = start.win;
+  const double obstacle_range2 = start.obstacle_range2;
   height_rays_.clear();
   for (std::size_t k = 0; k < obs.count; ++k) {
     const Eigen::Vector3f& p = obs.points[k];

@@ -265,6 +265,8 @@ class LocalCostmap {
   // An "everything" cloud's marks (into marks_) and its rays' end cells
   // (into each layer's ray_ends), then its planar clearing; the sensor's cell
   // into origin_ix, origin_iy when it is inside the window (else no rays).
+  struct RayStart;  // local_costmap_update.cpp
+  RayStart ray_start(const ObservationRef& obs, const drivers::CachedPose2D& base_in_odom) const;
   void mark_and_clear_planar(const ObservationRef& obs, const drivers::Pose2D& odom_pose);
   // A viewed observation's marks (into marks_; a laser's also into the
   // bands below) and its height-aware clearing.
