@@ -10,9 +10,19 @@ add_library(nodsim_perception
   src/perception_config.cpp
   src/cloud_fusion.cpp
   src/camera_view.cpp
-  src/object_detector.cpp)
+  src/object_detector.cpp
+  src/wall_removal.cpp
+  src/speckle_filter.cpp)
 target_include_directories(nodsim_perception PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(nodsim_perception PUBLIC nodsim_drivers nodsim_config Eigen3::Eigen nodsim_pcl)
+# The block matcher's speckle filter, as stereo_image_proc runs it. Found
+# directly: OpenCV's CMake config comes only with libopencv-dev, which pulls
+# in every module (video, GUI); scripts/setup installs calib3d's alone.
+find_path(OPENCV_INCLUDE_DIR opencv2/calib3d.hpp PATH_SUFFIXES opencv4 REQUIRED)
+find_library(OPENCV_CORE_LIBRARY opencv_core REQUIRED)
+find_library(OPENCV_CALIB3D_LIBRARY opencv_calib3d REQUIRED)
+target_include_directories(nodsim_perception SYSTEM PRIVATE ${OPENCV_INCLUDE_DIR})
+target_link_libraries(nodsim_perception PRIVATE ${OPENCV_CALIB3D_LIBRARY} ${OPENCV_CORE_LIBRARY})
 nodsim_target_settings(nodsim_perception)
 # sqrt never sees a negative argument here (squared distances), so errno is
 # never set; without the flag GCC still guards each sqrtsd with a branch to
@@ -31,5 +41,6 @@ nodsim_gtest(perception_test
     test/object_detector_test.cpp
     test/camera_view_test.cpp
     test/object_extent_test.cpp
+    test/wall_removal_test.cpp
   LIBS nodsim_perception
   LABELS unit)

@@ -104,13 +104,13 @@ double CameraView::side_margin_m(const Eigen::Vector3d& p) const {
 
 SensorView sensor_view(const CameraMount& camera, const FusionConfig& fusion, const LaserMount& laser) {
   return SensorView{CameraView::from_mount(camera, fusion.near_cut_m, fusion.far_cut_m), laser.translation.z(),
-                    fusion.laser_priority_radius_m};
+                    fusion.laser_priority_radius_m, laser.translation.head<2>()};
 }
 
 SensorView sensor_view(const CameraMount& camera, const drivers::StereoFrame& frame, const FusionConfig& fusion,
                        const LaserMount& laser) {
   return SensorView{CameraView::from_frame(camera, frame, fusion.near_cut_m, fusion.far_cut_m), laser.translation.z(),
-                    fusion.laser_priority_radius_m};
+                    fusion.laser_priority_radius_m, laser.translation.head<2>()};
 }
 
 }  // namespace perception

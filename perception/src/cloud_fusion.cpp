@@ -18,10 +18,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <cstdint>
 #include <utility>
 
 #include "neighbour_search.h"
+#include "speckle_filter.h"
 
 namespace perception {
 namespace {
@@ -50,13 +52,15 @@ Eigen::Isometry3d pioneer_stereo_left_optical_in_base() {
 }
 
 FusionConfig load_fusion_config(const config::YamlNode& n) {
-  n.allow_only({"k", "voxel_leaf", "sor_enabled", "sor_mean_k", "sor_stddev", "near_cut", "far_cut",
+  n.allow_only({"k", "voxel_leaf", "speckle_size", "speckle_range", "sor_enabled", "sor_mean_k", "sor_stddev", "near_cut", "far_cut",
                 "laser_priority_radius", "icp_max_iterations", "icp_max_correspondence", "icp_planar", "icp_min_height",
                 "icp_min_points", "icp_max_points", "correspondence_distance",
                 "min_correspondence_fraction"});
   FusionConfig c;
   if (const auto v = n.optional("k")) c.k = static_cast<int>(v->integer(1, 100));
   c.voxel_leaf_m = n.number_or("voxel_leaf", c.voxel_leaf_m, 0.005, 1.0, "m");
+  if (const auto v = n.optional("speckle_size")) c.speckle_size = static_cast<int>(v->integer(0, 1000000));
+  c.speckle_range_px = n.number_or("speckle_range", c.speckle_range_px, 0.0, 1000.0, "px");
   c.sor_enabled = n.boolean_or("sor_enabled", c.sor_enabled);
   if (const auto v = n.optional("sor_mean_k")) c.sor_mean_k = static_cast<int>(v->integer(1, 1000));
   c.sor_stddev = n.number_or("sor_stddev", c.sor_stddev, 0.0, 100.0, "");
@@ -123,6 +127,16 @@ Cloud::Ptr CloudFusion::stereo_to_base(const drivers::StereoFrame& frame, Fusion
     pcl::PointXYZRGB& d = (*raw)[i];
     d.x = s.x, d.y = s.y, d.z = s.z;
     d.r = s.r, d.g = s.g, d.b = s.b;
+  }
+
+  // Before Algorithm 1: the matcher's speckles (speckle_filter.h), as the
+  // paper's stereo_image_proc removed them before any point was made.
+  if (organized) {
+    const float nan = std::numeric_limits<float>::quiet_NaN();
+    for (const std::size_t i : detail::speckle_pixels(frame.disparity_px, raw->width, raw->height, config_.speckle_size,
+                                                      config_.speckle_range_px)) {
+      (*raw)[i].x = (*raw)[i].y = (*raw)[i].z = nan;
+    }
   }
 
   // Algorithm 1, line 4: pixels without depth.

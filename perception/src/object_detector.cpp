@@ -12,6 +12,7 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -19,6 +20,7 @@
 #include <optional>
 
 #include "neighbour_search.h"
+#include "wall_removal.h"
 
 namespace perception {
 namespace {
@@ -338,7 +340,8 @@ DetectorConfig load_detector_config(const config::YamlNode& n) {
                 "min_size", "max_size", "extend_to_floor", "complete_upright_cylinders", "circle_inlier",
                 "circle_min_inlier_fraction", "circle_min_radius", "circle_max_radius", "circle_top_band",
                 "circle_max_iterations", "circle_silhouette_tolerance", "view_edge_tolerance",
-                "min_laser_only_points"});
+                "min_laser_only_points", "remove_walls", "wall_min_length", "wall_inlier", "wall_max_gap",
+                "wall_band", "wall_band_growth", "max_walls"});
   DetectorConfig c;
   c.use_known_floor = n.boolean_or("use_known_floor", c.use_known_floor);
   c.floor_height_m = n.number_or("floor_height", c.floor_height_m, -10.0, 10.0, "m");
@@ -368,6 +371,13 @@ DetectorConfig load_detector_config(const config::YamlNode& n) {
   if (const auto v = n.optional("circle_max_iterations")) c.circle_max_iterations = static_cast<int>(v->integer(1, 100000));
   c.view_edge_tolerance_m = n.number_or("view_edge_tolerance", c.view_edge_tolerance_m, 0.0, 1.0, "m");
   if (const auto v = n.optional("min_laser_only_points")) c.min_laser_only_points = static_cast<int>(v->integer(1, 100000000));
+  c.remove_walls = n.boolean_or("remove_walls", c.remove_walls);
+  c.wall_min_length_m = n.number_or("wall_min_length", c.wall_min_length_m, 0.1, 100.0, "m");
+  c.wall_inlier_m = n.number_or("wall_inlier", c.wall_inlier_m, 0.001, 1.0, "m");
+  c.wall_max_gap_m = n.number_or("wall_max_gap", c.wall_max_gap_m, 0.0, 10.0, "m");
+  c.wall_band_m = n.number_or("wall_band", c.wall_band_m, 0.0, 1.0, "m");
+  c.wall_band_growth = n.number_or("wall_band_growth", c.wall_band_growth, 0.0, 1.0, "1/m");
+  if (const auto v = n.optional("max_walls")) c.max_walls = static_cast<int>(v->integer(0, 100));
   return c;
 }
 
@@ -412,6 +422,31 @@ std::vector<pcl::Indices> cluster_members(const PointCloud::Ptr& above, const De
   return members;
 }
 
+// The directions of DetectedObject::outline: kOutlineDirections over a half
+// turn, each taken both ways.
+Eigen::Vector2d outline_direction(int k) {
+  const double a = std::numbers::pi * k / DetectedObject::kOutlineDirections;
+  return {std::cos(a), std::sin(a)};
+}
+
+void measure_outline(const PointCloud& cluster, DetectedObject* o) {
+  constexpr int n = DetectedObject::kOutlineDirections;
+  std::array<double, n> lo, hi;
+  lo.fill(std::numeric_limits<double>::infinity());
+  hi.fill(-std::numeric_limits<double>::infinity());
+  std::array<Eigen::Vector2d, n> dirs;
+  for (int k = 0; k < n; ++k) dirs[k] = outline_direction(k);
+  o->outline.assign(2 * n, Eigen::Vector2d::Zero());
+  for (const auto& p : cluster) {
+    const Eigen::Vector2d q(p.x, p.y);
+    for (int k = 0; k < n; ++k) {
+      const double t = dirs[k].dot(q);
+      if (t < lo[k]) { lo[k] = t; o->outline[2 * k] = q; }
+      if (t > hi[k]) { hi[k] = t; o->outline[2 * k + 1] = q; }
+    }
+  }
+}
+
 // Step 3 (lines 6-20) for one cluster: its box, centroid, size and closest
 // point; none when the box is already larger than max_size (walls,
 // furniture: no completion makes them smaller, so nothing more is computed).
@@ -426,6 +461,7 @@ std::optional<DetectedObject> measure_box(const PointCloud& cluster, const Detec
   pcl::compute3DCentroid(cluster, centroid);
   o.centroid = centroid.head<3>().cast<double>();
   o.points = cluster.size();
+  measure_outline(cluster, &o);
   o.closest_distance_m = std::numeric_limits<double>::infinity();
   for (const auto& p : cluster) {
     o.closest_distance_m = std::min(o.closest_distance_m, std::hypot(static_cast<double>(p.x), static_cast<double>(p.y)));
@@ -449,6 +485,11 @@ void complete_cylinder(const PointCloud& cluster, const DetectorConfig& c, Detec
     o->min.head<2>() = circle->centre.array() - circle->radius;
     o->max.head<2>() = circle->centre.array() + circle->radius;
     o->centroid.head<2>() = circle->centre;
+    o->outline.resize(2 * DetectedObject::kOutlineDirections);
+    for (int k = 0; k < DetectedObject::kOutlineDirections; ++k) {
+      o->outline[2 * k] = circle->centre - circle->radius * outline_direction(k);
+      o->outline[2 * k + 1] = circle->centre + circle->radius * outline_direction(k);
+    }
     o->centroid.z() = 0.5 * (o->min.z() + o->max.z());
   }
 }
@@ -654,6 +695,17 @@ bool completed_size_fits(const DetectedObject& o, const DetectorConfig& c) {
   return true;
 }
 
+detail::WallRemovalConfig wall_config(const DetectorConfig& c) {
+  detail::WallRemovalConfig w;
+  w.min_length_m = c.wall_min_length_m;
+  w.inlier_m = c.wall_inlier_m;
+  w.max_gap_m = c.wall_max_gap_m;
+  w.band_m = c.wall_band_m;
+  w.band_growth_per_m2 = c.wall_band_growth;
+  w.max_walls = c.max_walls;
+  return w;
+}
+
 void sort_nearest_first(std::vector<DetectedObject>* objects) {
   std::stable_sort(objects->begin(), objects->end(), [](const DetectedObject& a, const DetectedObject& b) {
     return a.closest_distance_m < b.closest_distance_m;
@@ -686,7 +738,8 @@ std::vector<DetectedObject> detect_objects(const pcl::PointCloud<pcl::PointXYZRG
                                            const SensorView& view) {
   std::vector<DetectedObject> objects;
   Floor floor;
-  const PointCloud::Ptr above = remove_floor(borrow(input), c, &floor);
+  PointCloud::Ptr above = remove_floor(borrow(input), c, &floor);
+  if (c.remove_walls && view.laser_plane_z_m) above = detail::remove_walls(*above, view.laser_origin_m, wall_config(c)).cloud;
   if (above->empty()) return objects;
 
   std::vector<Fragment> fragments;

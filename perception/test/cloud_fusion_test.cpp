@@ -173,6 +173,44 @@ TEST(CloudFusion, OutlierRemovalDropsSpecklesOfAnOrganizedFrame) {
   EXPECT_LT(out->size(), 1200u - 12u);
 }
 
+TEST(CloudFusion, TheSpeckleFilterDropsSmallPatchesOfDisparity) {
+  // A far surface (4.5 m, 22 px of disparity, noise 0.3 px) with single
+  // pixels 8 px off (1.2 m nearer; 4 px is the range): each a region of its own for
+  // the speckle filter, which drops them before SOR (off here) runs.
+  const CameraMount mount;
+  std::vector<Eigen::Vector3d> points;
+  std::vector<float> disparity;
+  Noise noise(7);
+  const double fb = 100.0;  // focal length times baseline (px m)
+  for (int v = 0; v < 30; ++v) {
+    for (int u = 0; u < 40; ++u) {
+      const bool speckle = (u * 7 + v * 13) % 97 == 0;
+      const double d = fb / 4.5 + noise.gaussian(0.3) + (speckle ? 8.0 : 0.0);
+      const double depth = fb / d;
+      disparity.push_back(static_cast<float>(d));
+      points.push_back(mount.optical_in_base * Eigen::Vector3d((u - 19.5) * 0.005 * depth, (v - 14.5) * 0.005 * depth, depth));
+    }
+  }
+  drivers::StereoFrame frame = frame_of(points, mount, 40);
+  frame.disparity_px = disparity;
+  const auto speckles_left = [&](const FusionConfig& config) {
+    FusionStats stats;
+    const Cloud::Ptr out = CloudFusion(config, mount, LaserMount{}).stereo_to_base(frame, &stats);
+    std::size_t n = 0;
+    for (const auto& p : *out) n += p.x < 4.2f;  // the surface's points lie beyond 4.2 m (5 sigma)
+    return std::make_pair(n, out->size());
+  };
+  FusionConfig off;
+  off.sor_enabled = false;
+  off.speckle_size = 0;
+  EXPECT_EQ(speckles_left(off).first, 13u);
+  FusionConfig on = off;
+  on.speckle_size = 100;  // stereo_image_proc's default
+  const auto [left, kept] = speckles_left(on);
+  EXPECT_EQ(left, 0u);
+  EXPECT_GE(kept, 1200u - 13u - 40u);  // the surface stays
+}
+
 TEST(CloudFusion, LaserScansAreProjectedWithoutMaxRangeBeamsAndMovedByTheirOdometry) {
   const CloudFusion fusion(no_sor(), CameraMount{}, LaserMount{});
   // Beams at -0.1, 0, 0.1 rad; the middle one reads max range (no return).

@@ -86,6 +86,8 @@ struct SensorView {
   // (FusionConfig::laser_priority_radius_m): on an object the laser hits, the
   // camera's points start this far above the laser's plane (m).
   double laser_priority_radius_m = FusionConfig{}.laser_priority_radius_m;
+  // The laser's position in base_link's x, y: where its beams start (m).
+  Eigen::Vector2d laser_origin_m = LaserMount{}.translation.head<2>();
 };
 
 // The robot's sensors as the viewpoint stack has them configured: the

@@ -66,6 +66,13 @@ bool is_laser_point(const pcl::PointXYZRGB& p);
 struct FusionConfig {
   int k = 5;                              // fused clouds accumulated, the current one included (clouds)
   double voxel_leaf_m = 0.03;             // voxel grid edge before ICP (m)
+  // The matcher's speckle filter on the frame's disparity (src/speckle_filter.h;
+  // stereo_image_proc's defaults are 100 and 4): regions of at most
+  // speckle_size pixels, neighbours within speckle_range of disparity, are
+  // dropped. 0: off (the default until the viewpoint family passes with it:
+  // issue 13's note), and off for a frame without a disparity image.
+  int speckle_size = 0;                   // (pixels)
+  double speckle_range_px = 4.0;          // (pixels of disparity)
   bool sor_enabled = true;                // statistical outlier removal on the stereo cloud (Algorithm 1, line 5)
   int sor_mean_k = 20;                    // SOR neighbours per point (points)
   double sor_stddev = 1.0;                // SOR threshold: mean distance + this many standard deviations (1)

@@ -61,6 +61,11 @@
 // fragments"), the detector also knows where the view ends, and tells an
 // object's end from the view's (the overload below; without a view it is the
 // paper's detector above, unchanged):
+// - Walls go first (remove_walls; src/wall_removal.h): a vertical plane on
+//   which the level laser's points run at least wall_min_length, gaps hidden
+//   by nearer objects bridged, loses its points within wall_band +
+//   wall_band_growth * r^2, so that an object against a wall is a cluster of
+//   its own (a deviation from section 3.3, which removes the floor only).
 // - The fusion clears stereo points within laser_priority_radius of the
 //   laser's points, so an object the laser hits shows a gap of that size
 //   around the laser's line, and the clustering may cut it there: a
@@ -154,6 +159,15 @@ struct DetectorConfig {
   // A laser-only cluster needs this many points: the laser puts one row of
   // 1 degree samples on an object, a few voxels at 3 cm (points).
   int min_laser_only_points = 5;
+  // Walls (above; the level laser's plane must be known). Off by default
+  // until the viewpoint family passes with it (issue 13's note).
+  bool remove_walls = false;
+  double wall_min_length_m = 1.2;      // a shorter straight laser run is no wall: above max_size (m)
+  double wall_inlier_m = 0.03;         // a laser point within this of the wall's line is on it (m)
+  double wall_max_gap_m = 0.2;         // a gap the laser sees through, longer than this, ends the wall (m)
+  double wall_band_m = 0.03;           // points this close to the wall's plane are the wall's (m) ...
+  double wall_band_growth = 0.011;     // ... plus this times the squared range: ~4 sigma of stereo depth (1/m)
+  int max_walls = 4;                   // walls sought per cycle (walls)
 };
 
 // Reads a `detector:` mapping; every field optional, unknown keys and values
@@ -171,6 +185,16 @@ struct DetectedObject {
   bool cylinder_fit = false;        // completed as an upright cylinder
   double radius_m = 0.0;            // the cylinder's radius when cylinder_fit (m)
   bool radius_from_silhouette = false;  // the radius is the silhouette's, not a free circle's
+  // The footprint's outline: the cluster's extreme points along
+  // kOutlineDirections directions (or, when cylinder_fit, the circle's points
+  // there), in base_link (m). Its box in another frame's axes is the
+  // footprint's box there to within 1 - cos(pi / kOutlineDirections) (2 %),
+  // where min/max's box turned into that frame grows by up to 41 %: views
+  // from several headings are merged through it (nav::TargetTracker). Empty
+  // for an object not measured from a cluster (made by hand): its box's
+  // corners stand in.
+  static constexpr int kOutlineDirections = 8;
+  std::vector<Eigen::Vector2d> outline;
   // Filled by the SensorView overload only (header comment); the old one leaves them as here.
   std::size_t laser_points = 0;       // points of the laser (is_laser_point) (points)
   std::size_t camera_points = 0;      // the others: the stereo pair's (points)
