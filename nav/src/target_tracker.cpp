@@ -19,7 +19,7 @@ struct Box2 {
 Box2 odom_box(const Track& t) {
   Box2 b;
   for (const TrackObservation& o : t.observations) {
-    for (const Eigen::Vector2d& c : o.corners) b.add(c);
+    for (const Eigen::Vector2d& c : o.outline) b.add(c);
   }
   return b;
 }
@@ -54,11 +54,16 @@ double median(std::vector<double> v) {
   return v[v.size() / 2];
 }
 
-TrackObservation observe(const perception::DetectedObject& o, const drivers::Pose2D& odom) {
+TrackObservation observe(const perception::DetectedObject& o, const drivers::Pose2D& odom, bool outline) {
   TrackObservation obs;
   const double x0 = o.min.x(), x1 = o.max.x(), y0 = o.min.y(), y1 = o.max.y();
-  obs.corners = {drivers::apply(odom, {x0, y0}), drivers::apply(odom, {x1, y0}), drivers::apply(odom, {x1, y1}),
-                 drivers::apply(odom, {x0, y1})};
+  if (!outline || o.outline.empty()) {
+    obs.outline = {drivers::apply(odom, {x0, y0}), drivers::apply(odom, {x1, y0}), drivers::apply(odom, {x1, y1}),
+                   drivers::apply(odom, {x0, y1})};
+  } else {
+    obs.outline.reserve(o.outline.size());
+    for (const Eigen::Vector2d& q : o.outline) obs.outline.push_back(drivers::apply(odom, q));
+  }
   obs.size = {x1 - x0, y1 - y0};
   obs.min_z_m = o.min.z();
   obs.max_z_m = o.max.z();
@@ -69,11 +74,22 @@ TrackObservation observe(const perception::DetectedObject& o, const drivers::Pos
   return obs;
 }
 
+// Every other observation of the older half removed (TrackerConfig::max_observations).
+void thin_older_half(std::deque<TrackObservation>* observations) {
+  const std::size_t half = observations->size() / 2;
+  std::deque<TrackObservation> kept;
+  for (std::size_t i = 0; i < observations->size(); ++i) {
+    if (i >= half || i % 2 == 0) kept.push_back(std::move((*observations)[i]));
+  }
+  *observations = std::move(kept);
+}
+
 }  // namespace
 
 TrackerConfig load_tracker_config(const config::YamlNode& node) {
   node.allow_only({"association_distance", "confirm_observations", "forget_unconfirmed", "max_observations",
-                   "depth_view_change", "trim_fraction", "max_assumed_depth", "floor_tolerance", "still_turn_rate"});
+                   "depth_view_change", "trim_fraction", "max_assumed_depth", "floor_tolerance", "still_turn_rate",
+                   "thin_when_full", "merge_outlines"});
   TrackerConfig c;
   c.association_distance_m = node.number_or("association_distance", c.association_distance_m, 0.0, 5.0, "m");
   if (const auto n = node.optional("confirm_observations")) c.confirm_observations = static_cast<int>(n->integer(1, 1000));
@@ -84,6 +100,8 @@ TrackerConfig load_tracker_config(const config::YamlNode& node) {
   c.max_assumed_depth_m = node.number_or("max_assumed_depth", c.max_assumed_depth_m, 0.0, 10.0, "m");
   c.floor_tolerance_m = node.number_or("floor_tolerance", c.floor_tolerance_m, 0.0, 1.0, "m");
   c.still_turn_rate_radps = node.number_or("still_turn_rate", c.still_turn_rate_radps, 0.0, 10.0, "rad/s");
+  c.thin_when_full = node.boolean_or("thin_when_full", c.thin_when_full);
+  c.merge_outlines = node.boolean_or("merge_outlines", c.merge_outlines);
   return c;
 }
 
@@ -100,7 +118,7 @@ TrackExtent track_extent(const Track& track, const drivers::Pose2D& frame, const
   const bool still_only = still >= 3;
   for (const TrackObservation& o : track.observations) {
     Box2 b;
-    for (const Eigen::Vector2d& c : o.corners) b.add(drivers::apply_inverse(frame, c));
+    for (const Eigen::Vector2d& c : o.outline) b.add(drivers::apply_inverse(frame, c));
     local.push_back(b);
     if (still_only && o.turning) continue;
     mins.push_back(b.min.x());
@@ -178,11 +196,11 @@ void TargetTracker::update(const std::vector<perception::DetectedObject>& object
   boxes.reserve(tracks_.size());
   for (const Track& t : tracks_) boxes.push_back(odom_box(t));
   for (const perception::DetectedObject& o : objects) {
-    TrackObservation obs = observe(o, odom);
+    TrackObservation obs = observe(o, odom, config_.merge_outlines);
     obs.turning = turning;
     obs.grounded = o.min.z() <= config_.floor_tolerance_m;
     Box2 b;
-    for (const Eigen::Vector2d& c : obs.corners) b.add(c);
+    for (const Eigen::Vector2d& c : obs.outline) b.add(c);
     std::size_t best = tracks_.size();
     double best_gap = 0.0;
     for (std::size_t i = 0; i < boxes.size(); ++i) {
@@ -206,7 +224,13 @@ void TargetTracker::update(const std::vector<perception::DetectedObject>& object
     t.grounded = t.grounded || obs.grounded;
     t.seen_by_camera = t.seen_by_camera || !obs.laser_only;
     t.observations.push_back(std::move(obs));
-    if (static_cast<int>(t.observations.size()) > config_.max_observations) t.observations.pop_front();
+    if (static_cast<int>(t.observations.size()) > config_.max_observations) {
+      if (config_.thin_when_full) {
+        thin_older_half(&t.observations);
+      } else {
+        t.observations.pop_front();
+      }
+    }
     ++t.detections;
     if (!turning) ++t.still_detections;
     t.last_seen_ns = stamp_ns;

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <cmath>
 #include <numbers>
 
@@ -76,6 +77,73 @@ TEST(TargetTracker, AFaceOnlyObjectGetsItsWidthAsDepthUntilASideIsSeen) {
   e = track_extent(tracker.tracks()[0], Pose2D{}, tracker.config());
   EXPECT_FALSE(e.depth_assumed);
   EXPECT_NEAR(e.max.x(), 1.75, 1e-9);
+}
+
+// A 0.8 x 0.4 m footprint turned by `yaw` about `centre` (base_link), as
+// the detector's outline holds it: its corners are its extreme points.
+perception::DetectedObject turned_box(const Eigen::Vector2d& centre, double yaw) {
+  perception::DetectedObject o;
+  const Eigen::Rotation2Dd r(yaw);
+  Eigen::Vector2d lo = centre, hi = centre;
+  for (const Eigen::Vector2d& c : {Eigen::Vector2d(-0.2, -0.4), Eigen::Vector2d(0.2, -0.4), Eigen::Vector2d(0.2, 0.4),
+                                   Eigen::Vector2d(-0.2, 0.4)}) {
+    o.outline.push_back(centre + r * c);
+    lo = lo.cwiseMin(o.outline.back());
+    hi = hi.cwiseMax(o.outline.back());
+  }
+  o.min = {lo.x(), lo.y(), 0.0};
+  o.max = {hi.x(), hi.y(), 0.9};
+  o.centroid = 0.5 * (o.min + o.max);
+  o.closest_distance_m = lo.x();
+  o.points = 100;
+  return o;
+}
+
+TEST(TargetTracker, ViewsFromAnotherHeadingDoNotInflateTheEstimate) {
+  // The same cabinet seen from the start (aligned) and from a pose turned by
+  // 45 deg: in the start's axes the union stays 0.4 x 0.8 m. Through the
+  // turned view's box (no outline) it grows to 0.85 x 0.85 m.
+  const Pose2D start{}, turned{1.0, -1.0, std::numbers::pi / 4};
+  const Eigen::Vector2d centre_odom(2.5, 0.0);
+  const Eigen::Vector2d in_turned = drivers::apply_inverse(turned, centre_odom);
+  for (const bool with_outline : {true, false}) {
+    TrackerConfig config;
+    config.merge_outlines = true;
+    TargetTracker tracker(config);
+    perception::DetectedObject a = turned_box({2.5, 0.0}, 0.0), b = turned_box(in_turned, -std::numbers::pi / 4);
+    if (!with_outline) a.outline.clear(), b.outline.clear();
+    for (int i = 0; i < 4; ++i) tracker.update({a}, start, at_s(0.2 * i));
+    for (int i = 4; i < 12; ++i) tracker.update({b}, turned, at_s(0.2 * i));
+    ASSERT_EQ(tracker.tracks().size(), 1u);
+    const TrackExtent e = track_extent(tracker.tracks()[0], start, tracker.config());
+    if (with_outline) {
+      EXPECT_NEAR(e.max.x() - e.min.x(), 0.4, 1e-6);
+      EXPECT_NEAR(e.max.y() - e.min.y(), 0.8, 1e-6);
+    } else {
+      EXPECT_GT(e.max.x() - e.min.x(), 0.8);
+    }
+  }
+}
+
+TEST(TargetTracker, AFullTrackKeepsItsOldestViewsThinnedNotDropped) {
+  // Seen whole from the front, then, from the viewpoint beyond its back,
+  // only a fragment of its back for longer than max_observations: the
+  // front's views still set the estimate (keeping only the newest, the
+  // estimate would be the fragment's, as with thin_when_full off).
+  for (const bool thin : {true, false}) {
+  TrackerConfig config;
+  config.thin_when_full = thin;
+  TargetTracker tracker(config);
+  const auto whole = tracked_box({1.4, -0.2, 0.0}, {1.8, 0.2, 0.5});
+  const auto fragment = tracked_box({0.7, -0.05, 0.0}, {0.8, 0.05, 0.5});  // odom x 1.7 .. 1.8
+  const Pose2D behind{2.5, 0.0, std::numbers::pi};
+  for (int i = 0; i < 20; ++i) tracker.update({whole}, Pose2D{}, at_s(0.2 * i));
+  for (int i = 20; i < 400; ++i) tracker.update({fragment}, behind, at_s(0.2 * i));
+  const Track& t = tracker.tracks()[0];
+  EXPECT_LE(static_cast<int>(t.observations.size()), tracker.config().max_observations);
+  const TrackExtent e = track_extent(t, Pose2D{}, tracker.config());
+  EXPECT_NEAR(e.max.y() - e.min.y(), thin ? 0.4 : 0.1, 1e-9);
+  }
 }
 
 TEST(TargetTracker, UnconfirmedTracksAreForgottenConfirmedOnesKept) {

@@ -6,8 +6,10 @@
 // grows as the robot sees more of the object.
 //
 // Each detection (perception::DetectedObject, base_link at the detection's
-// odometry pose) becomes an observation: its bounding box's four corners in
-// odom, its height range, and where the robot saw it from. A detection joins
+// odometry pose) becomes an observation: its footprint's outline in odom
+// (DetectedObject::outline; its box's four corners for one made by hand; a
+// box turned into another frame would grow by up to 41 % there, so views from
+// other headings, a side seen while driving around, would inflate it), its height range, and where the robot saw it from. A detection joins
 // the track whose box is nearest, if within association_distance; otherwise
 // it starts a new track. A track is confirmed after confirm_observations
 // detections (one noisy cluster is not an object); an unconfirmed track that
@@ -16,7 +18,7 @@
 // turned away from an object has not made it vanish).
 //
 // The estimate in a frame (TrackExtent): the box, in that frame's axes, of the
-// observations' corners, each side trimmed of its most extreme trim_fraction
+// observations' outlines, each side trimmed of its most extreme trim_fraction
 // of observations, at least one once there are three (stray stereo points in
 // a few cycles must not grow the object for good). Observations made from
 // beyond the object's back (in the frame) are left out: the goal is defined
@@ -49,7 +51,16 @@ struct TrackerConfig {
   double association_distance_m = 0.2;  // a detection joins a track whose box is this close (m)
   int confirm_observations = 3;         // detections before a track counts (detections)
   double forget_unconfirmed_s = 2.0;    // an unconfirmed track unseen this long is dropped (s)
-  int max_observations = 80;            // observations kept per track, the newest (detections)
+  // Observations kept per track (detections). When full and thin_when_full, every other one of
+  // the older half goes: the views of every stretch of the track's history
+  // stay, thinned with age. Keeping only the newest would forget the views
+  // the target was selected from while the robot stands behind it, seeing
+  // only its back, and the estimate would shrink to the back's fragment.
+  int max_observations = 80;
+  bool thin_when_full = false;  // false: the oldest goes instead (the default until the family passes with it)
+  // Observations hold the detection's outline (true) or its box's four
+  // corners (false, the default until the family passes with it).
+  bool merge_outlines = false;
   double depth_view_change_rad = 0.45;  // a view this far off the first bearing shows a side (rad)
   double trim_fraction = 0.1;           // each side of the estimate leaves out this share of observations (1)
   double max_assumed_depth_m = 0.5;     // an unseen depth is taken as the width, at most this (m)
@@ -63,7 +74,7 @@ struct TrackerConfig {
 TrackerConfig load_tracker_config(const config::YamlNode& node);
 
 struct TrackObservation {
-  std::array<Eigen::Vector2d, 4> corners;  // the detection's box in odom (m)
+  std::vector<Eigen::Vector2d> outline;  // the detection's outline (or box corners) in odom (m)
   Eigen::Vector2d size = Eigen::Vector2d::Zero();  // its depth and width in base_link at detection (m)
   double min_z_m = 0.0;                    // its height range in base_link (m)
   double max_z_m = 0.0;
@@ -77,7 +88,7 @@ struct TrackObservation {
 
 struct Track {
   int id = 0;
-  std::deque<TrackObservation> observations;  // the newest max_observations
+  std::deque<TrackObservation> observations;  // at most max_observations, oldest first (thinned with age)
   int detections = 0;                          // all detections, also those dropped from the deque
   drivers::TimeNs first_seen_ns = 0;
   drivers::TimeNs last_seen_ns = 0;
