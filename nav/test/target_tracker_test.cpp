@@ -146,6 +146,38 @@ TEST(TargetTracker, AFullTrackKeepsItsOldestViewsThinnedNotDropped) {
   }
 }
 
+TEST(TargetTracker, ByMajorityOneUncutOrGroundedDetectionDoesNotMakeACornerATarget) {
+  // A table's corner, cut by the view's side and crossed by the laser only
+  // at a leg, five times; once, a leg's detection joins its track.
+  auto corner = tracked_box({1.8, -0.3, 0.0}, {2.5, -0.17, 0.5});
+  corner.cut_side = true;
+  corner.laser_coverage = 0.25;
+  auto leg = tracked_box({2.4, -0.25, 0.0}, {2.5, -0.2, 0.43});
+  leg.laser_coverage = 1.0;
+  for (const bool majority : {true, false}) {
+    TrackerConfig config;
+    config.by_majority = majority;
+    config.min_laser_coverage = 0.5;
+    TargetTracker tracker(config);
+    for (int i = 0; i < 6; ++i) tracker.update({i == 2 ? leg : corner}, Pose2D{}, at_s(0.2 * i));
+    ASSERT_EQ(tracker.tracks().size(), 1u);
+    EXPECT_EQ(tracker.tracks()[0].seen_whole, !majority);
+    EXPECT_EQ(tracker.tracks()[0].grounded, !majority);
+  }
+  // A box seen whole and crossed by the laser in most detections stays one.
+  TrackerConfig config;
+  config.by_majority = true;
+  config.min_laser_coverage = 0.5;
+  TargetTracker tracker(config);
+  auto box = tracked_box({1.8, -0.15, 0.0}, {2.1, 0.15, 0.45});
+  box.laser_coverage = 0.9;
+  auto cut = box;
+  cut.cut_side = true;
+  for (int i = 0; i < 6; ++i) tracker.update({i == 2 ? cut : box}, Pose2D{}, at_s(0.2 * i));
+  EXPECT_TRUE(tracker.tracks()[0].seen_whole);
+  EXPECT_TRUE(tracker.tracks()[0].grounded);
+}
+
 TEST(TargetTracker, UnconfirmedTracksAreForgottenConfirmedOnesKept) {
   TargetTracker tracker;
   const auto noise = tracked_box({2.0, 1.0, 0.0}, {2.05, 1.05, 0.2});

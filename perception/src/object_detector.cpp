@@ -341,7 +341,7 @@ DetectorConfig load_detector_config(const config::YamlNode& n) {
                 "circle_min_inlier_fraction", "circle_min_radius", "circle_max_radius", "circle_top_band",
                 "circle_max_iterations", "circle_silhouette_tolerance", "view_edge_tolerance",
                 "min_laser_only_points", "remove_walls", "wall_min_length", "wall_inlier", "wall_max_gap",
-                "wall_band", "wall_band_growth", "max_walls"});
+                "wall_band", "wall_band_growth", "max_walls", "coverage_bin_deg"});
   DetectorConfig c;
   c.use_known_floor = n.boolean_or("use_known_floor", c.use_known_floor);
   c.floor_height_m = n.number_or("floor_height", c.floor_height_m, -10.0, 10.0, "m");
@@ -378,6 +378,7 @@ DetectorConfig load_detector_config(const config::YamlNode& n) {
   c.wall_band_m = n.number_or("wall_band", c.wall_band_m, 0.0, 1.0, "m");
   c.wall_band_growth = n.number_or("wall_band_growth", c.wall_band_growth, 0.0, 1.0, "1/m");
   if (const auto v = n.optional("max_walls")) c.max_walls = static_cast<int>(v->integer(0, 100));
+  c.coverage_bin_deg = n.number_or("coverage_bin_deg", c.coverage_bin_deg, 0.01, 45.0, "deg");
   return c;
 }
 
@@ -646,10 +647,34 @@ bool laser_under(const PointCloud& cluster, const Fragment& f) {
                      [&](const Point& p) { return is_laser_point(p) && static_cast<double>(p.z) < f.camera_min_z; });
 }
 
+// DetectedObject::laser_coverage: of the object's bearing span seen from
+// the laser, in bins of the scan's resolution, the fraction that holds one
+// of its laser points.
+double laser_coverage(const PointCloud& cluster, const Eigen::Vector2d& origin, double bin_rad) {
+  // Bearings relative to the points' mean bearing, so that none wraps at +-pi.
+  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+  for (const auto& p : cluster) mean += Eigen::Vector2d(p.x, p.y) - origin;
+  const double axis = std::atan2(mean.y(), mean.x());
+  std::vector<double> bearings;
+  bearings.reserve(cluster.size());
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (const auto& p : cluster) {
+    bearings.push_back(std::remainder(std::atan2(p.y - origin.y(), p.x - origin.x()) - axis, 2.0 * std::numbers::pi));
+    lo = std::min(lo, bearings.back()), hi = std::max(hi, bearings.back());
+  }
+  const auto bins = static_cast<std::size_t>(std::floor((hi - lo) / bin_rad)) + 1;
+  std::vector<bool> hit(bins, false);
+  for (std::size_t i = 0; i < cluster.size(); ++i) {
+    if (is_laser_point(cluster[i])) hit[std::min(bins - 1, static_cast<std::size_t>((bearings[i] - lo) / bin_rad))] = true;
+  }
+  return static_cast<double>(std::count(hit.begin(), hit.end(), true)) / static_cast<double>(bins);
+}
+
 // The completions of the header for a fragment's box `o`; sets its flags.
 void complete_in_view(const PointCloud& cluster, const Fragment& f, const Floor& floor, const SensorView& view,
                       const DetectorConfig& c, DetectedObject* o) {
   o->laser_points = f.laser;
+
   o->camera_points = f.camera;
   o->visible_min_z = o->min.z();
   o->visible_max_z = o->max.z();
@@ -677,6 +702,9 @@ void complete_in_view(const PointCloud& cluster, const Fragment& f, const Floor&
     }
   }
   if (f.cut_top) o->height_is_lower_bound = true;
+  if (view.laser_plane_z_m && o->visible_max_z > *view.laser_plane_z_m && o->visible_min_z < *view.laser_plane_z_m) {
+    o->laser_coverage = laser_coverage(cluster, view.laser_origin_m, c.coverage_bin_deg * std::numbers::pi / 180.0);
+  }
   complete_cylinder(cluster, c, o);
   // A top face is seen only from above it, and not when the view cuts it.
   const bool top_seen = !o->laser_only && !f.cut_top && f.camera_max_z <= view.camera.origin().z() - c.view_edge_tolerance_m;

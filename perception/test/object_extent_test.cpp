@@ -168,6 +168,30 @@ TEST(ObjectExtent, ADenselySeenFlatFaceIsNoCylinderAndPclSaysNothing) {
   EXPECT_FALSE(in_view[0].cylinder_fit);
 }
 
+TEST(ObjectExtent, TheLaserCrossesABoxButPassesBetweenATablesLegs) {
+  // A table's side seen end on: its top (0.46 .. 0.50 m) and two legs 0.66 m
+  // apart reach the floor, so its box does; the level laser hits the legs
+  // only. A box the laser crosses is covered all along.
+  const auto top = view_box({2.2, -0.2, 0.48}, {0.7, 0.2, 0.04});
+  const auto near_leg = view_box({1.87, -0.2, 0.23}, {0.04, 0.04, 0.46});
+  const auto far_leg = view_box({2.53, -0.2, 0.23}, {0.04, 0.04, 0.46});
+  const auto table = detect_objects(view_scene({top, near_leg, far_leg}, extent_view().camera), DetectorConfig{},
+                                    extent_view());
+  ASSERT_EQ(table.size(), 1u);
+  EXPECT_LE(table[0].min.z(), 0.0);
+  EXPECT_GT(table[0].laser_coverage, 0.0);
+  EXPECT_LT(table[0].laser_coverage, 0.5);
+  const auto box = detect_objects(view_scene({view_box({2.0, 0.0, 0.225}, {0.3, 0.3, 0.45})}, extent_view().camera),
+                                  DetectorConfig{}, extent_view());
+  ASSERT_EQ(box.size(), 1u);
+  EXPECT_GT(box[0].laser_coverage, 0.8);
+  // A bar above the laser's plane does not cross it: no coverage to judge.
+  const auto bar = detect_objects(view_scene({view_box({1.5, 0.0, 0.6}, {0.1, 0.4, 0.05})}, extent_view().camera),
+                                  DetectorConfig{}, extent_view());
+  ASSERT_EQ(bar.size(), 1u);
+  EXPECT_EQ(bar[0].laser_coverage, -1.0);
+}
+
 TEST(ObjectExtent, WithoutAViewTheFlagsStayUnset) {
   const auto cloud = view_scene({view_box({1.65, 0.0, 0.25}, {0.3, 0.3, 0.5})}, extent_view().camera);
   const auto objects = detect_objects(cloud, DetectorConfig{});

@@ -61,6 +61,22 @@ struct TrackerConfig {
   // Observations hold the detection's outline (true) or its box's four
   // corners (false, the default until the family passes with it).
   bool merge_outlines = false;
+  // A detection joins only a track whose height range it meets: a table's
+  // top 10 cm beside a box is another object, not more of the box.
+  bool separate_heights = false;
+  // A detection cut by the view's side (a piece of something larger, maybe)
+  // that reaches the floor and crosses the laser's plane stands on the floor
+  // (grounded) only if the laser hits it across at least this much of it
+  // (DetectedObject::laser_coverage): a table's side reaches the floor
+  // through its legs, and the laser passes between them. Uncut detections
+  // are not judged so: a chair stands on legs too. 0: any (the default
+  // until the family passes with it).
+  double min_laser_coverage = 0.0;
+  // seen_whole and grounded hold when most detections were (true), or when
+  // one was (false, the default until the family passes with it): a table
+  // leg's detection, associated once with the table corner's track, made
+  // the corner "whole" and "grounded" for good.
+  bool by_majority = false;
   double depth_view_change_rad = 0.45;  // a view this far off the first bearing shows a side (rad)
   double trim_fraction = 0.1;           // each side of the estimate leaves out this share of observations (1)
   double max_assumed_depth_m = 0.5;     // an unseen depth is taken as the width, at most this (m)
@@ -93,8 +109,10 @@ struct Track {
   drivers::TimeNs first_seen_ns = 0;
   drivers::TimeNs last_seen_ns = 0;
   bool confirmed = false;
-  bool seen_whole = false;     // some observation was not cut by the view's side
-  bool grounded = false;       // some observation stood on the floor (seen or completed down to it)
+  bool seen_whole = false;     // some observation (most, with by_majority) was not cut by the view's side
+  bool grounded = false;       // some observation (most, with by_majority) stood on the floor
+  int whole_detections = 0;    // detections not cut by the view's side
+  int grounded_detections = 0; // detections standing on the floor
   bool seen_by_camera = false; // some observation had camera points (its height is measured)
   int still_detections = 0;    // detections made while not turning
 };

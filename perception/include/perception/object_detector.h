@@ -168,6 +168,7 @@ struct DetectorConfig {
   double wall_band_m = 0.03;           // points this close to the wall's plane are the wall's (m) ...
   double wall_band_growth = 0.011;     // ... plus this times the squared range: ~4 sigma of stereo depth (1/m)
   int max_walls = 4;                   // walls sought per cycle (walls)
+  double coverage_bin_deg = 1.0;       // laser_coverage's bins: the LMS's 1 deg resolution (deg)
 };
 
 // Reads a `detector:` mapping; every field optional, unknown keys and values
@@ -198,6 +199,12 @@ struct DetectedObject {
   // Filled by the SensorView overload only (header comment); the old one leaves them as here.
   std::size_t laser_points = 0;       // points of the laser (is_laser_point) (points)
   std::size_t camera_points = 0;      // the others: the stereo pair's (points)
+  // Of the object's bearing span seen from the laser, the fraction (in bins
+  // of coverage_bin_deg) holding one of its laser points: about 1 for a box
+  // the level laser crosses, small for a table's side, through which the
+  // laser passes between the legs. -1 when the visible object does not
+  // cross the laser's plane (1; SensorView overload only).
+  double laser_coverage = -1.0;
   double visible_min_z = 0.0;         // lowest seen point, before completion (m)
   double visible_max_z = 0.0;         // highest (m)
   bool cut_bottom = false;            // its lowest camera points lie at the view's lower edge
