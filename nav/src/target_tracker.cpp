@@ -74,16 +74,6 @@ TrackObservation observe(const perception::DetectedObject& o, const drivers::Pos
   return obs;
 }
 
-// Whether the observation's height range meets the track's (TrackerConfig::separate_heights).
-bool heights_overlap(const Track& t, const TrackObservation& o) {
-  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-  for (const TrackObservation& p : t.observations) {
-    lo = std::min(lo, p.min_z_m);
-    hi = std::max(hi, p.max_z_m);
-  }
-  return o.min_z_m <= hi && o.max_z_m >= lo;
-}
-
 // Every other observation of the older half removed (TrackerConfig::max_observations).
 void thin_older_half(std::deque<TrackObservation>* observations) {
   const std::size_t half = observations->size() / 2;
@@ -99,8 +89,7 @@ void thin_older_half(std::deque<TrackObservation>* observations) {
 TrackerConfig load_tracker_config(const config::YamlNode& node) {
   node.allow_only({"association_distance", "confirm_observations", "forget_unconfirmed", "max_observations",
                    "depth_view_change", "trim_fraction", "max_assumed_depth", "floor_tolerance", "still_turn_rate",
-                   "thin_when_full", "merge_outlines", "separate_heights",
-                   "min_laser_coverage", "by_majority"});
+                   "thin_when_full", "merge_outlines", "min_laser_coverage", "by_majority"});
   TrackerConfig c;
   c.association_distance_m = node.number_or("association_distance", c.association_distance_m, 0.0, 5.0, "m");
   if (const auto n = node.optional("confirm_observations")) c.confirm_observations = static_cast<int>(n->integer(1, 1000));
@@ -113,7 +102,6 @@ TrackerConfig load_tracker_config(const config::YamlNode& node) {
   c.still_turn_rate_radps = node.number_or("still_turn_rate", c.still_turn_rate_radps, 0.0, 10.0, "rad/s");
   c.thin_when_full = node.boolean_or("thin_when_full", c.thin_when_full);
   c.merge_outlines = node.boolean_or("merge_outlines", c.merge_outlines);
-  c.separate_heights = node.boolean_or("separate_heights", c.separate_heights);
   c.min_laser_coverage = node.number_or("min_laser_coverage", c.min_laser_coverage, 0.0, 1.0, "1");
   c.by_majority = node.boolean_or("by_majority", c.by_majority);
   return c;
@@ -220,7 +208,6 @@ void TargetTracker::update(const std::vector<perception::DetectedObject>& object
     double best_gap = 0.0;
     for (std::size_t i = 0; i < boxes.size(); ++i) {
       const double gap = box_gap(boxes[i], b);
-      if (config_.separate_heights && !heights_overlap(tracks_[i], obs)) continue;
       if (!taken[i] && gap <= config_.association_distance_m && (best == tracks_.size() || gap < best_gap)) {
         best = i;
         best_gap = gap;

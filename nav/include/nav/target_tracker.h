@@ -61,16 +61,15 @@ struct TrackerConfig {
   // Observations hold the detection's outline (true) or its box's four
   // corners (false, the default until the family passes with it).
   bool merge_outlines = false;
-  // A detection joins only a track whose height range it meets: a table's
-  // top 10 cm beside a box is another object, not more of the box.
-  bool separate_heights = false;
   // A detection cut by the view's side (a piece of something larger, maybe)
   // that reaches the floor and crosses the laser's plane stands on the floor
   // (grounded) only if the laser hits it across at least this much of it
   // (DetectedObject::laser_coverage): a table's side reaches the floor
   // through its legs, and the laser passes between them. Uncut detections
-  // are not judged so: a chair stands on legs too. 0: any (the default
-  // until the family passes with it).
+  // are not judged so (a chair stands on legs too), nor those without a
+  // coverage (-1: no laser point on them yet, which is how the table's side
+  // still wins in the first cycles; see issue 13's note). 0: any (the
+  // default until the family passes with it).
   double min_laser_coverage = 0.0;
   // seen_whole and grounded hold when most detections were (true), or when
   // one was (false, the default until the family passes with it): a table
