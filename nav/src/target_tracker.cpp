@@ -225,13 +225,10 @@ void TargetTracker::update(const std::vector<perception::DetectedObject>& object
     taken[best] = true;
     t.whole_detections += obs.cut_side ? 0 : 1;
     t.grounded_detections += obs.grounded ? 1 : 0;
-    if (config_.by_majority) {
-      t.seen_whole = 2 * t.whole_detections > t.detections + 1;  // + 1: this one is counted below
-      t.grounded = 2 * t.grounded_detections > t.detections + 1;
-    } else {
-      t.seen_whole = t.seen_whole || !obs.cut_side;
-      t.grounded = t.grounded || obs.grounded;
-    }
+    const int seen = t.detections + 1;  // this one included (counted below)
+    const auto holds = [&](int n) { return config_.by_majority ? 2 * n > seen : n > 0; };
+    t.seen_whole = holds(t.whole_detections);
+    t.grounded = holds(t.grounded_detections);
     t.seen_by_camera = t.seen_by_camera || !obs.laser_only;
     t.observations.push_back(std::move(obs));
     if (static_cast<int>(t.observations.size()) > config_.max_observations) {
