@@ -258,13 +258,7 @@ LocalCostmap::RayStart LocalCostmap::ray_start(const ObservationRef& obs, const 
 
 void LocalCostmap::mark_and_clear_planar(const ObservationRef& obs, const drivers::Pose2D& odom_pose) {
   const drivers::CachedPose2D base_in_odom(odom_pose);
-  const RayStart start = ray_start(obs, base_in_odom);
-  const double ox = start.ox, oy = start.oy, oz = start.oz;
-  const Eigen::Vector2d& origin = start.origin;
-  const int origin_ix = start.ix, origin_iy = start.iy;
-  const bool can_clear = start.can_clear;
-  const RayWindow& win = start.win;
-  const double obstacle_range2 = start.obstacle_range2;
+  const auto [ox, oy, oz, origin, origin_ix, origin_iy, can_clear, win, obstacle_range2] = ray_start(obs, base_in_odom);
   for (std::size_t k = 0; k < obs.count; ++k) {
     const Eigen::Vector3f& p = obs.points[k];
     const double px = static_cast<double>(p.x());
@@ -343,13 +337,7 @@ void LocalCostmap::mark_and_clear_viewed(const ObservationRef& obs, const driver
   const double res = config_.resolution_m;  // also the rays' height bins
   const bool laser = obs.view->kind() == SensorView::Kind::kPlanarLaser;
   const drivers::CachedPose2D base_in_odom(odom_pose);
-  const RayStart start = ray_start(obs, base_in_odom);
-  const double ox = start.ox, oy = start.oy, oz = start.oz;
-  const Eigen::Vector2d& origin = start.origin;
-  const int origin_ix = start.ix, origin_iy = start.iy;
-  const bool can_clear = start.can_clear;
-  const RayWindow& win = start.win;
-  const double obstacle_range2 = start.obstacle_range2;
+  const auto [ox, oy, oz, origin, origin_ix, origin_iy, can_clear, win, obstacle_range2] = ray_start(obs, base_in_odom);
   height_rays_.clear();
   for (std::size_t k = 0; k < obs.count; ++k) {
     const Eigen::Vector3f& p = obs.points[k];
