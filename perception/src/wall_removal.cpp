@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "perception/cloud_fusion.h"
@@ -36,22 +37,28 @@ double bearing(const Eigen::Vector2d& p, const Eigen::Vector2d& origin) {
   return std::atan2(p.y() - origin.y(), p.x() - origin.x());
 }
 
+// Every laser point with its bearing from the laser, in bearing order.
+struct LaserPoints {
+  std::vector<Eigen::Vector2d> points;
+  std::vector<double> bearings;  // (rad)
+};
+
 // Whether the laser saw something in front of the line between a and b: a
 // point off the line on the laser's side, within the bearings between them.
-bool gap_hidden(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Line& line,
-                const std::vector<Eigen::Vector2d>& laser, const Eigen::Vector2d& origin, double inlier) {
+bool gap_hidden(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Line& line, const LaserPoints& laser,
+                const Eigen::Vector2d& origin, double inlier) {
   const double ba = bearing(a, origin);
   const double span = std::remainder(bearing(b, origin) - ba, 2.0 * std::numbers::pi);
-  for (const Eigen::Vector2d& q : laser) {
-    const double s = std::remainder(bearing(q, origin) - ba, 2.0 * std::numbers::pi);
+  for (std::size_t i = 0; i < laser.points.size(); ++i) {
+    const double s = std::remainder(laser.bearings[i] - ba, 2.0 * std::numbers::pi);
     const bool between = span > 0 ? (s > 0 && s < span) : (s < 0 && s > span);
-    if (between && line.normal.dot(q - line.point) > inlier) return true;
+    if (between && line.normal.dot(laser.points[i] - line.point) > inlier) return true;
   }
   return false;
 }
 
 // The longest run of the line's inliers (header).
-Run longest_run(std::vector<Eigen::Vector2d> inliers, const Line& line, const std::vector<Eigen::Vector2d>& laser,
+Run longest_run(std::vector<Eigen::Vector2d> inliers, const Line& line, const LaserPoints& laser,
                 const Eigen::Vector2d& origin, const WallRemovalConfig& c) {
   std::sort(inliers.begin(), inliers.end(),
             [&](const Eigen::Vector2d& p, const Eigen::Vector2d& q) { return line.along(p) < line.along(q); });
@@ -92,14 +99,14 @@ std::optional<Line> best_line(const std::vector<Eigen::Vector2d>& laser, const E
 
 WallRemovalResult remove_walls(const pcl::PointCloud<pcl::PointXYZRGB>& cloud, const Eigen::Vector2d& origin,
                                const WallRemovalConfig& c) {
-  std::vector<Eigen::Vector2d> laser;
+  std::vector<std::pair<double, Eigen::Vector2d>> by_bearing;
   for (const auto& p : cloud) {
-    if (is_laser_point(p)) laser.emplace_back(p.x, p.y);
+    if (is_laser_point(p)) by_bearing.emplace_back(bearing(Eigen::Vector2d(p.x, p.y), origin), Eigen::Vector2d(p.x, p.y));
   }
-  std::sort(laser.begin(), laser.end(), [&](const Eigen::Vector2d& p, const Eigen::Vector2d& q) {
-    return bearing(p, origin) < bearing(q, origin);
-  });
-  const std::vector<Eigen::Vector2d> all_laser = laser;
+  std::sort(by_bearing.begin(), by_bearing.end(), [](const auto& p, const auto& q) { return p.first < q.first; });
+  LaserPoints all_laser;
+  for (const auto& [b, p] : by_bearing) all_laser.bearings.push_back(b), all_laser.points.push_back(p);
+  std::vector<Eigen::Vector2d> laser = all_laser.points;
   std::vector<bool> removed(cloud.size(), false);
   WallRemovalResult result;
   for (int w = 0; w < c.max_walls && laser.size() >= 10; ++w) {
