@@ -19,6 +19,12 @@
 
 namespace perception::test {
 
+// The level Pioneer's sensors, as SensorView's defaults have them.
+inline const SensorView& view_default() {
+  static const SensorView view;
+  return view;
+}
+
 struct ViewBox {
   Eigen::Vector3d min, max;  // (m)
 };

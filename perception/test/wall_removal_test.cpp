@@ -17,12 +17,8 @@ namespace perception {
 namespace {
 
 using test::view_box;
+using test::view_default;
 using test::view_scene;
-
-const SensorView& wall_view() {
-  static const SensorView view;
-  return view;
-}
 
 DetectorConfig without_walls_removed() {
   DetectorConfig c;
@@ -41,10 +37,10 @@ TEST(WallRemoval, ABoxAgainstAWallIsAnObjectOfItsOwn) {
   // face, below the camera, runs into the wall's points.
   const auto wall = view_box({2.25, 0.0, 1.25}, {0.1, 4.0, 2.5});
   const auto box = view_box({2.025, 0.0, 0.225}, {0.35, 0.35, 0.45});
-  const auto cloud = view_scene({wall, box}, wall_view().camera);
-  EXPECT_TRUE(detect_objects(cloud, without_walls_removed(), wall_view()).empty());  // one cluster, 4 m wide
+  const auto cloud = view_scene({wall, box}, view_default().camera);
+  EXPECT_TRUE(detect_objects(cloud, without_walls_removed(), view_default()).empty());  // one cluster, 4 m wide
 
-  const auto objects = detect_objects(cloud, walls_removed(), wall_view());
+  const auto objects = detect_objects(cloud, walls_removed(), view_default());
   ASSERT_EQ(objects.size(), 1u);
   EXPECT_NEAR(objects[0].min.x(), 1.85, 0.02);
   EXPECT_LE(objects[0].max.x(), 2.2);
@@ -59,9 +55,9 @@ TEST(WallRemoval, CollinearFacesWithAGapTheLaserSeesThroughAreNoWall) {
   const auto left = view_box({1.8, 0.55, 0.3}, {0.6, 0.6, 0.6});
   const auto right = view_box({1.8, -0.55, 0.3}, {0.6, 0.6, 0.6});
   const auto back = view_box({4.0, 0.0, 1.25}, {0.1, 6.0, 2.5});  // what the laser sees through the gap
-  const auto cloud = view_scene({left, right, back}, wall_view().camera);
-  const auto kept = detect_objects(cloud, without_walls_removed(), wall_view());
-  const auto objects = detect_objects(cloud, walls_removed(), wall_view());
+  const auto cloud = view_scene({left, right, back}, view_default().camera);
+  const auto kept = detect_objects(cloud, without_walls_removed(), view_default());
+  const auto objects = detect_objects(cloud, walls_removed(), view_default());
   ASSERT_EQ(objects.size(), kept.size());
   ASSERT_GE(objects.size(), 2u);
   for (std::size_t i = 0; i < objects.size(); ++i) {
@@ -84,8 +80,8 @@ TEST(ObjectOutline, ItsPointsLieOnTheClusterAndSpanItsBox) {
   // The outline is what the tracker turns into other frames (a box's corners
   // are not on the object when it is turned): every outline point is a
   // cluster point, and together they reach the box's every side.
-  const auto cloud = view_scene({view_box({1.65, 0.2, 0.225}, {0.3, 0.4, 0.45})}, wall_view().camera);
-  const auto objects = detect_objects(cloud, DetectorConfig{}, wall_view());
+  const auto cloud = view_scene({view_box({1.65, 0.2, 0.225}, {0.3, 0.4, 0.45})}, view_default().camera);
+  const auto objects = detect_objects(cloud, DetectorConfig{}, view_default());
   ASSERT_EQ(objects.size(), 1u);
   const DetectedObject& o = objects[0];
   ASSERT_EQ(o.outline.size(), 2u * DetectedObject::kOutlineDirections);
