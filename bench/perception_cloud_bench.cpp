@@ -14,6 +14,7 @@
 // detects on the full accumulated cloud instead, as
 // tests/perception_in_sim/objects_test.cpp does; no robot runs that.
 #include <benchmark/benchmark.h>
+#include <pcl/filters/voxel_grid.h>
 
 #include <cstdint>
 #include <filesystem>
@@ -213,6 +214,30 @@ void BM_Cloud_DownsampleAccumulated(benchmark::State& state) {
   state.counters["voxels"] = static_cast<double>(voxels);
 }
 
+// The baseline for the one above, in the same run: PCL's VoxelGrid on the
+// same cloud (one mean per voxel, laser and camera points averaged), which
+// CloudFusion::downsample replaced by detail::SparseVoxels with the laser's
+// priority.
+void BM_Cloud_DownsampleAccumulatedPclVoxelGrid(benchmark::State& state) {
+  const Inputs& in = inputs(static_cast<int>(state.range(0)));
+  const auto fusion = primed_fusion(in);
+  const std::size_t k = static_cast<std::size_t>(fusion->config().k) - 1;
+  const Cloud::Ptr cloud(new Cloud(fusion->cycle(in.frames[k], in.scans[k], in.odometry[k])));
+  const auto leaf = static_cast<float>(fusion->config().voxel_leaf_m);
+  std::size_t voxels = 0;
+  for (auto _ : state) {
+    Cloud down;
+    pcl::VoxelGrid<pcl::PointXYZRGB> grid;
+    grid.setInputCloud(cloud);
+    grid.setLeafSize(leaf, leaf, leaf);
+    grid.filter(down);
+    voxels = down.size();
+    benchmark::DoNotOptimize(down.data());
+  }
+  state.counters["points"] = static_cast<double>(cloud->size());
+  state.counters["voxels"] = static_cast<double>(voxels);
+}
+
 // Algorithm 2 on that voxel cloud, as the robot runs it.
 void BM_Cloud_DetectOnVoxels(benchmark::State& state) {
   const Inputs& in = inputs(static_cast<int>(state.range(0)));
@@ -345,6 +370,7 @@ BENCHMARK(BM_Cloud_VoxelAndIcpOnePast)->ArgName("view")->Arg(0)->Arg(1)->Unit(be
 BENCHMARK(BM_Cloud_FullCycleK5)->ArgName("view")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Cloud_Detect)->ArgName("view")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Cloud_DownsampleAccumulated)->ArgName("view")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Cloud_DownsampleAccumulatedPclVoxelGrid)->ArgName("view")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Cloud_DetectOnVoxels)->ArgName("view")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Cloud_DetectOnVoxelsWithView)->ArgName("view")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Cloud_RobotCycle)->ArgName("view")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);

@@ -12,7 +12,6 @@
 #include <pcl/filters/filter.h>
 #include <pcl/filters/passthrough.h>
 #include <pcl/filters/statistical_outlier_removal.h>
-#include <pcl/filters/voxel_grid.h>
 #include <pcl/registration/icp.h>
 #include <pcl/registration/transformation_estimation_2D.h>
 
@@ -27,11 +26,6 @@
 
 namespace perception {
 namespace {
-
-// A non-owning ConstPtr for PCL's setInputCloud: the caller's cloud outlives
-// the filter, and copying ~10^5 points only to wrap them would cost more
-// than some of the filters.
-Cloud::ConstPtr borrow(const Cloud& cloud) { return Cloud::ConstPtr(&cloud, [](const Cloud*) {}); }
 
 // The laser measures geometry, not colour; its points get one colour so that
 // a viewer tells them from the camera's.
@@ -233,14 +227,17 @@ Cloud::Ptr CloudFusion::fuse(const Cloud& laser, const Cloud& stereo, FusionStat
 
 Cloud::Ptr CloudFusion::downsample(const Cloud& cloud) const {
   // Section 3.2: "a regular spatial discretization ... keeping the mean point
-  // for each occupied voxel" before ICP: fewer points, evenly spread.
+  // for each occupied voxel" before ICP: fewer points, evenly spread. A voxel
+  // the laser hit keeps the mean of the laser's points only (line 9's
+  // priority, at the voxel): a mean of both would carry neither sensor's
+  // colour, and the detector and the costmap, which tell the sensors apart
+  // by it, would lose the laser's hits wherever camera points lie beside
+  // them (the past k - 1 clouds' camera points were cleared only around
+  // their own scans, the first frame's not at all).
   Cloud::Ptr out(new Cloud);
   if (cloud.empty()) return out;
-  const auto leaf = static_cast<float>(config_.voxel_leaf_m);
-  pcl::VoxelGrid<pcl::PointXYZRGB> grid;
-  grid.setInputCloud(borrow(cloud));
-  grid.setLeafSize(leaf, leaf, leaf);
-  grid.filter(*out);
+  *out = detail::SparseVoxels(cloud, config_.voxel_leaf_m, &is_laser_point).take_means();
+  out->header = cloud.header;
   return out;
 }
 

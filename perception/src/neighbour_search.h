@@ -355,22 +355,32 @@ inline pcl::Indices organized_statistical_outlier_removal(const PointCloud& orga
 // that only as a dense array over the bounding box (setSaveLeafLayout:
 // 384 MB for a kitchen at 2 cm); the detector needs it to cluster the voxels
 // and measure the clusters on their points.
+//
+// With a `priority` predicate, a voxel holding points it accepts keeps the
+// mean of those only: CloudFusion::downsample gives the laser's points
+// priority in a voxel as Algorithm 1's line 9 does within
+// laser_priority_radius, which PCL's VoxelGrid (one mean of all, colours
+// averaged) cannot. Also a hash instead of PCL's sort of the voxel indices:
+// bench_perception's Cloud_DownsampleAccumulated against ..._PclVoxelGrid.
 class SparseVoxels {
  public:
-  SparseVoxels(const PointCloud& cloud, double leaf) {
+  using Priority = bool (*)(const Point&);
+  static constexpr std::uint32_t kNoVoxel = ~std::uint32_t{0};  // voxel_of a non-finite point
+
+  SparseVoxels(const PointCloud& cloud, double leaf, Priority priority = nullptr) {
     const double inv = 1.0 / leaf;
     const std::size_t capacity = std::bit_ceil(std::max<std::size_t>(16, 2 * cloud.size()));
     const int shift = 64 - std::countr_zero(capacity);
     std::vector<std::uint64_t> keys(capacity, kEmpty);
     std::vector<std::uint32_t> ids(capacity, 0);
-    struct Sum {
-      double x = 0, y = 0, z = 0, r = 0, g = 0, b = 0;
-      std::uint32_t n = 0;
-    };
-    std::vector<Sum> sums;
+    std::vector<Sum> all, preferred;
     voxel_of_.resize(cloud.size());
     for (std::size_t i = 0; i < cloud.size(); ++i) {
       const Point& p = cloud[i];
+      if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
+        voxel_of_[i] = kNoVoxel;  // no voxel holds it (PCL's VoxelGrid drops it too)
+        continue;
+      }
       constexpr std::int64_t kOffset = 1 << 20;
       constexpr std::uint64_t kMask = (std::uint64_t{1} << 21) - 1;
       const auto axis = [&](float c) {
@@ -381,30 +391,40 @@ class SparseVoxels {
       while (keys[s] != kEmpty && keys[s] != key) s = (s + 1) & (capacity - 1);
       if (keys[s] == kEmpty) {
         keys[s] = key;
-        ids[s] = static_cast<std::uint32_t>(sums.size());
-        sums.emplace_back();
+        ids[s] = static_cast<std::uint32_t>(all.size());
+        all.emplace_back();
+        if (priority) preferred.emplace_back();
       }
-      Sum& sum = sums[ids[s]];
-      sum.x += p.x, sum.y += p.y, sum.z += p.z, sum.r += p.r, sum.g += p.g, sum.b += p.b;
-      ++sum.n;
+      all[ids[s]].add(p);
+      if (priority && priority(p)) preferred[ids[s]].add(p);
       voxel_of_[i] = ids[s];
     }
-    means_.reserve(sums.size());
-    for (const Sum& sum : sums) {
-      const double n = sum.n;
-      Point m;
-      m.x = static_cast<float>(sum.x / n), m.y = static_cast<float>(sum.y / n), m.z = static_cast<float>(sum.z / n);
-      m.r = static_cast<std::uint8_t>(std::lround(sum.r / n));
-      m.g = static_cast<std::uint8_t>(std::lround(sum.g / n));
-      m.b = static_cast<std::uint8_t>(std::lround(sum.b / n));
-      means_.push_back(m);
-    }
+    means_.reserve(all.size());
+    for (std::size_t v = 0; v < all.size(); ++v) means_.push_back(priority && preferred[v].n > 0 ? preferred[v].mean() : all[v].mean());
   }
 
   const PointCloud& means() const { return means_; }
+  PointCloud take_means() { return std::move(means_); }
   const std::vector<std::uint32_t>& voxel_of() const { return voxel_of_; }  // per input point
 
  private:
+  struct Sum {
+    double x = 0, y = 0, z = 0, r = 0, g = 0, b = 0;
+    std::uint32_t n = 0;
+    void add(const Point& p) {
+      x += p.x, y += p.y, z += p.z, r += p.r, g += p.g, b += p.b;
+      ++n;
+    }
+    Point mean() const {
+      const double k = n;
+      Point m;
+      m.x = static_cast<float>(x / k), m.y = static_cast<float>(y / k), m.z = static_cast<float>(z / k);
+      m.r = static_cast<std::uint8_t>(std::lround(r / k));
+      m.g = static_cast<std::uint8_t>(std::lround(g / k));
+      m.b = static_cast<std::uint8_t>(std::lround(b / k));
+      return m;
+    }
+  };
   static constexpr std::uint64_t kEmpty = ~std::uint64_t{0};
   PointCloud means_;
   std::vector<std::uint32_t> voxel_of_;

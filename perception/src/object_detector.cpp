@@ -417,7 +417,8 @@ std::vector<pcl::Indices> cluster_members(const PointCloud::Ptr& above, const De
   }
   std::vector<pcl::Indices> members(clusters.size());
   for (std::size_t i = 0; i < above->size(); ++i) {
-    const int l = label[voxels ? voxels->voxel_of()[i] : i];
+    const std::size_t node = voxels ? voxels->voxel_of()[i] : i;
+    const int l = node < label.size() ? label[node] : -1;  // a non-finite point has no voxel
     if (l >= 0) members[static_cast<std::size_t>(l)].push_back(static_cast<pcl::index_t>(i));
   }
   return members;

@@ -247,6 +247,35 @@ TEST(CloudFusion, StereoPointsNearLaserPointsGiveWayToTheLaser) {
   EXPECT_FLOAT_EQ((*out)[3].x, 3.0f);
 }
 
+// A voxel both sensors hit (the past clouds' camera points were cleared only
+// around their own scans) stands for the laser's hits: with one mean of
+// all, it would carry neither colour and the laser's points would be lost to
+// the detector and the costmap.
+TEST(CloudFusion, DownsamplingKeepsTheLasersPointsWhereTheCameraSharesTheirVoxel) {
+  FusionConfig c = no_sor();
+  c.voxel_leaf_m = 0.5;  // the hit (2.16, -0.20, 0.36) well inside its voxel
+  const CloudFusion fusion(c, CameraMount{}, LaserMount{});
+  const Cloud::Ptr laser = fusion.laser_to_base({{fusion_scan({2.05f, 8.0f, 8.0f}), {0.0, 0.0, 0.0}}}, {0.0, 0.0, 0.0}, nullptr);
+  ASSERT_EQ(laser->size(), 1u);
+  const pcl::PointXYZRGB hit = (*laser)[0];
+  Cloud both = *laser;
+  both.push_back(point(hit.x + 0.01, hit.y + 0.01, hit.z + 0.01));  // the camera, in the laser's voxel
+  both.push_back(point(hit.x + 0.02, hit.y - 0.01, hit.z));
+  both.push_back(point(3.1, 1.1, 1.1));  // the camera alone
+  both.push_back(point(3.12, 1.12, 1.1));
+  const Cloud::Ptr voxels = fusion.downsample(both);
+  ASSERT_EQ(voxels->size(), 2u);
+  ASSERT_TRUE(is_laser_point((*voxels)[0]));
+  EXPECT_FLOAT_EQ((*voxels)[0].x, hit.x);  // the laser's own point, not a mean with the camera's
+  EXPECT_FLOAT_EQ((*voxels)[0].z, hit.z);
+  EXPECT_FALSE(is_laser_point((*voxels)[1]));
+  EXPECT_FLOAT_EQ((*voxels)[1].x, 3.11f);  // camera-only voxels keep the mean point
+  EXPECT_FLOAT_EQ((*voxels)[1].y, 1.11f);
+  // A non-finite point is no voxel (and no crash).
+  both.push_back(point(kNan, 0.0, 0.0));
+  EXPECT_EQ(fusion.downsample(both)->size(), 2u);
+}
+
 TEST(CloudFusion, IcpRealignsAPastCloudFromAnOdometryGuessWithAnErrorAndAcceptsIt) {
   const CloudFusion fusion(no_sor(), CameraMount{}, LaserMount{});
   const std::vector<Eigen::Vector3d> world = scene(1);
