@@ -43,18 +43,40 @@ struct LaserPoints {
   std::vector<double> bearings;  // (rad)
 };
 
-// Whether the laser saw something in front of the line between a and b: a
-// point off the line on the laser's side, within the bearings between them.
+// Where the ray from `origin` at `bearing_rad` meets the line, as a
+// position along it; nullopt for a ray parallel to it.
+std::optional<double> along_at_bearing(const Line& line, const Eigen::Vector2d& origin, double bearing_rad) {
+  const Eigen::Vector2d u(std::cos(bearing_rad), std::sin(bearing_rad));
+  const double facing = line.normal.dot(u);
+  if (std::fabs(facing) < 1e-9) return std::nullopt;
+  const double s = line.normal.dot(line.point - origin) / facing;
+  return line.along(origin + s * u);
+}
+
+// Whether the laser saw something in front of the line all along the gap
+// between the inliers a and b: points off the line on the laser's side,
+// within the bearings between them, that leave no stretch of the line
+// longer than max_gap unexplained. One table leg in front of a 1 m gap
+// hides 4 cm of it, not the gap (a gap of beams without a return, dropped
+// from the cloud, is nothing seen: the line ends there).
 bool gap_hidden(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Line& line, const LaserPoints& laser,
-                const Eigen::Vector2d& origin, double inlier) {
+                const Eigen::Vector2d& origin, const WallRemovalConfig& c) {
   const double ba = bearing(a, origin);
   const double span = std::remainder(bearing(b, origin) - ba, 2.0 * std::numbers::pi);
+  std::vector<double> offsets{0.0, span};  // bearings relative to a's, the gap's ends included
   for (std::size_t i = 0; i < laser.points.size(); ++i) {
     const double s = std::remainder(laser.bearings[i] - ba, 2.0 * std::numbers::pi);
     const bool between = span > 0 ? (s > 0 && s < span) : (s < 0 && s > span);
-    if (between && line.normal.dot(laser.points[i] - line.point) > inlier) return true;
+    if (between && line.normal.dot(laser.points[i] - line.point) > c.inlier_m) offsets.push_back(s);
   }
-  return false;
+  if (offsets.size() == 2) return false;
+  std::sort(offsets.begin(), offsets.end());
+  for (std::size_t i = 1; i < offsets.size(); ++i) {
+    const auto t0 = along_at_bearing(line, origin, ba + offsets[i - 1]);
+    const auto t1 = along_at_bearing(line, origin, ba + offsets[i]);
+    if (!t0 || !t1 || std::fabs(*t1 - *t0) > c.max_gap_m) return false;
+  }
+  return true;
 }
 
 // The longest run of the line's inliers (header).
@@ -65,7 +87,7 @@ Run longest_run(std::vector<Eigen::Vector2d> inliers, const Line& line, const La
   Run best, run{line.along(inliers.front()), line.along(inliers.front())};
   for (std::size_t i = 1; i < inliers.size(); ++i) {
     const double t = line.along(inliers[i]);
-    if (t - run.t1 > c.max_gap_m && !gap_hidden(inliers[i - 1], inliers[i], line, laser, origin, c.inlier_m)) {
+    if (t - run.t1 > c.max_gap_m && !gap_hidden(inliers[i - 1], inliers[i], line, laser, origin, c)) {
       if (run.length() > best.length()) best = run;
       run = Run{t, t};
     }

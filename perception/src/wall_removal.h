@@ -10,7 +10,8 @@
 // which the level laser's points form one run at least min_length long.
 // A run may have gaps of at most max_gap where the laser saw nothing (its
 // beams' spacing at a grazing angle), and any gap where it saw something
-// nearer than the line (an object in front of the wall hides it); a gap
+// nearer than the line all along it (an object in front of the wall hides
+// it: no stretch longer than max_gap left unexplained); a gap
 // through which the laser sees beyond the line is a real end, so two boxes
 // whose faces happen to be collinear do not make a wall. Removed are the
 // points within `band` of the plane, which grows with the squared range as

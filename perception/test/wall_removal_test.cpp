@@ -6,6 +6,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <memory>
 #include <string>
 
@@ -64,6 +65,39 @@ TEST(WallRemoval, CollinearFacesWithAGapTheLaserSeesThroughAreNoWall) {
     EXPECT_NEAR(objects[i].min.x(), kept[i].min.x(), 1e-6);
     EXPECT_NEAR(objects[i].max.y() - objects[i].min.y(), kept[i].max.y() - kept[i].min.y(), 1e-6);
   }
+}
+
+TEST(WallRemoval, AThinPostBeforeAGapTheLaserSeesNothingThroughDoesNotJoinAWall) {
+  // Two 0.3 m boxes, fronts on one line 2 m ahead and 1 m apart, nothing
+  // behind them (the beams through the gap have no return), and a 4 cm post
+  // in front of the gap, as a table's leg stands beside a box: 1.6 m along
+  // the line, but the post hides 4 cm of the gap, not the gap.
+  const auto left = view_box({2.15, 0.65, 0.25}, {0.3, 0.3, 0.5});
+  const auto right = view_box({2.15, -0.65, 0.25}, {0.3, 0.3, 0.5});
+  const auto post = view_box({1.7, 0.0, 0.25}, {0.04, 0.04, 0.5});
+  const auto cloud = view_scene({left, right, post}, view_default().camera);
+  const auto kept = detect_objects(cloud, without_walls_removed(), view_default());
+  const auto objects = detect_objects(cloud, walls_removed(), view_default());
+  ASSERT_EQ(objects.size(), kept.size());
+  ASSERT_GE(objects.size(), 2u);
+  for (std::size_t i = 0; i < objects.size(); ++i) {
+    EXPECT_EQ(objects[i].laser_points, kept[i].laser_points);
+    EXPECT_NEAR(objects[i].min.x(), kept[i].min.x(), 1e-6);
+  }
+}
+
+TEST(WallRemoval, AWallHiddenInTheMiddleByTheBoxAgainstItIsStillAWall) {
+  // As above with a 1.6 m wall: the pieces the laser sees beside the box
+  // are 0.6 m each, shorter than min_length; the box hides the stretch
+  // between them all along, so they are one wall.
+  const auto wall = view_box({2.25, 0.0, 1.25}, {0.1, 1.6, 2.5});
+  const auto box = view_box({2.025, 0.0, 0.225}, {0.35, 0.35, 0.45});
+  const auto cloud = view_scene({wall, box}, view_default().camera);
+  EXPECT_TRUE(detect_objects(cloud, without_walls_removed(), view_default()).empty());
+  const auto objects = detect_objects(cloud, walls_removed(), view_default());
+  ASSERT_EQ(objects.size(), 1u);
+  EXPECT_NEAR(objects[0].min.y(), -0.175, 0.02);
+  EXPECT_NEAR(objects[0].max.y(), 0.175, 0.02);
 }
 
 config::YamlNode wall_yaml(const std::string& text) {
