@@ -19,14 +19,11 @@
 # the trials alone, without their rerun and motionless controls
 # (docs/scenario_families.md).
 #
-# Known failures of issue 13 (each fails, exit 1; the issue's note has the why):
-# - viewpoint_box_against_wall (2/10): the box and the wall are one cluster
-#   through the box's top face, so the target's estimate takes in part of
-#   the wall (detector `remove_walls: true`, off by default, fixes it: 10/10).
+# Known failure of issue 13 (it fails, exit 1; the issue's note has the why):
 # - viewpoint_cabinet_2m6 (2/10): the robot ends 0.3-0.4 m to the side of
 #   the viewpoint: side views turned into the track's frame inflate the
 #   estimate (tracker `merge_outlines: true`, off by default: 8/10).
-set(known_failures viewpoint_box_against_wall viewpoint_cabinet_2m6)
+set(known_failures viewpoint_cabinet_2m6)
 # One file per kind of viewpoint task keeps its rerun and motionless control.
 set(viewpoint_controls viewpoint_bin_1m6 viewpoint_search_box_left viewpoint_bar_040_right)
 file(GLOB family_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.yaml)

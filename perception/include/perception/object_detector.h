@@ -62,8 +62,8 @@
 // object's end from the view's (the overload below; without a view it is the
 // paper's detector above, unchanged):
 // - Walls go first (remove_walls; src/wall_removal.h): a vertical plane on
-//   which the level laser's points run at least wall_min_length, gaps hidden
-//   by nearer objects bridged, loses its points within wall_band +
+//   which the level laser's points run at least wall_min_length, gaps that
+//   nearer objects hide all along bridged, loses its points within wall_band +
 //   wall_band_growth * r^2, so that an object against a wall is a cluster of
 //   its own (a deviation from section 3.3, which removes the floor only).
 // - The fusion clears stereo points within laser_priority_radius of the
@@ -159,9 +159,10 @@ struct DetectorConfig {
   // A laser-only cluster needs this many points: the laser puts one row of
   // 1 degree samples on an object, a few voxels at 3 cm (points).
   int min_laser_only_points = 5;
-  // Walls (above; the level laser's plane must be known). Off by default
-  // until the viewpoint family passes with it (issue 13's note).
-  bool remove_walls = false;
+  // Walls (above; the level laser's plane must be known). On since the
+  // viewpoint family passes with it (issue 13: box_against_wall 2 -> 10/10,
+  // no other file changed).
+  bool remove_walls = true;
   double wall_min_length_m = 1.2;      // a shorter straight laser run is no wall: above max_size (m)
   double wall_inlier_m = 0.03;         // a laser point within this of the wall's line is on it (m)
   double wall_max_gap_m = 0.2;         // a gap the laser sees through, longer than this, ends the wall (m)
