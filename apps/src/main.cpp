@@ -28,7 +28,7 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--package-path", run.package_path, "Folder searched for package:// URIs (repeatable)");
   run_cmd->add_flag("--step-hashes", run.step_hashes, "Also write the state hash after every physics step");
   run_cmd->add_option("--threads", run.threads, "Ray-casting threads (outputs are identical for any count)")->check(CLI::Range(1, 64));
-  run_cmd->add_option("--set", run.set, "PATH=VALUE in place of the scenario's value (repeatable; settable: duration)");
+  run_cmd->add_option("--set", run.set, "PATH=VALUE in place of the scenario's value: any field by its path, e.g. duration=36, start.x=0.5, stack.viewpoint.tracker.trim_fraction=0.2, events[0].at=3 (repeatable; validated as the file's)");
   run_cmd->add_flag("--motionless", run.motionless,
                     "Negative control: the stack runs, but every velocity command is replaced by zero before the base "
                     "gets it; a scenario that still passes asserts nothing about motion");

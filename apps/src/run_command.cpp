@@ -98,7 +98,7 @@ std::vector<sim::ScenarioOverride> overrides(const std::vector<std::string>& set
   for (const auto& s : set) {
     const std::size_t eq = s.find('=');
     if (eq == std::string::npos || eq == 0) throw config::LoadError("--set " + s, 0, "", "expected PATH=VALUE (e.g. duration=36)");
-    out.push_back({s.substr(0, eq), s.substr(eq + 1)});
+    out.push_back({s.substr(0, eq), s.substr(eq + 1), ""});
   }
   return out;
 }

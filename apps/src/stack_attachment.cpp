@@ -100,9 +100,7 @@ void require_sensors(const sim::Scenario& scenario, const config::YamlNode& stac
   }
 }
 
-}  // namespace
-
-sim::AttachStack attach_stack(const sim::Scenario& scenario, AttachedStack* holder) {
+sim::AttachStack attach_configured(const sim::Scenario& scenario, AttachedStack* holder) {
   const config::YamlNode& node = *scenario.stack;
   node.allow_only({"reactive", "viewpoint"});
   if (node.keys().size() != 1) node.fail("exactly one stack: reactive or viewpoint");
@@ -138,6 +136,16 @@ sim::AttachStack attach_stack(const sim::Scenario& scenario, AttachedStack* hold
     // The planner makes its own commands: desired motions are not its input.
     return sim::StackAttachment{[](const drivers::VelocityCommand&) {}, holder->probe.get()};
   };
+}
+
+}  // namespace
+
+sim::AttachStack attach_stack(const sim::Scenario& scenario, AttachedStack* holder) {
+  try {
+    return attach_configured(scenario, holder);
+  } catch (const config::LoadError& e) {
+    sim::rethrow_for_overrides(e, scenario);  // a --set stack.* value names the flag
+  }
 }
 
 }  // namespace apps

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <vector>
 
 #include <gmock/gmock.h>
 
@@ -79,14 +80,15 @@ TEST(ReactiveProbe, ADeadEndEndsInTheStatusBlocked) {
 }
 
 // The second paper's Figure 5 box, and the viewpoint stack looking for it.
-sim::Scenario figure5_viewpoint(const std::string& sensors, const std::string& assertions, double duration_s) {
+sim::Scenario figure5_viewpoint(const std::string& sensors, const std::string& assertions, double duration_s,
+                                const std::vector<sim::ScenarioOverride>& overrides = {}) {
   const auto dir = sim::test::scratch_dir("stack_attachment_viewpoint");
   const auto file = sim::test::write_file(dir, "figure5.yaml", "name: figure5\nfamily: viewpoint\nworld: package://nodsim_worlds/figure5_box.yaml\n"
                                           "robot: package://pioneer3dx/robot.yaml\npackage_path: [" +
                                               (sim::test::source_dir() / "robots").string() + ", " + (sim::test::source_dir() / "worlds").string() +
                                               "]\nseed: 1\nduration: " + std::to_string(duration_s) +
                                               "\ntask: {viewpoint: {}}\n" + sensors + "stack: {viewpoint: {}}\nassertions:\n" + assertions);
-  return sim::load_scenario(file, sim::test::repo_resolver());
+  return sim::load_scenario(file, sim::test::repo_resolver(), overrides);
 }
 
 TEST(ViewpointProbe, ReportsItsStatusWordAndATarget) {
@@ -141,6 +143,22 @@ TEST(StackAttachment, TheReactiveStackWithoutItsLaserIsBadConfiguration) {
   AttachedStack holder;
   const config::LoadError e = sim::test::expect_load_error([&] { attach_stack(blind, &holder); });
   EXPECT_THAT(e.what(), ::testing::HasSubstr("field 'stack.reactive': expected a robot with its laser"));
+}
+
+// A stack parameter set with --set is checked when the stack is attached,
+// and the error names the flag; an error about the stack section itself
+// (a sensor the robot lacks) still names the file.
+TEST(StackAttachment, AStackParameterSetOnTheCommandLineIsCheckedAndItsErrorNamesTheFlag) {
+  const sim::Scenario s = figure5_viewpoint("", "  - no_contact: {}\n", 0.2, {{"stack.viewpoint.tracker.trim_fraction", "0.9", ""}});
+  AttachedStack holder;
+  const config::LoadError e = sim::test::expect_load_error([&] { attach_stack(s, &holder); });
+  EXPECT_THAT(e.what(), ::testing::HasSubstr("--set stack.viewpoint.tracker.trim_fraction=0.9: field 'stack.viewpoint.tracker.trim_fraction'"));
+
+  const sim::Scenario blind =
+      figure5_viewpoint("sensors: {laser: {enabled: false}}\n", "  - no_contact: {}\n", 0.2, {{"stack.viewpoint.tracker.trim_fraction", "0.2", ""}});
+  const config::LoadError f = sim::test::expect_load_error([&] { attach_stack(blind, &holder); });
+  EXPECT_THAT(f.what(), ::testing::HasSubstr("figure5.yaml:"));
+  EXPECT_THAT(f.what(), ::testing::HasSubstr("expected a robot with its laser"));
 }
 
 }  // namespace

@@ -85,6 +85,91 @@ void YamlNode::set(const std::string& key, const YamlNode& value) const {
   tree[key] = value.node();
 }
 
+namespace {
+
+// One step of a field path: a key, or an index into a list.
+struct PathStep {
+  std::string key;  // empty for an index
+  std::size_t index = 0;
+};
+
+std::vector<PathStep> parse_field_path(const std::string& path, const std::string& origin) {
+  const auto bad = [&](const std::string& why) -> LoadError {
+    return LoadError(origin, 0, path, "expected a field path such as stack.viewpoint.tracker.trim_fraction or events[0].at (" + why + ")");
+  };
+  std::vector<PathStep> steps;
+  std::size_t i = 0;
+  while (i < path.size()) {
+    if (path[i] == '[') {
+      const std::size_t close = path.find(']', i);
+      if (close == std::string::npos || close == i + 1 || steps.empty()) throw bad("an index needs a list before it and digits in []");
+      const std::string digits = path.substr(i + 1, close - i - 1);
+      if (digits.find_first_not_of("0123456789") != std::string::npos || digits.size() > 9) throw bad("'" + digits + "' is no index");
+      steps.push_back({"", static_cast<std::size_t>(std::stoul(digits))});
+      i = close + 1;
+      if (i < path.size() && path[i] != '.' && path[i] != '[') throw bad("'.' or '[' after ']'");
+      if (i < path.size() && path[i] == '.') ++i;
+      continue;
+    }
+    const std::size_t end = path.find_first_of(".[", i);
+    const std::string key = path.substr(i, end == std::string::npos ? std::string::npos : end - i);
+    if (key.empty()) throw bad("an empty field name");
+    steps.push_back({key, 0});
+    i = end == std::string::npos ? path.size() : end;
+    if (i < path.size() && path[i] == '.') {
+      ++i;
+      if (i == path.size()) throw bad("a name after the last '.'");
+    }
+  }
+  if (steps.empty()) throw bad("an empty path");
+  return steps;
+}
+
+}  // namespace
+
+std::string YamlNode::set_path(const std::string& path, const YamlNode& value, const std::string& origin) const {
+  const std::vector<PathStep> steps = parse_field_path(path, origin);
+  YAML::Node cur = *node_;  // handles on the shared tree: reset() moves them, assignment writes through
+  std::string walked = path_;
+  std::string added;  // the first field added on the way
+  for (std::size_t k = 0; k < steps.size(); ++k) {
+    const PathStep& step = steps[k];
+    const bool last = k + 1 == steps.size();
+    const std::string here = step.key.empty() ? walked + "[" + std::to_string(step.index) + "]" : join_path(walked, step.key);
+    if (step.key.empty()) {
+      if (!cur.IsSequence()) throw LoadError(origin, 0, here, "expected '" + walked + "' to be a list, the file has " + describe(cur));
+      if (step.index >= cur.size()) {
+        throw LoadError(origin, 0, here, "expected an index below " + std::to_string(cur.size()) + ", the length of '" + walked + "'");
+      }
+      if (last) {
+        YAML::Node element = cur[step.index];
+        element = value.node();
+        return added.empty() ? here : added;
+      }
+      YAML::Node next = cur[step.index];
+      cur.reset(next);
+    } else {
+      if (!cur.IsMap()) {
+        throw LoadError(origin, 0, here,
+                        "expected '" + (walked.empty() ? std::string("the file") : walked) + "' to be a mapping, the file has " + describe(cur));
+      }
+      if (last) {
+        cur[step.key] = value.node();
+        return added.empty() ? here : added;
+      }
+      if (!cur[step.key].IsDefined() || cur[step.key].IsNull()) {
+        if (steps[k + 1].key.empty()) throw LoadError(origin, 0, here, "a list the file has (an element cannot be added by index)");
+        cur[step.key] = YAML::Node(YAML::NodeType::Map);
+        if (added.empty()) added = here;
+      }
+      YAML::Node next = cur[step.key];
+      cur.reset(next);
+    }
+    walked = here;
+  }
+  return added.empty() ? walked : added;  // not reached: the last step returns
+}
+
 int YamlNode::line() const {
   if (!has_lines_ || !node().IsDefined()) return 0;
   const YAML::Mark mark = node().Mark();

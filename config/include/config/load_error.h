@@ -22,11 +22,13 @@ class LoadError : public std::runtime_error {
   const std::string& file() const { return file_; }
   int line() const { return line_; }  // 1-based; 0 when unknown
   const std::string& field() const { return field_; }
+  const std::string& message() const { return message_; }  // what was expected, without the place
 
  private:
   std::string file_;
   int line_;
   std::string field_;
+  std::string message_;
 };
 
 }  // namespace config

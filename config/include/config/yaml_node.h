@@ -36,6 +36,17 @@ class YamlNode {
   // shares with its root, so later reads see it.
   void set(const std::string& key, const YamlNode& value) const;
 
+  // Replaces (or adds) the value at a field path below this mapping, as the
+  // loaders name fields: "stack.viewpoint.tracker.trim_fraction",
+  // "events[2].at", "trials.seeds[0]". Missing mappings on the way are
+  // added (an optional section the file leaves out); list elements must
+  // exist. Whether the key and value are valid is the loader's to say, as
+  // for the file's own. @throws LoadError naming `origin` and the part of
+  // the path that cannot be followed (a malformed path, an index past the
+  // end, a value where a mapping or a list is needed). Returns the path of
+  // the outermost field it wrote: the first one it added, or `path` itself.
+  std::string set_path(const std::string& path, const YamlNode& value, const std::string& origin) const;
+
   bool has(const std::string& key) const;
   YamlNode operator[](const std::string& key) const;  // required field
   std::optional<YamlNode> optional(const std::string& key) const;

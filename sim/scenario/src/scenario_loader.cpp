@@ -263,26 +263,31 @@ void load_trials(const config::YamlNode& root, Scenario* s) {
   s->trials = t;
 }
 
-// The command line's values in place of the file's, checked as the file's
-// are. Only the duration can be set so far (a run at three times its
-// length shows whether a verdict depends on the run stopping in time).
-void apply_overrides(const config::YamlNode& root, const std::vector<ScenarioOverride>& overrides) {
-  for (const auto& o : overrides) {
-    const std::string origin = "--set " + o.path + "=" + o.value;
-    if (o.path != "duration") throw config::LoadError(origin, 0, o.path, "expected a path that can be set (duration)");
-    const config::YamlNode value = config::YamlNode::from_text(o.value, origin, o.path);
-    value.number(1e-3, kMaxDuration, "s");
-    root.set(o.path, value);
+// The command line's values in place of the file's (`--set PATH=VALUE`, any
+// field by the path its errors name), checked as the file's are: a run at
+// three times its length, a stack parameter, a start pose, a seed.
+std::string override_origin(const ScenarioOverride& o) { return "--set " + o.path + "=" + o.value; }
+
+std::vector<ScenarioOverride> apply_overrides(const config::YamlNode& root, std::vector<ScenarioOverride> overrides) {
+  for (auto& o : overrides) {
+    const std::string origin = override_origin(o);
+    o.written = root.set_path(o.path, config::YamlNode::from_text(o.value, origin, o.path), origin);
   }
+  return overrides;
 }
 
-}  // namespace
+// Whether a load error is about what an override wrote: the field it
+// replaced or the first one it added (an unknown key, say), or inside it.
+// Not an error about a section above it (a stack the robot lacks sensors for).
+bool concerns(const config::LoadError& e, const ScenarioOverride& o) {
+  const std::string& f = e.field();
+  const auto starts = [](const std::string& s, const std::string& prefix) { return s.compare(0, prefix.size(), prefix) == 0; };
+  return f == o.written || starts(f, o.written + ".") || starts(f, o.written + "[");
+}
 
 // The sections load in this order, so that a file with several errors
 // always reports the same one first.
-Scenario load_scenario(const fs::path& file, const PackageResolver& base_resolver, const std::vector<ScenarioOverride>& overrides) {
-  const config::YamlNode root = config::YamlNode::load_file(file);
-  apply_overrides(root, overrides);
+Scenario load_scenario_tree(const config::YamlNode& root, const fs::path& file, const PackageResolver& base_resolver) {
   root.allow_only({"name", "family", "description", "world", "robot", "package_path", "seed", "duration", "physics_step",
                    "start", "task", "events", "floors", "sensors", "stack", "snapshots", "assertions", "trials", "end_on_goal",
                    "out_of_world_depth"});
@@ -300,6 +305,32 @@ Scenario load_scenario(const fs::path& file, const PackageResolver& base_resolve
   load_assertions(root, bodies, &s);
   load_trials(root, &s);
   return s;
+}
+
+}  // namespace
+
+Scenario load_scenario(const fs::path& file, const PackageResolver& base_resolver, const std::vector<ScenarioOverride>& overrides) {
+  const config::YamlNode root = config::YamlNode::load_file(file);
+  Scenario partial;
+  partial.source = file;
+  partial.overrides = apply_overrides(root, overrides);
+  try {
+    Scenario s = load_scenario_tree(root, file, base_resolver);
+    s.overrides = partial.overrides;
+    return s;
+  } catch (const config::LoadError& e) {
+    rethrow_for_overrides(e, partial);
+  }
+}
+
+void rethrow_for_overrides(const config::LoadError& error, const Scenario& scenario) {
+  // The last override of a path is the one in force.
+  for (auto it = scenario.overrides.rbegin(); it != scenario.overrides.rend(); ++it) {
+    if (concerns(error, *it)) {
+      throw config::LoadError(override_origin(*it), 0, error.field(), error.message() + " (scenario " + scenario.source.string() + ")");
+    }
+  }
+  throw error;
 }
 
 drivers::VelocityCommand initial_command(const Scenario& scenario) {

@@ -174,5 +174,32 @@ TEST_F(BadInput, ScenarioFieldsAreChecked) {
   EXPECT_THAT(scenario("name: s\nworld: w.yaml\nseed: 1\nduration: 1\nspeed: fast\n").what(), AllOf(HasSubstr("speed"), HasSubstr("unknown field")));
 }
 
+// --set PATH=VALUE: any field, validated as the file's; an error about what
+// the flag wrote names the flag (and the scenario), not a line of the file.
+TEST_F(BadInput, OverridesSetAnyFieldAndTheirErrorsNameTheFlag) {
+  (void)file("w.yaml", "name: w\nfloor: {size: [2, 2]}\n");
+  const auto path = file("s.yaml", "name: s\nworld: w.yaml\nseed: 1\nduration: 1\nevents: [{at: 0.5, command: {linear: 1}}]\n");
+  const Scenario s = load_scenario(path, resolver_, {{"duration", "4", ""}, {"events[0].at", "3", ""}, {"seed", "7", ""}});
+  EXPECT_EQ(s.duration_ns, drivers::seconds_to_ns(4.0));
+  EXPECT_EQ(s.events.at(0).at_ns, drivers::seconds_to_ns(3.0));
+  EXPECT_EQ(s.seed, 7u);
+  ASSERT_EQ(s.overrides.size(), 3u);
+  EXPECT_EQ(s.overrides[1].written, "events[0].at");
+
+  const auto error = [&](const std::string& p, const std::string& v) {
+    return expect_load_error([&] { load_scenario(path, resolver_, {{p, v, ""}}); });
+  };
+  const config::LoadError late = error("events[0].at", "5");
+  EXPECT_THAT(late.what(), AllOf(HasSubstr("--set events[0].at=5: field 'events[0].at'"), HasSubstr("within the scenario's duration"),
+                                 HasSubstr("(scenario " + path.string() + ")")));
+  EXPECT_EQ(late.line(), 0);
+  EXPECT_THAT(error("speed", "fast").what(), AllOf(HasSubstr("--set speed=fast"), HasSubstr("unknown field (expected one of:")));
+  EXPECT_THAT(error("start.x", "abc").what(), AllOf(HasSubstr("--set start.x=abc"), HasSubstr("finite number")));
+  EXPECT_THAT(error("events[3].at", "0.1").what(), HasSubstr("expected an index below 1"));
+  // The file's own errors still name the file's line.
+  const config::LoadError own = error("duration", "0.2");  // the file's event at 0.5 s is now late
+  EXPECT_THAT(own.what(), HasSubstr("s.yaml:5: field 'events[0].at'"));
+}
+
 }  // namespace
 }  // namespace sim

@@ -10,6 +10,7 @@
 #include "drivers/pose2d.h"
 #include "drivers/sim_time.h"
 #include "drivers/velocity_command.h"
+#include "config/load_error.h"
 #include "config/yaml_node.h"
 #include "sim/assertions.h"
 #include "sim/package_resolver.h"
@@ -73,10 +74,19 @@ struct Trials {
   double min_success_rate = 1.0;  // the scenario passes at or above this fraction
 };
 
+// `--set PATH=VALUE`: any field of the scenario by the path its errors name
+// (stack.viewpoint.tracker.trim_fraction, start.x, events[2].at, seed).
+struct ScenarioOverride {
+  std::string path;     // field path
+  std::string value;    // YAML text
+  std::string written;  // set by load_scenario: the outermost field it added or replaced
+};
+
 // What a scenario file describes (format in docs/scenarios.md). Immutable.
 struct Scenario {
   std::string name;
   std::filesystem::path source;
+  std::vector<ScenarioOverride> overrides;  // applied to the file's values (--set)
   std::shared_ptr<const WorldModel> world;
   std::shared_ptr<const RobotModel> robot;
   drivers::Pose2D start;                // robot start pose in the world (m, rad)
@@ -108,10 +118,6 @@ struct Scenario {
 // applied before the file is read, so it is checked as the file's value
 // would be, and what defaults to it follows: deadlines that default to the
 // duration end with the new duration.
-struct ScenarioOverride {
-  std::string path;   // a settable field: duration
-  std::string value;  // YAML text
-};
 
 // Loads a scenario and the world and robot it names. Package roots listed in
 // the file's `package_path` (relative to the file) are searched after those
@@ -122,5 +128,11 @@ Scenario load_scenario(const std::filesystem::path& file, const PackageResolver&
 
 // The velocity the task asks for at t = 0 (zero for goal and viewpoint tasks).
 drivers::VelocityCommand initial_command(const Scenario& scenario);
+
+// A load error about a field the scenario's overrides set (at the field,
+// inside it, or an unknown key on the way) rethrown as the flag's, since the
+// file's line says nothing about it; any other error as it is. For the
+// sections loaded after load_scenario (the stack's configuration).
+[[noreturn]] void rethrow_for_overrides(const config::LoadError& error, const Scenario& scenario);
 
 }  // namespace sim
