@@ -34,7 +34,10 @@
 namespace {
 
 using perception::Cloud;
+using perception::CameraMount;
 using perception::CloudFusion;
+using perception::FusionConfig;
+using perception::LaserMount;
 using perception::TimedScan;
 
 // Six consecutive cycles' inputs: enough for a full FIFO (k = 5) plus one.
@@ -204,9 +207,12 @@ void BM_Cloud_DownsampleAccumulated(benchmark::State& state) {
   const auto fusion = primed_fusion(in);
   const std::size_t k = static_cast<std::size_t>(fusion->config().k) - 1;
   const Cloud cloud = fusion->cycle(in.frames[k], in.scans[k], in.odometry[k]);
+  FusionConfig priority_config = fusion->config();
+  priority_config.voxel_laser_priority = true;  // the hash (the default is PCL's VoxelGrid, the baseline below)
+  const CloudFusion priority(priority_config, CameraMount{}, LaserMount{});
   std::size_t voxels = 0;
   for (auto _ : state) {
-    const Cloud::Ptr down = fusion->downsample(cloud);
+    const Cloud::Ptr down = priority.downsample(cloud);
     voxels = down->size();
     benchmark::DoNotOptimize(down->data());
   }

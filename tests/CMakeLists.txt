@@ -168,8 +168,10 @@ nodsim_cli_test(set_duration 1 "stairs_blind_robot_falls: FAILED, 2 s simulated.
                 ARGS run scenarios/stairs_blind_robot_falls.yaml --set duration=2 --out ${CMAKE_BINARY_DIR}/cli_out/set_duration)
 nodsim_cli_test(set_bad_value 2 "--set duration=abc: field 'duration': expected a finite number in \\[0.001, 86400\\] s, got 'abc'"
                 ARGS run scenarios/stairs_blind_robot_falls.yaml --set duration=abc --out ${CMAKE_BINARY_DIR}/cli_out/set_bad)
-nodsim_cli_test(set_unknown_path 2 "--set speed=1: field 'speed': expected a path that can be set \\(duration\\)"
+nodsim_cli_test(set_unknown_path 2 "--set speed=1: field 'speed': unknown field \\(expected one of: name, family,.*\\(scenario scenarios/stairs_blind_robot_falls.yaml\\)"
                 ARGS run scenarios/stairs_blind_robot_falls.yaml --set speed=1 --out ${CMAKE_BINARY_DIR}/cli_out/set_unknown)
+nodsim_cli_test(set_stack_parameter 2 "--set stack.reactive.reactive.no_such=1: field 'stack.reactive.reactive.no_such': unknown field"
+                ARGS run scenarios/stairs_blind_robot_falls.yaml --set stack.reactive.reactive.no_such=1 --out ${CMAKE_BINARY_DIR}/cli_out/set_stack)
 nodsim_cli_test(set_without_value 2 "--set duration: expected PATH=VALUE"
                 ARGS run scenarios/stairs_blind_robot_falls.yaml --set duration --out ${CMAKE_BINARY_DIR}/cli_out/set_novalue)
 # A shorter run than an event's or assertion's time is refused as the file would be.

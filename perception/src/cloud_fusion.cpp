@@ -12,6 +12,7 @@
 #include <pcl/filters/filter.h>
 #include <pcl/filters/passthrough.h>
 #include <pcl/filters/statistical_outlier_removal.h>
+#include <pcl/filters/voxel_grid.h>
 #include <pcl/registration/icp.h>
 #include <pcl/registration/transformation_estimation_2D.h>
 
@@ -46,13 +47,14 @@ Eigen::Isometry3d pioneer_stereo_left_optical_in_base() {
 }
 
 FusionConfig load_fusion_config(const config::YamlNode& n) {
-  n.allow_only({"k", "voxel_leaf", "speckle_size", "speckle_range", "sor_enabled", "sor_mean_k", "sor_stddev", "near_cut", "far_cut",
+  n.allow_only({"k", "voxel_leaf", "voxel_laser_priority", "speckle_size", "speckle_range", "sor_enabled", "sor_mean_k", "sor_stddev", "near_cut", "far_cut",
                 "laser_priority_radius", "icp_max_iterations", "icp_max_correspondence", "icp_planar", "icp_min_height",
                 "icp_min_points", "icp_max_points", "correspondence_distance",
                 "min_correspondence_fraction"});
   FusionConfig c;
   if (const auto v = n.optional("k")) c.k = static_cast<int>(v->integer(1, 100));
   c.voxel_leaf_m = n.number_or("voxel_leaf", c.voxel_leaf_m, 0.005, 1.0, "m");
+  c.voxel_laser_priority = n.boolean_or("voxel_laser_priority", c.voxel_laser_priority);
   if (const auto v = n.optional("speckle_size")) c.speckle_size = static_cast<int>(v->integer(0, 1000000));
   c.speckle_range_px = n.number_or("speckle_range", c.speckle_range_px, 0.0, 1000.0, "px");
   c.sor_enabled = n.boolean_or("sor_enabled", c.sor_enabled);
@@ -227,17 +229,27 @@ Cloud::Ptr CloudFusion::fuse(const Cloud& laser, const Cloud& stereo, FusionStat
 
 Cloud::Ptr CloudFusion::downsample(const Cloud& cloud) const {
   // Section 3.2: "a regular spatial discretization ... keeping the mean point
-  // for each occupied voxel" before ICP: fewer points, evenly spread. A voxel
-  // the laser hit keeps the mean of the laser's points only (line 9's
-  // priority, at the voxel): a mean of both would carry neither sensor's
-  // colour, and the detector and the costmap, which tell the sensors apart
-  // by it, would lose the laser's hits wherever camera points lie beside
-  // them (the past k - 1 clouds' camera points were cleared only around
-  // their own scans, the first frame's not at all).
+  // for each occupied voxel" before ICP: fewer points, evenly spread. With
+  // voxel_laser_priority a voxel the laser hit keeps the mean of the laser's
+  // points only (line 9's priority, at the voxel): a mean of both would
+  // carry neither sensor's colour, and the detector and the costmap, which
+  // tell the sensors apart by it, would lose the laser's hits wherever
+  // camera points lie beside them (the past k - 1 clouds' camera points were
+  // cleared only around their own scans, the first frame's not at all). PCL's
+  // VoxelGrid cannot do that; the hash is also twice as fast
+  // (bench_perception --benchmark_filter=Downsample).
   Cloud::Ptr out(new Cloud);
   if (cloud.empty()) return out;
-  *out = detail::SparseVoxels(cloud, config_.voxel_leaf_m, &is_laser_point).take_means();
-  out->header = cloud.header;
+  if (config_.voxel_laser_priority) {
+    *out = detail::SparseVoxels(cloud, config_.voxel_leaf_m, &is_laser_point).take_means();
+    out->header = cloud.header;
+    return out;
+  }
+  const auto leaf = static_cast<float>(config_.voxel_leaf_m);
+  pcl::VoxelGrid<pcl::PointXYZRGB> grid;
+  grid.setInputCloud(Cloud::ConstPtr(&cloud, [](const Cloud*) {}));  // borrowed: the caller's cloud outlives the filter
+  grid.setLeafSize(leaf, leaf, leaf);
+  grid.filter(*out);
   return out;
 }
 

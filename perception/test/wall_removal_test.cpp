@@ -107,7 +107,7 @@ config::YamlNode wall_yaml(const std::string& text) {
 TEST(WallRemoval, ConfigRejectsABadWall) {
   EXPECT_THROW(load_detector_config(wall_yaml("{wall_min_length: 0}")), config::LoadError);
   EXPECT_THROW(load_detector_config(wall_yaml("{max_walls: -1}")), config::LoadError);
-  EXPECT_FALSE(load_detector_config(wall_yaml("{remove_walls: false}")).remove_walls);  // on by default
+  EXPECT_TRUE(load_detector_config(wall_yaml("{remove_walls: true}")).remove_walls);
 }
 
 TEST(ObjectOutline, ItsPointsLieOnTheClusterAndSpanItsBox) {

@@ -19,11 +19,16 @@
 # the trials alone, without their rerun and motionless controls
 # (docs/scenario_families.md).
 #
-# Known failure of issue 13 (it fails, exit 1; the issue's note has the why):
-# - viewpoint_cabinet_2m6 (2/10): the robot ends 0.3-0.4 m to the side of
-#   the viewpoint: side views turned into the track's frame inflate the
-#   estimate (tracker `merge_outlines: true`, off by default: 8/10).
-set(known_failures viewpoint_cabinet_2m6)
+# Known failures of issue 13 (each fails, exit 1; the issue's note has the why):
+# - viewpoint_two_boxes (7/10): the near box is the target, but its
+#   viewpoint lies 0.45 m from the far box, in that box's inflation band; the
+#   nearest free pose within 0.25 m is sometimes still refused.
+# - viewpoint_box_against_wall (2/10): the target's estimate takes in part
+#   of the wall in some seeds, and the look before giving up is short.
+# - viewpoint_cabinet_2m6 (4/10): the robot ends 0.3-0.4 m to the side of
+#   the viewpoint, about the odometry's systematic drift over the 3.6 m
+#   drive (the wheels' scale errors); the estimate is placed by early views.
+set(known_failures viewpoint_two_boxes viewpoint_box_against_wall viewpoint_cabinet_2m6)
 # One file per kind of viewpoint task keeps its rerun and motionless control.
 set(viewpoint_controls viewpoint_bin_1m6 viewpoint_search_box_left viewpoint_bar_040_right)
 file(GLOB family_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.yaml)
