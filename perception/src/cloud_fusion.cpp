@@ -28,6 +28,11 @@
 namespace perception {
 namespace {
 
+// A non-owning ConstPtr for PCL's setInputCloud: the caller's cloud outlives
+// the filter, and copying ~10^5 points only to wrap them would cost more
+// than some of the filters.
+Cloud::ConstPtr borrow(const Cloud& cloud) { return Cloud::ConstPtr(&cloud, [](const Cloud*) {}); }
+
 // The laser measures geometry, not colour; its points get one colour so that
 // a viewer tells them from the camera's.
 constexpr std::uint8_t kLaserR = 255, kLaserG = 96, kLaserB = 0;
@@ -247,7 +252,7 @@ Cloud::Ptr CloudFusion::downsample(const Cloud& cloud) const {
   }
   const auto leaf = static_cast<float>(config_.voxel_leaf_m);
   pcl::VoxelGrid<pcl::PointXYZRGB> grid;
-  grid.setInputCloud(Cloud::ConstPtr(&cloud, [](const Cloud*) {}));  // borrowed: the caller's cloud outlives the filter
+  grid.setInputCloud(borrow(cloud));
   grid.setLeafSize(leaf, leaf, leaf);
   grid.filter(*out);
   return out;
