@@ -79,12 +79,6 @@ bool YamlNode::is_map() const { return node().IsMap(); }
 bool YamlNode::is_sequence() const { return node().IsSequence(); }
 bool YamlNode::is_scalar() const { return node().IsScalar(); }
 
-void YamlNode::set(const std::string& key, const YamlNode& value) const {
-  if (!node().IsMap()) fail("a mapping");
-  YAML::Node tree = *node_;  // a handle on the same tree
-  tree[key] = value.node();
-}
-
 namespace {
 
 // One step of a field path: a key, or an index into a list.

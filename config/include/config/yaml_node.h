@@ -32,10 +32,6 @@ class YamlNode {
 
   YamlNode(YAML::Node node, std::shared_ptr<const std::string> file, std::string path);
 
-  // Replaces (or adds) the mapping's `key` by `value`, in the tree this node
-  // shares with its root, so later reads see it.
-  void set(const std::string& key, const YamlNode& value) const;
-
   // Replaces (or adds) the value at a field path below this mapping, as the
   // loaders name fields: "stack.viewpoint.tracker.trim_fraction",
   // "events[2].at", "trials.seeds[0]". Missing mappings on the way are
