@@ -33,6 +33,20 @@ DetectorConfig walls_removed() {
   return c;
 }
 
+// With and without the removal, the same objects (at least two), with the
+// same laser points, front and width: nothing was taken for a wall.
+void expect_no_wall_found(const pcl::PointCloud<pcl::PointXYZRGB>& cloud) {
+  const auto kept = detect_objects(cloud, without_walls_removed(), view_default());
+  const auto objects = detect_objects(cloud, walls_removed(), view_default());
+  ASSERT_EQ(objects.size(), kept.size());
+  ASSERT_GE(objects.size(), 2u);
+  for (std::size_t i = 0; i < objects.size(); ++i) {
+    EXPECT_EQ(objects[i].laser_points, kept[i].laser_points);
+    EXPECT_NEAR(objects[i].min.x(), kept[i].min.x(), 1e-6);
+    EXPECT_NEAR(objects[i].max.y() - objects[i].min.y(), kept[i].max.y() - kept[i].min.y(), 1e-6);
+  }
+}
+
 TEST(WallRemoval, ABoxAgainstAWallIsAnObjectOfItsOwn) {
   // A 0.35 m box, 0.45 m tall, its back against a wall 2.2 m ahead: its top
   // face, below the camera, runs into the wall's points.
@@ -56,15 +70,7 @@ TEST(WallRemoval, CollinearFacesWithAGapTheLaserSeesThroughAreNoWall) {
   const auto left = view_box({1.8, 0.55, 0.3}, {0.6, 0.6, 0.6});
   const auto right = view_box({1.8, -0.55, 0.3}, {0.6, 0.6, 0.6});
   const auto back = view_box({4.0, 0.0, 1.25}, {0.1, 6.0, 2.5});  // what the laser sees through the gap
-  const auto cloud = view_scene({left, right, back}, view_default().camera);
-  const auto kept = detect_objects(cloud, without_walls_removed(), view_default());
-  const auto objects = detect_objects(cloud, walls_removed(), view_default());
-  ASSERT_EQ(objects.size(), kept.size());
-  ASSERT_GE(objects.size(), 2u);
-  for (std::size_t i = 0; i < objects.size(); ++i) {
-    EXPECT_NEAR(objects[i].min.x(), kept[i].min.x(), 1e-6);
-    EXPECT_NEAR(objects[i].max.y() - objects[i].min.y(), kept[i].max.y() - kept[i].min.y(), 1e-6);
-  }
+  expect_no_wall_found(view_scene({left, right, back}, view_default().camera));
 }
 
 TEST(WallRemoval, AThinPostBeforeAGapTheLaserSeesNothingThroughDoesNotJoinAWall) {
@@ -75,15 +81,7 @@ TEST(WallRemoval, AThinPostBeforeAGapTheLaserSeesNothingThroughDoesNotJoinAWall)
   const auto left = view_box({2.15, 0.65, 0.25}, {0.3, 0.3, 0.5});
   const auto right = view_box({2.15, -0.65, 0.25}, {0.3, 0.3, 0.5});
   const auto post = view_box({1.7, 0.0, 0.25}, {0.04, 0.04, 0.5});
-  const auto cloud = view_scene({left, right, post}, view_default().camera);
-  const auto kept = detect_objects(cloud, without_walls_removed(), view_default());
-  const auto objects = detect_objects(cloud, walls_removed(), view_default());
-  ASSERT_EQ(objects.size(), kept.size());
-  ASSERT_GE(objects.size(), 2u);
-  for (std::size_t i = 0; i < objects.size(); ++i) {
-    EXPECT_EQ(objects[i].laser_points, kept[i].laser_points);
-    EXPECT_NEAR(objects[i].min.x(), kept[i].min.x(), 1e-6);
-  }
+  expect_no_wall_found(view_scene({left, right, post}, view_default().camera));
 }
 
 TEST(WallRemoval, AWallHiddenInTheMiddleByTheBoxAgainstItIsStillAWall) {
