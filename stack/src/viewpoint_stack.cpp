@@ -123,8 +123,12 @@ void ViewpointStack::plan_target(const drivers::Pose2D& odom, drivers::TimeNs no
 
 drivers::VelocityCommand ViewpointStack::drive(drivers::TimeNs now) {
   drivers::VelocityCommand stop{now, "base_link", 0.0, 0.0};
-  if (now < retry_until_ns_) return stop;
   const drivers::Odometry odom = base_->odometry();
+  if (now < retry_until_ns_) return face_the_way(odom, now);
+  if (facing_) {  // the wait is over: the plan starts afresh
+    facing_ = false;
+    dwa_.reset();
+  }
   if (approach_) {
     // Going to look (after the first "unreachable"): in front of the target,
     // facing it, where the sensors see what blocks the way.
@@ -156,6 +160,26 @@ drivers::VelocityCommand ViewpointStack::drive(drivers::TimeNs now) {
     }
     state_ = State::kUnreachable;
   }
+  drivers::VelocityCommand cmd = r.command;
+  cmd.stamp_ns = now;
+  return cmd;
+}
+
+drivers::VelocityCommand ViewpointStack::face_the_way(const drivers::Odometry& odom, drivers::TimeNs now) {
+  // While waiting to re-plan, turn in place toward the goal: what blocked the
+  // way is often out of the camera's 20 degrees (DWA left the robot facing
+  // elsewhere), and a cell no sensor observes keeps its mark (issue 13,
+  // class 3), so standing still re-plans on the same map (move_base's rotate
+  // recovery, aimed).
+  drivers::VelocityCommand stop{now, "base_link", 0.0, 0.0};
+  const drivers::Pose2D& to = approach_ ? *approach_ : *goal_;
+  const double dx = to.x_m - odom.pose.x_m, dy = to.y_m - odom.pose.y_m;
+  if (std::hypot(dx, dy) < config_.viewpoint.goal_tolerance_m) return stop;
+  const drivers::Pose2D look{odom.pose.x_m, odom.pose.y_m, std::atan2(dy, dx)};
+  if (!facing_) dwa_.reset();
+  facing_ = true;
+  const nav::DwaResult r = dwa_.compute(costmap_, odom.pose, odom.linear_mps, odom.angular_radps, look, now);
+  if (r.status != nav::DwaResult::Status::kDriving) return stop;
   drivers::VelocityCommand cmd = r.command;
   cmd.stamp_ns = now;
   return cmd;

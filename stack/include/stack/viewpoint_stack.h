@@ -50,7 +50,8 @@ ViewpointStackConfig load_viewpoint_stack_config(const config::YamlNode& node);
 // - driving: DWA to the goal; the goal follows the target's estimate only
 //   when it moves more than replan_distance / replan_yaw. A nearer object
 //   may take over within switch_window of the selection, not later.
-//   "Unreachable" stops the robot for retry_delay and re-plans, up to
+//   "Unreachable" turns the robot in place toward the goal for retry_delay
+//   (so the sensors observe what blocked it) and re-plans, up to
 //   max_retries times: then unreachable for good. Each re-plan aims at the
 //   nearest free pose within goal_tolerance of the viewpoint; the first one
 //   goes to look first, standoff in front of the target.
@@ -83,6 +84,7 @@ class ViewpointStack {
   drivers::VelocityCommand search(drivers::TimeNs now);
   std::optional<double> search_hint(const drivers::Pose2D& pose);
   std::optional<drivers::Pose2D> look_pose(const drivers::Pose2D& robot) const;
+  drivers::VelocityCommand face_the_way(const drivers::Odometry& odom, drivers::TimeNs now);
 
   ViewpointStackConfig config_;
   drivers::LaserDriver* laser_;
@@ -110,6 +112,7 @@ class ViewpointStack {
   int retries_ = 0;
   drivers::TimeNs retry_until_ns_ = 0;
   std::optional<drivers::Pose2D> approach_;  // going to look before re-planning (odom)
+  bool facing_ = false;                      // turning toward the way while waiting to re-plan
   State state_ = State::kSearching;
   bool servo_sent_ = false;
   std::size_t cycles_ = 0;
