@@ -9,7 +9,8 @@ namespace nav {
 
 ViewpointConfig load_viewpoint_config(const config::YamlNode& node) {
   node.allow_only({"min_size", "max_size", "max_distance", "standoff", "replan_distance", "replan_yaw", "switch_window",
-                   "search_delay", "search_step", "search_timeout", "face_tolerance", "max_retries", "retry_delay", "goal_tolerance"});
+                   "search_delay", "search_step", "search_timeout", "face_tolerance", "max_retries", "retry_delay", "goal_tolerance",
+                   "face_goal_while_waiting"});
   ViewpointConfig c;
   if (const auto n = node.optional("min_size")) c.min_size_m = n->vector3(0.0, 10.0, "m");
   if (const auto n = node.optional("max_size")) c.max_size_m = n->vector3(0.0, 10.0, "m");
@@ -27,6 +28,7 @@ ViewpointConfig load_viewpoint_config(const config::YamlNode& node) {
   c.face_tolerance_rad = node.number_or("face_tolerance", c.face_tolerance_rad, 0.01, 3.2, "rad");
   if (const auto n = node.optional("max_retries")) c.max_retries = static_cast<int>(n->integer(0, 100));
   c.retry_delay_s = node.number_or("retry_delay", c.retry_delay_s, 0.0, 100.0, "s");
+  c.face_goal_while_waiting = node.boolean_or("face_goal_while_waiting", c.face_goal_while_waiting);
   c.goal_tolerance_m = node.number_or("goal_tolerance", c.goal_tolerance_m, 0.0, 5.0, "m");
   return c;
 }

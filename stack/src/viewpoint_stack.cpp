@@ -124,7 +124,7 @@ void ViewpointStack::plan_target(const drivers::Pose2D& odom, drivers::TimeNs no
 drivers::VelocityCommand ViewpointStack::drive(drivers::TimeNs now) {
   drivers::VelocityCommand stop{now, "base_link", 0.0, 0.0};
   const drivers::Odometry odom = base_->odometry();
-  if (now < retry_until_ns_) return face_the_way(odom, now);
+  if (now < retry_until_ns_) return config_.viewpoint.face_goal_while_waiting ? face_the_way(odom, now) : stop;
   if (facing_) {  // the wait is over: the plan starts afresh
     facing_ = false;
     dwa_.reset();

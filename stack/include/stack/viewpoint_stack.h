@@ -50,9 +50,10 @@ ViewpointStackConfig load_viewpoint_stack_config(const config::YamlNode& node);
 // - driving: DWA to the goal; the goal follows the target's estimate only
 //   when it moves more than replan_distance / replan_yaw. A nearer object
 //   may take over within switch_window of the selection, not later.
-//   "Unreachable" turns the robot in place toward the goal for retry_delay
-//   (so the sensors observe what blocked it) and re-plans, up to
-//   max_retries times: then unreachable for good. Each re-plan aims at the
+//   "Unreachable" stops the robot for retry_delay (or, with
+//   face_goal_while_waiting, turns it toward the goal so the sensors observe
+//   what blocked it) and re-plans, up to max_retries times: then
+//   unreachable for good. Each re-plan aims at the
 //   nearest free pose within goal_tolerance of the viewpoint; the first one
 //   goes to look first, standoff in front of the target.
 // - reached: stays (the task is to be there, not to pass by).
