@@ -215,6 +215,33 @@ set_tests_properties(cli.figure5_no_pcl_output PROPERTIES LABELS "cli;viewpoint"
 nodsim_cli_test(bad_snapshot_camera 2 "bad_camera.yaml:10: field 'snapshots\\[0\\]\\.camera': expected a camera \\(world, chase, top, stereo_left, stereo_right\\), got 'drone'"
                 ARGS run ${fixtures}/bad_camera.yaml --out ${CMAKE_BINARY_DIR}/cli_out/bad_camera)
 
+# --- nodsim sweep (issue 14) ----------------------------------------------
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+# Bad sweep files exit 2 naming the sweep file's line and the field.
+set(sweeps ${fixtures}/sweeps)
+nodsim_cli_test(sweep_unknown_path 2 "bad_path.yaml:8: field 'parameters\\[1\\] \\(task.velocity.lineer=0.2\\)': in cans_crossing_the_path.yaml: unknown field \\(expected one of: linear, angular\\)"
+                ARGS sweep ${sweeps}/bad_path.yaml --out ${CMAKE_BINARY_DIR}/cli_out/sweep_bad_path)
+nodsim_cli_test(sweep_wrong_type 2 "bad_value.yaml:6: field 'parameters\\[0\\] \\(duration=fast\\)': .*expected a finite number in \\[0.001, 86400\\] s, got 'fast'"
+                ARGS sweep ${sweeps}/bad_value.yaml --out ${CMAKE_BINARY_DIR}/cli_out/sweep_bad_value)
+nodsim_cli_test(sweep_empty_grid 2 "empty_grid.yaml:7: field 'parameters\\[0\\].grid.stop': expected stop at or above start \\(0.5\\): an empty grid sweeps nothing"
+                ARGS sweep ${sweeps}/empty_grid.yaml --out ${CMAKE_BINARY_DIR}/cli_out/sweep_empty_grid)
+nodsim_cli_test(sweep_over_max_runs 2 "too_many.yaml:1: the sweep has more than 10000 runs.*--max-runs"
+                ARGS sweep ${sweeps}/too_many.yaml --out ${CMAKE_BINARY_DIR}/cli_out/sweep_too_many)
+nodsim_cli_test(sweep_over_a_lower_max_runs 2 "short.yaml:1: the sweep has more than 5 runs"
+                ARGS sweep ${sweeps}/short.yaml --max-runs 5 --out ${CMAKE_BINARY_DIR}/cli_out/sweep_max_5)
+# The example sweep: every speed over the cans and the stairs holds.
+nodsim_cli_test(sweep_example 0 "sweep speed_and_seed: 18 runs, 0 already done, 18 to run.*18 passed, 0 failed, 0 errors"
+                ARGS sweep scenarios/sweeps/speed_and_seed.yaml -j 2 --out ${CMAKE_BINARY_DIR}/cli_out/sweep_example)
+add_test(NAME cli.sweep_example_clean COMMAND ${CMAKE_COMMAND} -E rm -rf ${CMAKE_BINARY_DIR}/cli_out/sweep_example)
+set_tests_properties(cli.sweep_example_clean PROPERTIES LABELS "cli;sweep" FIXTURES_SETUP sweep_example_fresh)
+set_tests_properties(cli.sweep_example PROPERTIES LABELS "cli;sweep" FIXTURES_REQUIRED sweep_example_fresh)
+foreach(case resume_after_kill crashed_run_retried crash_without_retries same_results_any_jobs changed_sweep_refused)
+  add_test(NAME cli.sweep_${case}
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/sweep/sweep_test.py $<TARGET_FILE:nodsim>
+                   ${CMAKE_BINARY_DIR}/test_out/sweep/${case} ${case})
+  set_tests_properties(cli.sweep_${case} PROPERTIES LABELS "cli;sweep" TIMEOUT 300)
+endforeach()
+
 add_test(NAME cli.demo_twice_same_hash
          COMMAND ${CMAKE_COMMAND} -DNODSIM=$<TARGET_FILE:nodsim> -DSCENARIO=${PROJECT_SOURCE_DIR}/scenarios/demo.yaml
                  -DOUT=${CMAKE_BINARY_DIR}/test_out/demo_twice -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/same_hash_twice.cmake)

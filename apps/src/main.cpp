@@ -1,5 +1,6 @@
 // nodsim: run, inspect and render scenarios. Exit codes in exit_codes.h.
 #include <CLI/CLI.hpp>
+#include <filesystem>
 #include <iostream>
 #include <pcl/console/print.h>
 
@@ -33,6 +34,18 @@ int main(int argc, char** argv) {
                     "Negative control: the stack runs, but every velocity command is replaced by zero before the base "
                     "gets it; a scenario that still passes asserts nothing about motion");
 
+  run_cmd->add_option("--seed", run.seed, "One run with this seed, in place of the scenario's seed and its trials");
+
+  apps::SweepOptions sweep;
+  auto* sweep_cmd = app.add_subcommand("sweep", "Run scenarios x parameter values x seeds (docs/sweeps.md); resumable");
+  sweep_cmd->add_option("SWEEP", sweep.sweep, "Sweep YAML file")->required();
+  sweep_cmd->add_option("--out", sweep.out_dir, "Output folder: runs/, results.csv, results.json (created if missing)")->required();
+  sweep_cmd->add_option("-j,--jobs", sweep.jobs, "Runs at once (default: the number of cores)")->check(CLI::Range(1, 1024));
+  sweep_cmd->add_option("--retries", sweep.retries, "Times a run that crashes or exits 3 runs again (default 1)")->check(CLI::Range(0, 100));
+  sweep_cmd->add_option("--max-runs", sweep.max_runs, "A sweep with more runs is refused (default 10000)")->check(CLI::PositiveNumber);
+  sweep_cmd->add_flag("--force", sweep.force, "Run into an --out made by a different version of the sweep file");
+  sweep_cmd->add_option("--package-path", sweep.package_path, "Folder searched for package:// URIs (repeatable)");
+
   apps::RenderOptions render;
   auto* render_cmd = app.add_subcommand("render", "Render the state of a scenario at a sim time to a PNG (off-screen, no display needed)");
   render_cmd->add_option("SCENARIO", render.scenario, "Scenario YAML file")->required();
@@ -54,6 +67,7 @@ int main(int argc, char** argv) {
   try {
     if (*inspect_cmd) return apps::inspect_command(inspect);
     if (*render_cmd) return apps::render_command(render);
+    if (*sweep_cmd) return apps::sweep_command(sweep, std::filesystem::read_symlink("/proc/self/exe").string());
     return apps::run_command(run);
   } catch (const config::LoadError& e) {
     std::cerr << "nodsim: error: " << e.what() << "\n";

@@ -103,24 +103,8 @@ std::vector<sim::ScenarioOverride> overrides(const std::vector<std::string>& set
   return out;
 }
 
-}  // namespace
-
-int run_command(const RunOptions& options) {
-  const fs::path scenario_file(options.scenario);
-  const fs::path out_dir(options.out_dir);
-  create_out_dir(out_dir);
-  const sim::Scenario scenario =
-      sim::load_scenario(scenario_file, make_resolver(options.package_path, scenario_file), overrides(options.set));
-  check_cameras(scenario);
-
-  std::vector<RunRecord> runs;
-  if (!scenario.trials) {
-    runs.push_back(run_once(scenario, std::nullopt, out_dir, options));
-  } else {
-    for (const std::uint64_t seed : scenario.trials->seeds) {
-      runs.push_back(run_once(scenario, seed, out_dir / ("seed_" + std::to_string(seed)), options));
-    }
-  }
+// summary.json, junit.xml and the lines on stdout; the exit code.
+int report(const sim::Scenario& scenario, const std::vector<RunRecord>& runs, const RunOptions& options, const fs::path& out_dir) {
   nlohmann::json summary = summary_json(scenario, runs, options.threads);
   if (options.motionless) summary["motionless"] = true;
   const bool passed = summary["passed"].get<bool>();
@@ -128,6 +112,31 @@ int run_command(const RunOptions& options) {
   write_file(out_dir / "junit.xml", junit_xml(scenario, runs, passed));
   print_summary(scenario, summary, out_dir);
   return passed ? kPassed : kFailed;
+}
+
+}  // namespace
+
+int run_command(const RunOptions& options) {
+  const fs::path scenario_file(options.scenario);
+  const fs::path out_dir(options.out_dir);
+  create_out_dir(out_dir);
+  sim::Scenario scenario =
+      sim::load_scenario(scenario_file, make_resolver(options.package_path, scenario_file), overrides(options.set));
+  check_cameras(scenario);
+
+  std::vector<RunRecord> runs;
+  if (options.seed) {
+    // One run of a trials scenario (a sweep's): its assertions, not its rate.
+    scenario.trials.reset();
+    runs.push_back(run_once(scenario, options.seed, out_dir, options));
+  } else if (!scenario.trials) {
+    runs.push_back(run_once(scenario, std::nullopt, out_dir, options));
+  } else {
+    for (const std::uint64_t seed : scenario.trials->seeds) {
+      runs.push_back(run_once(scenario, seed, out_dir / ("seed_" + std::to_string(seed)), options));
+    }
+  }
+  return report(scenario, runs, options, out_dir);
 }
 
 }  // namespace apps

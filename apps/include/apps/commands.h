@@ -1,4 +1,6 @@
 #pragma once
+#include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -18,6 +20,7 @@ struct RunOptions {
   int threads = 2;           // ray-casting threads; outputs do not depend on it
   std::vector<std::string> set;  // PATH=VALUE overrides of the scenario's fields (--set)
   bool motionless = false;       // negative control: every velocity command replaced by zero (sim::RunOptions::motionless)
+  std::optional<std::uint64_t> seed;  // one run with this seed, in place of the scenario's seed and trials (--seed)
 };
 int run_command(const RunOptions& options);
 
@@ -33,5 +36,16 @@ struct RenderOptions {
   int threads = 2;               // ray-casting threads for the run up to --at; the picture does not depend on it
 };
 int render_command(const RenderOptions& options);
+
+struct SweepOptions {
+  std::string sweep;          // the sweep file
+  std::string out_dir;        // DIR: runs/, sweep.json, results.csv, results.json
+  int jobs = 0;               // runs at once; 0: the number of cores
+  int retries = 1;            // a run that crashes or exits 3 runs again up to this many times
+  std::size_t max_runs = 10000;  // a larger sweep is refused
+  bool force = false;         // run into a DIR made by a different sweep file
+  std::vector<std::string> package_path;
+};
+int sweep_command(const SweepOptions& options, const std::string& nodsim_executable);
 
 }  // namespace apps

@@ -1,0 +1,27 @@
+#pragma once
+// What a sweep keeps of each run (run.json) and of all of them
+// (results.csv, results.json), all written through a rename: a sweep
+// killed at any moment leaves every completed run's record whole.
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "apps/sweep_plan.h"
+
+namespace apps {
+
+// What a run is: id, scenario, seed, overrides (PATH: VALUE text).
+nlohmann::json run_inputs(const SweepPlan& plan, const SweepRun& run);
+
+// The record of one finished run (run_inputs and what came of it), from its exit and its folder's summary.json.
+// outcome: "passed" (exit 0), "failed" (exit 1: an assertion, a result),
+// "error" (bad input, a crash or exit 3).
+nlohmann::json run_record(const SweepPlan& plan, const SweepRun& run, int exit_code, int signal, int attempts,
+                          double wall_s, const std::filesystem::path& run_dir);
+
+// One row per record, in the runs' order; parameter columns by path.
+std::string results_csv(const SweepPlan& plan, const std::vector<nlohmann::json>& records);
+nlohmann::json results_json(const SweepPlan& plan, const std::vector<nlohmann::json>& records);
+
+}  // namespace apps

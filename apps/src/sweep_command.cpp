@@ -1,0 +1,251 @@
+// `nodsim sweep`: every run of a sweep file, each a `nodsim run` process of
+// its own (a crash takes one run, not the sweep), a pool of -j at a time.
+// Resumable: a run is done when its run.json exists (written last, through
+// a rename), so a sweep killed at any moment and started again with the
+// same command runs only what is missing.
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <fcntl.h>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <thread>
+
+#include "apps/commands.h"
+#include "apps/exit_codes.h"
+#include "apps/output_files.h"
+#include "apps/package_roots.h"
+#include "apps/sweep_plan.h"
+#include "apps/sweep_results.h"
+#include "config/load_error.h"
+#include "sim/scenario.h"
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+namespace apps {
+namespace {
+
+// Each parameter value against each scenario, loaded as `nodsim run --set`
+// would load it: a bad path or value fails here, before any run, naming
+// the sweep file's line for the parameter.
+void validate_overrides(const SweepPlan& plan, const SweepOptions& options) {
+  for (std::size_t s = 0; s < plan.scenarios.size(); ++s) {
+    const fs::path& file = plan.scenarios[s];
+    const sim::PackageResolver resolver = make_resolver(options.package_path, file);
+    try {
+      (void)sim::load_scenario(file, resolver, {});
+    } catch (const config::LoadError& e) {
+      throw config::LoadError(plan.file.string(), plan.scenario_lines[s], "scenarios[" + std::to_string(s) + "]", e.what());
+    }
+    for (std::size_t k = 0; k < plan.parameters.size(); ++k) {
+      const SweepParameter& p = plan.parameters[k];
+      for (std::size_t v = 0; v < p.values.size(); ++v) {
+        try {
+          (void)sim::load_scenario(file, resolver, {{p.path, p.values[v], ""}});
+        } catch (const config::LoadError& e) {
+          throw config::LoadError(plan.file.string(), p.line, "parameters[" + std::to_string(k) + "] (" + p.path + "=" + p.values[v] + ")",
+                                  "in " + file.filename().string() + ": " + e.message() +
+                                      (e.field().empty() ? "" : " (field " + e.field() + ")"));
+        }
+      }
+    }
+  }
+}
+
+// DIR/sweep.json ties DIR to one sweep file's content.
+void claim_out_dir(const SweepPlan& plan, const fs::path& dir, bool force, std::size_t runs) {
+  fs::create_directories(dir / "runs");
+  const fs::path marker = dir / "sweep.json";
+  char hash[17];
+  std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(plan.content_hash));
+  if (std::ifstream in(marker); in && !force) {
+    const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+    if (j.is_discarded() || j.value("sweep_hash", "") != hash) {
+      throw config::LoadError(plan.file.string(), 0, "",
+                              "the sweep file changed since " + dir.string() + " was made by it (" + marker.string() +
+                                  "): use a new --out, or --force to run the changed sweep into it (finished runs are kept)");
+    }
+  }
+  write_file(marker, nlohmann::json{{"sweep", fs::absolute(plan.file).string()}, {"sweep_hash", hash}, {"runs", runs}}.dump(2) + "\n");
+}
+
+struct Child {
+  std::size_t run = 0;
+  int attempt = 1;
+  Clock::time_point started;
+};
+
+// fork + exec of `nodsim run`; the child dies with the sweep (a killed sweep
+// leaves no orphan writing into a folder the resumed one clears).
+pid_t spawn(const std::string& exe, const std::vector<std::string>& args, const fs::path& log) {
+  std::vector<char*> argv;
+  argv.push_back(const_cast<char*>(exe.c_str()));
+  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  const pid_t parent = getpid();
+  const pid_t pid = fork();
+  if (pid != 0) return pid;
+  prctl(PR_SET_PDEATHSIG, SIGKILL);
+  if (getppid() != parent) _exit(127);
+  const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  if (fd >= 0) {
+    dup2(fd, STDOUT_FILENO);
+    dup2(fd, STDERR_FILENO);
+    close(fd);
+  }
+  execv(exe.c_str(), argv.data());
+  _exit(127);
+}
+
+std::vector<std::string> run_args(const SweepPlan& plan, const SweepRun& run, const fs::path& dir, const SweepOptions& options) {
+  std::vector<std::string> a = {"run", plan.scenarios[run.scenario].string(), "--out", dir.string(), "--threads", "1",
+                                "--seed", std::to_string(run.seed)};
+  for (const auto& o : run.overrides) {
+    a.push_back("--set");
+    a.push_back(o);
+  }
+  for (const auto& p : options.package_path) {
+    a.push_back("--package-path");
+    a.push_back(p);
+  }
+  return a;
+}
+
+class Progress {
+ public:
+  Progress(std::size_t total, std::size_t done) : total_(total), done_(done), resumed_(done), tty_(isatty(STDOUT_FILENO) != 0) {}
+  void finished(const std::string& outcome) {
+    ++done_;
+    failed_ += outcome == "failed" ? 1 : 0;
+    errors_ += outcome == "error" ? 1 : 0;
+    const double elapsed = std::chrono::duration<double>(Clock::now() - start_).count();
+    const double rate = elapsed > 0 ? static_cast<double>(done_ - resumed_) / elapsed : 0.0;
+    const double eta = rate > 0 ? static_cast<double>(total_ - done_) / rate : 0.0;
+    char line[160];
+    std::snprintf(line, sizeof line, "sweep: %zu/%zu done, %zu failed, %zu errors, %.2f runs/s, ETA %.0f s", done_, total_, failed_,
+                  errors_, rate, eta);
+    if (tty_) {
+      const int width = 30;
+      const int filled = static_cast<int>(width * static_cast<double>(done_) / static_cast<double>(std::max<std::size_t>(total_, 1)));
+      std::cout << "\r[" << std::string(filled, '#') << std::string(width - filled, ' ') << "] " << line << std::flush;
+      if (done_ == total_) std::cout << "\n";
+    } else {
+      std::cout << line << "\n" << std::flush;
+    }
+  }
+
+ private:
+  std::size_t total_, done_, resumed_, failed_ = 0, errors_ = 0;
+  bool tty_;
+  Clock::time_point start_ = Clock::now();
+};
+
+struct Pool {
+  const SweepPlan& plan;
+  const std::vector<SweepRun>& runs;
+  const SweepOptions& options;
+  const fs::path out;
+  const std::string exe;
+  std::vector<nlohmann::json>& records;  // by run index; null: not done
+  Progress& progress;
+
+  fs::path dir(std::size_t i) const { return out / "runs" / runs[i].id; }
+  void write_results() const {
+    std::vector<nlohmann::json> done;
+    for (const auto& r : records) {
+      if (!r.is_null()) done.push_back(r);
+    }
+    write_file(out / "results.csv", results_csv(plan, done));
+    write_file(out / "results.json", results_json(plan, done).dump(2) + "\n");
+  }
+  pid_t start(std::size_t i) const {
+    fs::remove_all(dir(i));  // what a killed attempt left
+    fs::create_directories(dir(i));
+    return spawn(exe, run_args(plan, runs[i], dir(i), options), dir(i) / "run.log");
+  }
+  void run_all(std::vector<std::size_t> todo) {
+    const std::size_t jobs = static_cast<std::size_t>(options.jobs > 0 ? options.jobs : std::max(1u, std::thread::hardware_concurrency()));
+    std::map<pid_t, Child> children;
+    std::size_t next = 0;
+    while (next < todo.size() || !children.empty()) {
+      while (next < todo.size() && children.size() < jobs) {
+        const std::size_t i = todo[next++];
+        children[start(i)] = {i, 1, Clock::now()};
+      }
+      int status = 0;
+      const pid_t pid = waitpid(-1, &status, 0);
+      if (pid < 0) throw std::runtime_error("waitpid failed while running the sweep");
+      const auto it = children.find(pid);
+      if (it == children.end()) continue;
+      Child c = it->second;
+      children.erase(it);
+      const int code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+      const int sig = WIFSIGNALED(status) ? WTERMSIG(status) : 0;
+      const bool crashed = sig != 0 || code == kInternalError || code > kInternalError;
+      if (crashed && c.attempt <= options.retries) {
+        children[start(c.run)] = {c.run, c.attempt + 1, Clock::now()};
+        continue;
+      }
+      const double wall = std::chrono::duration<double>(Clock::now() - c.started).count();
+      records[c.run] = run_record(plan, runs[c.run], code, sig, c.attempt, wall, dir(c.run));
+      write_file(dir(c.run) / "run.json", records[c.run].dump(2) + "\n");
+      write_results();
+      progress.finished(records[c.run]["outcome"].get<std::string>());
+    }
+  }
+};
+
+bool same_inputs(const SweepPlan& plan, const SweepRun& run, const nlohmann::json& record) {
+  const nlohmann::json expected = run_inputs(plan, run);
+  for (const char* key : {"scenario", "seed", "overrides"}) {
+    if (record.value(key, nlohmann::json()) != expected[key]) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+int sweep_command(const SweepOptions& options, const std::string& nodsim_executable) {
+  const SweepPlan plan = load_sweep(options.sweep, options.max_runs);
+  const std::vector<SweepRun> runs = expand_sweep(plan, options.max_runs);
+  validate_overrides(plan, options);
+  const fs::path out(options.out_dir);
+  claim_out_dir(plan, out, options.force, runs.size());
+
+  std::vector<nlohmann::json> records(runs.size());
+  std::vector<std::size_t> todo;
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    std::ifstream in(out / "runs" / runs[i].id / "run.json");
+    if (in) records[i] = nlohmann::json::parse(in, nullptr, false);
+    // An error is not a result: a resumed sweep tries the run again. A
+    // record of other inputs (a --force'd, changed sweep) is not this run's.
+    if (records[i].is_discarded() || (records[i].is_object() && (records[i].value("outcome", "") == "error" ||
+                                                                 !same_inputs(plan, runs[i], records[i])))) {
+      records[i] = nullptr;
+    }
+    if (records[i].is_null()) todo.push_back(i);
+  }
+  std::cout << "nodsim: sweep " << plan.name << ": " << runs.size() << " runs, " << runs.size() - todo.size() << " already done, "
+            << todo.size() << " to run\n"
+            << std::flush;
+  Progress progress(runs.size(), runs.size() - todo.size());
+  Pool pool{plan, runs, options, out, nodsim_executable, records, progress};
+  pool.write_results();
+  pool.run_all(todo);
+  std::size_t failed = 0, errors = 0;
+  for (const auto& r : records) {
+    failed += r["outcome"] == "failed" ? 1 : 0;
+    errors += r["outcome"] == "error" ? 1 : 0;
+  }
+  std::cout << "nodsim: sweep " << plan.name << ": " << runs.size() - failed - errors << " passed, " << failed << " failed, " << errors
+            << " errors; results in " << fs::weakly_canonical(out / "results.csv").string() << "\n";
+  return errors > 0 ? kInternalError : kPassed;
+}
+
+}  // namespace apps

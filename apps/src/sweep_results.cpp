@@ -1,0 +1,112 @@
+#include "apps/sweep_results.h"
+
+#include <fstream>
+#include <sstream>
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+
+namespace apps {
+namespace {
+
+std::string host_name() {
+  char buf[256] = {};
+  if (gethostname(buf, sizeof buf - 1) != 0) return "";
+  return buf;
+}
+
+// The last lines of the run's log: what a crash or a bad input said.
+std::string log_tail(const fs::path& log, std::size_t max_lines) {
+  std::ifstream in(log);
+  std::vector<std::string> lines;
+  for (std::string l; std::getline(in, l);) {
+    lines.push_back(l);
+    if (lines.size() > max_lines) lines.erase(lines.begin());
+  }
+  std::string out;
+  for (const auto& l : lines) out += (out.empty() ? "" : "\n") + l;
+  return out;
+}
+
+std::string csv_field(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string out = "\"";
+  for (const char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
+std::string text_of(const nlohmann::json& v) {
+  if (v.is_null()) return "";
+  if (v.is_string()) return v.get<std::string>();
+  return v.dump();
+}
+
+}  // namespace
+
+nlohmann::json run_inputs(const SweepPlan& plan, const SweepRun& run) {
+  nlohmann::json j;
+  j["id"] = run.id;
+  j["scenario"] = plan.scenarios[run.scenario].string();
+  j["seed"] = run.seed;
+  j["overrides"] = nlohmann::json::object();
+  for (std::size_t k = 0; k < plan.parameters.size(); ++k) {
+    const std::string& o = run.overrides[k];
+    j["overrides"][plan.parameters[k].path] = o.substr(o.find('=') + 1);
+  }
+  return j;
+}
+
+nlohmann::json run_record(const SweepPlan& plan, const SweepRun& run, int exit_code, int signal, int attempts,
+                          double wall_s, const fs::path& run_dir) {
+  nlohmann::json j = run_inputs(plan, run);
+  j["exit_code"] = signal != 0 ? nlohmann::json(nullptr) : nlohmann::json(exit_code);
+  j["signal"] = signal != 0 ? nlohmann::json(signal) : nlohmann::json(nullptr);
+  j["outcome"] = signal == 0 && exit_code == 0 ? "passed" : signal == 0 && exit_code == 1 ? "failed" : "error";
+  j["attempts"] = attempts;
+  j["wall_time_s"] = wall_s;
+  j["host"] = host_name();
+  j["nodsim_version"] = NODSIM_VERSION;
+  j["state_hash"] = nullptr;
+  j["sim_time_s"] = nullptr;
+  j["failures"] = nlohmann::json::array();
+  std::ifstream in(run_dir / "summary.json");
+  if (j["outcome"] != "error" && in) {
+    const nlohmann::json s = nlohmann::json::parse(in, nullptr, false);
+    if (!s.is_discarded()) {
+      j["state_hash"] = s.value("state_hash", "");
+      j["sim_time_s"] = s.value("sim_time_s", 0.0);
+      j["failures"] = s.value("failures", nlohmann::json::array());
+    }
+  }
+  if (j["outcome"] == "error") j["error"] = log_tail(run_dir / "run.log", 5);
+  return j;
+}
+
+std::string results_csv(const SweepPlan& plan, const std::vector<nlohmann::json>& records) {
+  std::ostringstream out;
+  out << "id,scenario,seed";
+  for (const SweepParameter& p : plan.parameters) out << "," << csv_field(p.path);
+  out << ",outcome,exit_code,attempts,state_hash,sim_time_s,wall_time_s,failures\n";
+  for (const nlohmann::json& r : records) {
+    out << csv_field(r["id"].get<std::string>()) << "," << csv_field(fs::path(r["scenario"].get<std::string>()).stem().string())
+        << "," << r["seed"].get<std::uint64_t>();
+    for (const SweepParameter& p : plan.parameters) out << "," << csv_field(text_of(r["overrides"].value(p.path, nlohmann::json())));
+    std::string failures = r.contains("error") ? text_of(r["error"]) : "";
+    for (const auto& f : r["failures"]) failures += (failures.empty() ? "" : " | ") + f.get<std::string>();
+    out << "," << r["outcome"].get<std::string>() << "," << text_of(r["exit_code"]) << "," << r["attempts"] << ","
+        << text_of(r["state_hash"]) << "," << text_of(r["sim_time_s"]) << "," << r["wall_time_s"] << "," << csv_field(failures) << "\n";
+  }
+  return out.str();
+}
+
+nlohmann::json results_json(const SweepPlan& plan, const std::vector<nlohmann::json>& records) {
+  nlohmann::json j;
+  j["sweep"] = plan.file.string();
+  j["name"] = plan.name;
+  j["parameters"] = nlohmann::json::array();
+  for (const SweepParameter& p : plan.parameters) j["parameters"].push_back({{"path", p.path}, {"values", p.values}});
+  j["runs"] = records;
+  return j;
+}
+
+}  // namespace apps

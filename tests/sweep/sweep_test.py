@@ -1,0 +1,163 @@
+#!/usr/bin/env python3
+"""`nodsim sweep` end to end (issue 14): resume after kill -9, a crashed run
+retried, determinism across -j and against `nodsim run`, a changed sweep
+file refused.
+
+  sweep_test.py NODSIM OUT_DIR CASE
+CASE: resume_after_kill, crashed_run_retried, crash_without_retries,
+same_results_any_jobs, changed_sweep_refused.
+"""
+import csv
+import json
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[2]
+SHORT = ROOT / "tests" / "fixtures" / "sweeps" / "short.yaml"
+RUNS = 8
+
+
+def sweep(nodsim, out, *extra, sweep_file=SHORT):
+    return subprocess.run([nodsim, "sweep", str(sweep_file), "--out", str(out), *extra],
+                          cwd=ROOT, capture_output=True, text=True)
+
+
+def rows(out):
+    with open(out / "results.csv", newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def records(out):
+    return {p.parent.relative_to(out / "runs").as_posix(): json.loads(p.read_text())
+            for p in (out / "runs").glob("*/*/run.json")}
+
+
+def expect(cond, what):
+    if not cond:
+        print("FAILED: " + what)
+        sys.exit(1)
+
+
+def children_running(out):
+    """`nodsim run` processes writing below `out` (from /proc)."""
+    found = []
+    for d in Path("/proc").iterdir():
+        try:
+            cmd = (d / "cmdline").read_bytes().split(b"\0")
+        except OSError:
+            continue
+        if len(cmd) > 1 and cmd[1] == b"run" and any(str(out).encode() in a for a in cmd):
+            found.append(int(d.name))
+    return found
+
+
+def wait_for(pred, timeout_s, what):
+    end = time.monotonic() + timeout_s
+    while time.monotonic() < end:
+        if pred():
+            return
+        time.sleep(0.02)
+    expect(False, "timed out waiting for " + what)
+
+
+def resume_after_kill(nodsim, out):
+    p = subprocess.Popen([nodsim, "sweep", str(SHORT), "--out", str(out), "-j", "2"], cwd=ROOT,
+                         stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    wait_for(lambda: len(records(out)) >= 2, 120, "two finished runs")
+    p.send_signal(signal.SIGKILL)
+    p.wait()
+    before = records(out)
+    expect(len(before) < RUNS, f"the sweep was killed after it finished ({len(before)} runs): the test shows nothing")
+    wait_for(lambda: not children_running(out), 10, "the killed sweep's runs to die with it")
+    mtimes = {k: (out / "runs" / k / "run.json").stat().st_mtime_ns for k in before}
+    r = sweep(nodsim, out, "-j", "2")
+    expect(r.returncode == 0, f"the resumed sweep exited {r.returncode}: {r.stdout}{r.stderr}")
+    expect(f"{len(before)} already done, {RUNS - len(before)} to run" in r.stdout, "resume message: " + r.stdout)
+    ids = [row["id"] for row in rows(out)]
+    expect(len(ids) == RUNS and len(set(ids)) == RUNS, f"results.csv holds {len(ids)} rows, {len(set(ids))} distinct")
+    for k, t in mtimes.items():
+        expect((out / "runs" / k / "run.json").stat().st_mtime_ns == t, k + " ran again after the resume")
+    again = sweep(nodsim, out, "-j", "2")
+    expect(f"{RUNS} already done, 0 to run" in again.stdout, "a finished sweep ran again: " + again.stdout)
+    # The interrupted sweep's results are those of one that was not.
+    clean = out.parent / (out.name + "_clean")
+    shutil.rmtree(clean, ignore_errors=True)
+    sweep(nodsim, clean, "-j", "1")
+    expect({k: v["state_hash"] for k, v in records(out).items()} == {k: v["state_hash"] for k, v in records(clean).items()},
+           "the resumed sweep's state hashes differ from an uninterrupted one's")
+
+
+def kill_one_run(nodsim, out, retries):
+    p = subprocess.Popen([nodsim, "sweep", str(SHORT), "--out", str(out), "-j", "1", "--retries", str(retries)], cwd=ROOT,
+                         stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    wait_for(lambda: children_running(out), 60, "a run to start")
+    victim = children_running(out)[0]
+    cmd = (Path("/proc") / str(victim) / "cmdline").read_bytes().split(b"\0")
+    run_dir = Path(cmd[cmd.index(b"--out") + 1].decode())
+    os.kill(victim, signal.SIGKILL)  # a crash, as a run's own SIGSEGV would be
+    text, _ = p.communicate(timeout=300)
+    return p.returncode, text, run_dir.relative_to(out / "runs").as_posix()
+
+
+def crashed_run_retried(nodsim, out):
+    code, text, killed = kill_one_run(nodsim, out, 1)
+    expect(code == 0, f"exit {code}: {text}")
+    rec = records(out)[killed]
+    expect(rec["attempts"] == 2 and rec["outcome"] in ("passed", "failed"), f"{killed}: {rec}")
+    expect(len(rows(out)) == RUNS, "a retried run counted twice or lost")
+
+
+def crash_without_retries(nodsim, out):
+    code, text, killed = kill_one_run(nodsim, out, 0)
+    expect(code == 3, f"a sweep with an errored run exited {code}: {text}")
+    rec = records(out)[killed]
+    expect(rec["outcome"] == "error" and rec["signal"] == signal.SIGKILL and rec["attempts"] == 1, f"{killed}: {rec}")
+    expect("1 errors" in text, text)
+    # Errors are run again on resume.
+    r = sweep(nodsim, out)
+    expect(r.returncode == 0 and f"{RUNS - 1} already done, 1 to run" in r.stdout, r.stdout + r.stderr)
+
+
+def same_results_any_jobs(nodsim, out):
+    one, two = out / "j1", out / "j2"
+    expect(sweep(nodsim, one, "-j", "1").returncode == 0, "-j 1 failed")
+    expect(sweep(nodsim, two, "-j", "2").returncode == 0, "-j 2 failed")
+    a, b = records(one), records(two)
+    expect(len(a) == RUNS and {k: v["state_hash"] for k, v in a.items()} == {k: v["state_hash"] for k, v in b.items()},
+           "-j 1 and -j 2 differ")
+    # A sweep's run is `nodsim run --seed S --set ...`.
+    k = "cans_crossing_the_path/p0001_s3"
+    direct = out / "direct"
+    subprocess.run([nodsim, "run", "scenarios/cans_crossing_the_path.yaml", "--out", str(direct), "--seed", "3",
+                    "--set", "duration=5", "--set", "task.velocity.linear=0.4"], cwd=ROOT, capture_output=True)
+    h = json.loads((direct / "summary.json").read_text())["state_hash"]
+    expect(a[k]["state_hash"] == h, f"{k}: {a[k]['state_hash']} in the sweep, {h} from nodsim run")
+    expect(a[k]["overrides"] == {"duration": "5", "task.velocity.linear": "0.4"}, str(a[k]["overrides"]))
+
+
+def changed_sweep_refused(nodsim, out):
+    changed = out.parent / (out.name + "_sweep.yaml")
+    changed.write_text(SHORT.read_text().replace("seeds: [1, 2, 3, 4]", "seeds: [1, 2]")
+                       .replace("../../../scenarios/", str(ROOT / "scenarios") + "/"))
+    expect(sweep(nodsim, out, sweep_file=SHORT).returncode == 0, "the first sweep failed")
+    r = sweep(nodsim, out, sweep_file=changed)
+    expect(r.returncode == 2 and "the sweep file changed" in r.stderr and "--force" in r.stderr, f"exit {r.returncode}: {r.stderr}")
+    r = sweep(nodsim, out, "--force", sweep_file=changed)
+    expect(r.returncode == 0 and "4 runs, 4 already done" in r.stdout, r.stdout + r.stderr)
+
+
+def main():
+    nodsim, out, case = sys.argv[1], Path(sys.argv[2]).resolve(), sys.argv[3]
+    shutil.rmtree(out, ignore_errors=True)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    globals()[case](nodsim, out)
+    print("passed: " + case)
+
+
+if __name__ == "__main__":
+    main()
