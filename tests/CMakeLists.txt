@@ -174,6 +174,14 @@ nodsim_cli_test(set_stack_parameter 2 "--set stack.reactive.reactive.no_such=1: 
                 ARGS run scenarios/stairs_blind_robot_falls.yaml --set stack.reactive.reactive.no_such=1 --out ${CMAKE_BINARY_DIR}/cli_out/set_stack)
 nodsim_cli_test(set_without_value 2 "--set duration: expected PATH=VALUE"
                 ARGS run scenarios/stairs_blind_robot_falls.yaml --set duration --out ${CMAKE_BINARY_DIR}/cli_out/set_novalue)
+# world.PATH=VALUE: the world file's bodies by name (issue 14). The floor
+# lengthened over the stairs: the blind robot no longer falls.
+nodsim_cli_test(set_world_body 1 "stairs_blind_robot_falls: FAILED.*touches \\(stairs_blind_robot_falls.yaml:16\\): the robot never touched any of 'stairs_down', 'lower_floor'"
+                ARGS run scenarios/stairs_blind_robot_falls.yaml "--set" "world.bodies.hall_floor.shapes[0].box=[9.0, 4.0, 0.2]" --out ${CMAKE_BINARY_DIR}/cli_out/set_world_body)
+nodsim_cli_test(set_world_unknown_body 2 "--set world.bodies.can_9.pose.xyz\\[1\\]=-1: field 'world.bodies.can_9': expected the name of one of the world's bodies \\(couch, couch_table, high_table, can_1, can_2\\)"
+                ARGS run scenarios/cans_crossing_the_path.yaml "--set" "world.bodies.can_9.pose.xyz[1]=-1" --out ${CMAKE_BINARY_DIR}/cli_out/set_world_unknown)
+nodsim_cli_test(set_world_bad_radius 2 "--set world.bodies.can_1.shapes\\[0\\].cylinder.radius=-2: field 'world.bodies\\[3\\].shapes\\[0\\].cylinder.radius': expected a number in \\[0.0001, 1000\\] m, got -2"
+                ARGS run scenarios/cans_crossing_the_path.yaml "--set" "world.bodies.can_1.shapes[0].cylinder.radius=-2" --out ${CMAKE_BINARY_DIR}/cli_out/set_world_radius)
 # A shorter run than an event's or assertion's time is refused as the file would be.
 nodsim_cli_test(set_duration_before_an_event 2 "drawers_opened_suddenly.yaml:[0-9]+: field 'events\\[0\\]\\.at': expected a time within the scenario's duration"
                 ARGS run scenarios/drawers_opened_suddenly.yaml --set duration=0.01 --out ${CMAKE_BINARY_DIR}/cli_out/set_short)

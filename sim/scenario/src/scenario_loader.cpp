@@ -148,12 +148,13 @@ PackageResolver resolver_for(const config::YamlNode& root, const PackageResolver
 }
 
 // The world and robot files the scenario names.
-void load_models(const config::YamlNode& root, const fs::path& file, const PackageResolver& resolver, Scenario* s) {
+void load_models(const config::YamlNode& root, const fs::path& file, const PackageResolver& resolver,
+                 const std::vector<WorldOverride>& world, Scenario* s) {
   const auto ref = [&](const char* key) {
     const auto node = root[key];
     return resolver.resolve(node.string(), {file.string(), node.line(), node.path()});
   };
-  s->world = std::make_shared<const WorldModel>(load_world(ref("world"), resolver));
+  s->world = std::make_shared<const WorldModel>(load_world(ref("world"), resolver, world));
   if (root.has("robot")) s->robot = std::make_shared<const RobotModel>(load_robot(ref("robot"), resolver));
 }
 
@@ -268,12 +269,28 @@ void load_trials(const config::YamlNode& root, Scenario* s) {
 // three times its length, a stack parameter, a start pose, a seed.
 std::string override_origin(const ScenarioOverride& o) { return "--set " + o.path + "=" + o.value; }
 
+// world.PATH goes to the world file the scenario names (its `world:` is a
+// file reference, not a mapping): the world loader applies it.
+bool is_world_override(const ScenarioOverride& o) { return o.path.compare(0, 6, "world.") == 0; }
+
 std::vector<ScenarioOverride> apply_overrides(const config::YamlNode& root, std::vector<ScenarioOverride> overrides) {
   for (auto& o : overrides) {
     const std::string origin = override_origin(o);
+    if (is_world_override(o)) {
+      o.written = o.path;
+      continue;
+    }
     o.written = root.set_path(o.path, config::YamlNode::from_text(o.value, origin, o.path), origin);
   }
   return overrides;
+}
+
+std::vector<WorldOverride> world_overrides(const std::vector<ScenarioOverride>& overrides) {
+  std::vector<WorldOverride> out;
+  for (const auto& o : overrides) {
+    if (is_world_override(o)) out.push_back({o.path.substr(6), o.value, override_origin(o)});
+  }
+  return out;
 }
 
 // Whether a load error is about what an override wrote: the field it
@@ -287,7 +304,8 @@ bool concerns(const config::LoadError& e, const ScenarioOverride& o) {
 
 // The sections load in this order, so that a file with several errors
 // always reports the same one first.
-Scenario load_scenario_tree(const config::YamlNode& root, const fs::path& file, const PackageResolver& base_resolver) {
+Scenario load_scenario_tree(const config::YamlNode& root, const fs::path& file, const PackageResolver& base_resolver,
+                            const std::vector<WorldOverride>& world) {
   root.allow_only({"name", "family", "description", "world", "robot", "package_path", "seed", "duration", "physics_step",
                    "start", "task", "events", "floors", "sensors", "stack", "snapshots", "assertions", "trials", "end_on_goal",
                    "out_of_world_depth"});
@@ -295,7 +313,7 @@ Scenario load_scenario_tree(const config::YamlNode& root, const fs::path& file, 
   s.source = file;
   load_header(root, &s);
   const PackageResolver resolver = resolver_for(root, base_resolver);
-  load_models(root, file, resolver, &s);
+  load_models(root, file, resolver, world, &s);
   load_timing_and_start(root, &s);
   load_robot_software(root, &s);
   load_events(root, &s);
@@ -315,7 +333,7 @@ Scenario load_scenario(const fs::path& file, const PackageResolver& base_resolve
   partial.source = file;
   partial.overrides = apply_overrides(root, overrides);
   try {
-    Scenario s = load_scenario_tree(root, file, base_resolver);
+    Scenario s = load_scenario_tree(root, file, base_resolver, world_overrides(partial.overrides));
     s.overrides = partial.overrides;
     return s;
   } catch (const config::LoadError& e) {

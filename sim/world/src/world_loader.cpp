@@ -159,8 +159,60 @@ Shape load_shape(const config::YamlNode& node, const PackageResolver& resolver,
   return shape;
 }
 
-WorldModel load_world(const fs::path& file, const PackageResolver& resolver) {
+namespace {
+
+// "bodies.can_1.rest" -> "bodies[4].rest", where bodies[4] is named can_1.
+std::string by_index(const config::YamlNode& root, const WorldOverride& o) {
+  const std::size_t dot = o.path.find('.');
+  if (dot == std::string::npos) return o.path;
+  const std::string list = o.path.substr(0, dot);
+  if (list != "bodies" && list != "models") return o.path;
+  const std::size_t end = o.path.find_first_of(".[", dot + 1);
+  const std::string name = o.path.substr(dot + 1, end == std::string::npos ? std::string::npos : end - dot - 1);
+  const std::string rest = end == std::string::npos ? "" : o.path.substr(end);
+  std::string names;
+  if (const auto l = root.optional(list); l && l->is_sequence()) {
+    for (std::size_t i = 0; i < l->size(); ++i) {
+      const auto n = l->at(i).optional("name");
+      if (!n || !n->is_scalar()) continue;
+      if (n->string() == name) return list + "[" + std::to_string(i) + "]" + rest;
+      names += (names.empty() ? "" : ", ") + n->string();
+    }
+  }
+  throw config::LoadError(o.origin, 0, "world." + list + "." + name,
+                          "expected the name of one of the world's " + list + " (" + (names.empty() ? "none" : names) + ") in " +
+                              root.file());
+}
+
+WorldModel load_world_tree(const config::YamlNode& root, const fs::path& file, const PackageResolver& resolver);
+
+}  // namespace
+
+WorldModel load_world(const fs::path& file, const PackageResolver& resolver, const std::vector<WorldOverride>& overrides) {
   const config::YamlNode root = config::YamlNode::load_file(file);
+  std::vector<std::pair<std::string, const WorldOverride*>> written;
+  for (const WorldOverride& o : overrides) {
+    const std::string path = by_index(root, o);
+    written.emplace_back(root.set_path(path, config::YamlNode::from_text(o.value, o.origin, "world." + o.path), o.origin), &o);
+  }
+  try {
+    return load_world_tree(root, file, resolver);
+  } catch (const config::LoadError& e) {
+    // The last override of a field is the one in force.
+    const auto starts = [](const std::string& s, const std::string& p) { return s.compare(0, p.size(), p) == 0; };
+    for (auto it = written.rbegin(); it != written.rend(); ++it) {
+      const std::string& w = it->first;
+      if (e.field() == w || starts(e.field(), w + ".") || starts(e.field(), w + "[")) {
+        throw config::LoadError(it->second->origin, 0, "world." + e.field(), e.message() + " (world " + file.string() + ")");
+      }
+    }
+    throw;
+  }
+}
+
+namespace {
+
+WorldModel load_world_tree(const config::YamlNode& root, const fs::path& file, const PackageResolver& resolver) {
   root.allow_only({"name", "gravity", "materials", "floor", "walls", "bodies", "models"});
   WorldModel world;
   world.source = file;
@@ -188,5 +240,7 @@ WorldModel load_world(const fs::path& file, const PackageResolver& resolver) {
   }
   return world;
 }
+
+}  // namespace
 
 }  // namespace sim

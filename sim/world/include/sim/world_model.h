@@ -49,7 +49,20 @@ void load_materials(const config::YamlNode& node, std::map<std::string, Material
 Shape load_shape(const config::YamlNode& node, const PackageResolver& resolver,
                  const std::map<std::string, Material>& materials);
 
-// Loads a world YAML file (format in docs/worlds.md).
-WorldModel load_world(const std::filesystem::path& file, const PackageResolver& resolver);
+// A value in place of the world file's (a scenario's `--set
+// world.PATH=VALUE`, issue 14): PATH as the file's fields are named, except
+// that an element of bodies or models may be named by its name
+// (bodies.can_1.pose.xyz[0], bodies.can_1.shapes[0].cylinder.radius).
+struct WorldOverride {
+  std::string path;    // below the world file's top level
+  std::string value;   // YAML text
+  std::string origin;  // what errors name, e.g. "--set world.bodies.can_1.pose.xyz[0]=2"
+};
+
+// Loads a world YAML file (format in docs/worlds.md), with `overrides`
+// applied before it is read and checked as the file's values are: an error
+// about an overridden value names the override's origin, not the file.
+WorldModel load_world(const std::filesystem::path& file, const PackageResolver& resolver,
+                      const std::vector<WorldOverride>& overrides = {});
 
 }  // namespace sim
