@@ -31,9 +31,20 @@ using Clock = std::chrono::steady_clock;
 namespace apps {
 namespace {
 
-// Each parameter value against each scenario, loaded as `nodsim run --set`
-// would load it: a bad path or value fails here, before any run, naming
-// the sweep file's line for the parameter.
+// One PATH=VALUE against a scenario, loaded as `nodsim run --set` would
+// load it; an error names the sweep file's line for the parameter.
+void validate_one(const SweepPlan& plan, const fs::path& scenario, const sim::PackageResolver& resolver, const std::string& path,
+                  const std::string& value, int line, const std::string& field) {
+  try {
+    (void)sim::load_scenario(scenario, resolver, {{path, value, ""}});
+  } catch (const config::LoadError& e) {
+    throw config::LoadError(plan.file.string(), line, field + " (" + path + "=" + value + ")",
+                            "in " + scenario.filename().string() + ": " + e.message() + (e.field().empty() ? "" : " (field " + e.field() + ")"));
+  }
+}
+
+// Each parameter value (and each sampled range's ends) against each
+// scenario: a bad path or value fails here, before any run.
 void validate_overrides(const SweepPlan& plan, const SweepOptions& options) {
   for (std::size_t s = 0; s < plan.scenarios.size(); ++s) {
     const fs::path& file = plan.scenarios[s];
@@ -45,14 +56,14 @@ void validate_overrides(const SweepPlan& plan, const SweepOptions& options) {
     }
     for (std::size_t k = 0; k < plan.parameters.size(); ++k) {
       const SweepParameter& p = plan.parameters[k];
-      for (std::size_t v = 0; v < p.values.size(); ++v) {
-        try {
-          (void)sim::load_scenario(file, resolver, {{p.path, p.values[v], ""}});
-        } catch (const config::LoadError& e) {
-          throw config::LoadError(plan.file.string(), p.line, "parameters[" + std::to_string(k) + "] (" + p.path + "=" + p.values[v] + ")",
-                                  "in " + file.filename().string() + ": " + e.message() +
-                                      (e.field().empty() ? "" : " (field " + e.field() + ")"));
-        }
+      for (const std::string& v : p.values) validate_one(plan, file, resolver, p.path, v, p.line, "parameters[" + std::to_string(k) + "]");
+    }
+    if (!plan.samples) continue;
+    for (std::size_t k = 0; k < plan.samples->paths.size(); ++k) {
+      const auto [lo, hi] = plan.samples->ranges[k];
+      for (const double v : {lo, hi}) {
+        validate_one(plan, file, resolver, plan.samples->paths[k], nlohmann::json(v).dump(), plan.samples->line,
+                     "samples.parameters[" + std::to_string(k) + "]");
       }
     }
   }

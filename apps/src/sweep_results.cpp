@@ -49,9 +49,9 @@ nlohmann::json run_inputs(const SweepPlan& plan, const SweepRun& run) {
   j["scenario"] = plan.scenarios[run.scenario].string();
   j["seed"] = run.seed;
   j["overrides"] = nlohmann::json::object();
-  for (std::size_t k = 0; k < plan.parameters.size(); ++k) {
-    const std::string& o = run.overrides[k];
-    j["overrides"][plan.parameters[k].path] = o.substr(o.find('=') + 1);
+  for (const std::string& o : run.overrides) {
+    const std::size_t eq = o.find('=');
+    j["overrides"][o.substr(0, eq)] = o.substr(eq + 1);
   }
   return j;
 }
@@ -85,12 +85,13 @@ nlohmann::json run_record(const SweepPlan& plan, const SweepRun& run, int exit_c
 std::string results_csv(const SweepPlan& plan, const std::vector<nlohmann::json>& records) {
   std::ostringstream out;
   out << "id,scenario,seed";
-  for (const SweepParameter& p : plan.parameters) out << "," << csv_field(p.path);
+  const std::vector<std::string> paths = swept_paths(plan);
+  for (const std::string& p : paths) out << "," << csv_field(p);
   out << ",outcome,exit_code,attempts,state_hash,sim_time_s,wall_time_s,failures\n";
   for (const nlohmann::json& r : records) {
     out << csv_field(r["id"].get<std::string>()) << "," << csv_field(fs::path(r["scenario"].get<std::string>()).stem().string())
         << "," << r["seed"].get<std::uint64_t>();
-    for (const SweepParameter& p : plan.parameters) out << "," << csv_field(text_of(r["overrides"].value(p.path, nlohmann::json())));
+    for (const std::string& p : paths) out << "," << csv_field(text_of(r["overrides"].value(p, nlohmann::json())));
     std::string failures = r.contains("error") ? text_of(r["error"]) : "";
     for (const auto& f : r["failures"]) failures += (failures.empty() ? "" : " | ") + f.get<std::string>();
     out << "," << r["outcome"].get<std::string>() << "," << text_of(r["exit_code"]) << "," << r["attempts"] << ","
@@ -105,6 +106,7 @@ nlohmann::json results_json(const SweepPlan& plan, const std::vector<nlohmann::j
   j["name"] = plan.name;
   j["parameters"] = nlohmann::json::array();
   for (const SweepParameter& p : plan.parameters) j["parameters"].push_back({{"path", p.path}, {"values", p.values}});
+  if (plan.samples) j["samples"] = {{"paths", plan.samples->paths}, {"rows", plan.samples->rows}};
   j["runs"] = records;
   return j;
 }

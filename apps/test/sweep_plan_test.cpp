@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 
 #include "config/load_error.h"
@@ -52,6 +53,36 @@ TEST(SweepPlan, ExactlyOneOfValuesOrGridAndNoEmptyList) {
                config::LoadError);
   EXPECT_THROW(load_sweep(write_sweep("noseeds.yaml", "scenarios: [a.yaml]\nseeds: []\n"), 100), config::LoadError);
   EXPECT_THROW(load_sweep(write_sweep("missing.yaml", "scenarios: [nowhere.yaml]\nseeds: [1]\n"), 100), config::LoadError);
+}
+
+TEST(SweepPlan, ALatinHypercubeHasOnePointPerStratumOfEachRangeAndTheSameOnesForTheSameSeed) {
+  const std::string body = "scenarios: [a.yaml]\nseeds: [1]\nsamples:\n  count: 10\n  seed: 42\n  parameters:\n"
+                           "    - {path: u, range: [0, 1]}\n    - {path: v, range: [0.01, 100], log: true}\n";
+  const SweepPlan p = load_sweep(write_sweep("lhs.yaml", body), 100);
+  ASSERT_TRUE(p.samples);
+  ASSERT_EQ(p.samples->rows.size(), 10u);
+  std::vector<int> u_strata(10, 0), v_strata(10, 0);
+  for (const auto& row : p.samples->rows) {
+    ++u_strata.at(static_cast<std::size_t>(std::stod(row[0]) * 10));
+    ++v_strata.at(static_cast<std::size_t>((std::log10(std::stod(row[1])) + 2.0) / 4.0 * 10));
+  }
+  EXPECT_EQ(u_strata, std::vector<int>(10, 1));
+  EXPECT_EQ(v_strata, std::vector<int>(10, 1));
+  EXPECT_EQ(load_sweep(write_sweep("lhs2.yaml", body), 100).samples->rows, p.samples->rows);
+  const SweepPlan other = load_sweep(write_sweep("lhs3.yaml", body.substr(0, body.find("seed: 42")) + "seed: 43" +
+                                                                body.substr(body.find("seed: 42") + 8)),
+                                     100);
+  EXPECT_NE(other.samples->rows, p.samples->rows);
+  const std::vector<SweepRun> runs = expand_sweep(p, 100);
+  ASSERT_EQ(runs.size(), 10u);
+  EXPECT_EQ(runs[3].overrides, (std::vector<std::string>{"u=" + p.samples->rows[3][0], "v=" + p.samples->rows[3][1]}));
+}
+
+TEST(SweepPlan, ALogRangeMustLieAboveZero) {
+  EXPECT_THROW(load_sweep(write_sweep("log0.yaml", "scenarios: [a.yaml]\nseeds: [1]\nsamples: {count: 3, seed: 1, parameters: "
+                                                   "[{path: v, range: [0, 1], log: true}]}\n"),
+                          100),
+               config::LoadError);
 }
 
 }  // namespace

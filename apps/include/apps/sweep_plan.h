@@ -3,6 +3,7 @@
 // seeds (issue 14; format in docs/sweeps.md). Immutable once loaded.
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -14,21 +15,34 @@ struct SweepParameter {
   int line = 0;                     // of the parameter in the sweep file (1-based)
 };
 
+// Parameters drawn together: `count` points over their ranges, uniform or
+// log-uniform, independently (random) or one per stratum of each
+// (latin_hypercube), from the sweep's own seed: the set of runs is itself
+// deterministic. Values are rounded to 6 significant digits.
+struct SweepSamples {
+  std::vector<std::string> paths;
+  std::vector<std::pair<double, double>> ranges;  // [lo, hi] per path
+  std::vector<std::vector<std::string>> rows;     // count rows of one value per path
+  int line = 0;
+};
+
 struct SweepPlan {
   std::filesystem::path file;                   // the sweep file
   std::string name;
   std::vector<std::filesystem::path> scenarios; // resolved against the sweep file's folder
   std::vector<int> scenario_lines;
   std::vector<std::uint64_t> seeds;             // replace each scenario's seed and trials
-  std::vector<SweepParameter> parameters;       // their product is swept
+  std::vector<SweepParameter> parameters;       // their product is swept ...
+  std::optional<SweepSamples> samples;          // ... with each sample row
+
   std::uint64_t content_hash = 0;               // FNV-1a of the file's bytes: a changed file is refused on resume
 };
 
 struct SweepRun {
   std::string id;                     // folder below DIR/runs: "<scenario stem>/p<combination>_s<seed>"
   std::size_t scenario = 0;           // index into SweepPlan::scenarios
-  std::size_t combination = 0;        // index into the product of the parameters' values
-  std::vector<std::string> overrides; // PATH=VALUE, one per parameter
+  std::size_t combination = 0;        // index into the product of the parameters' values and the sample rows
+  std::vector<std::string> overrides; // PATH=VALUE: one per parameter, then one per sampled path
   std::uint64_t seed = 0;
 };
 
@@ -36,6 +50,9 @@ struct SweepRun {
 // for a missing or malformed field, an empty list or grid, a grid with a
 // non-positive step or more than max_runs points.
 SweepPlan load_sweep(const std::filesystem::path& file, std::size_t max_runs);
+
+// Every swept path: the parameters', then the samples'.
+std::vector<std::string> swept_paths(const SweepPlan& plan);
 
 // Every run in a fixed order (scenario, combination, seed).
 // @throws config::LoadError when there are more than max_runs.
