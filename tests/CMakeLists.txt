@@ -214,8 +214,9 @@ nodsim_cli_test(viewpoint_without_laser 2
                 "viewpoint_without_laser.yaml:[0-9]+: field 'stack.viewpoint': expected a robot with its laser.*sensors.laser.enabled: false"
                 ARGS run ${fixtures}/viewpoint_without_laser.yaml --out ${CMAKE_BINARY_DIR}/cli_out/viewpoint_without_laser)
 # PCL's console is silenced: the Figure 5 run (the first trials of it, short) prints
-# no "RANSAC found no model", ICP or other PCL message on stderr or stdout.
-nodsim_cli_test(figure5_no_pcl_output 0 "paper_figure5_viewpoint.*trials 2"
+# no "RANSAC found no model", ICP or other PCL message on stderr or stdout;
+# it prints a progress line per trial (issue 14).
+nodsim_cli_test(figure5_no_pcl_output 0 "trial 1/2 \\(seed 1\\): passed in [0-9.]+ s; 0 failed so far, ETA [0-9]+ s.*trial 2/2 \\(seed 2\\).*paper_figure5_viewpoint.*trials 2"
                 ARGS run ${fixtures}/figure5_two_trials.yaml --out ${CMAKE_BINARY_DIR}/cli_out/figure5_no_pcl
                 FORBID "RANSAC|ICP|\\[pcl|pcl::")
 set_tests_properties(cli.figure5_no_pcl_output PROPERTIES LABELS "cli;viewpoint")

@@ -2,6 +2,7 @@
 // output file: trajectory, events, snapshots, summary.json and junit.xml.
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <iomanip>
 #include <iostream>
 
@@ -132,8 +133,20 @@ int run_command(const RunOptions& options) {
   } else if (!scenario.trials) {
     runs.push_back(run_once(scenario, std::nullopt, out_dir, options));
   } else {
+    // A line per trial: ten viewpoint trials take minutes, and CI logs and
+    // terminals alike should show they are moving.
+    const std::size_t n = scenario.trials->seeds.size();
+    double wall = 0.0;
+    std::size_t failed = 0;
     for (const std::uint64_t seed : scenario.trials->seeds) {
       runs.push_back(run_once(scenario, seed, out_dir / ("seed_" + std::to_string(seed)), options));
+      wall += runs.back().wall_s;
+      failed += runs.back().result.passed ? 0 : 1;
+      const double eta = wall / static_cast<double>(runs.size()) * static_cast<double>(n - runs.size());
+      char line[160];
+      std::snprintf(line, sizeof line, "  trial %zu/%zu (seed %llu): %s in %.1f s; %zu failed so far, ETA %.0f s\n", runs.size(), n,
+                    static_cast<unsigned long long>(seed), runs.back().result.passed ? "passed" : "failed", runs.back().wall_s, failed, eta);
+      std::cout << line << std::flush;
     }
   }
   return report(scenario, runs, options, out_dir);
