@@ -250,6 +250,21 @@ foreach(case resume_after_kill crashed_run_retried crash_without_retries same_re
                    ${CMAKE_BINARY_DIR}/test_out/sweep/${case} ${case})
   set_tests_properties(cli.sweep_${case} PROPERTIES LABELS "cli;sweep" TIMEOUT 300)
 endforeach()
+# The Slurm executor against a real single-node Slurm (munged, slurmctld,
+# slurmd from Debian's slurm-wlm), started and stopped by a fixture.
+set(slurm_dir ${CMAKE_BINARY_DIR}/test_out/slurm_cluster)
+add_test(NAME slurm.start COMMAND ${PROJECT_SOURCE_DIR}/scripts/slurm-local start ${slurm_dir})
+add_test(NAME slurm.stop COMMAND ${PROJECT_SOURCE_DIR}/scripts/slurm-local stop ${slurm_dir})
+set_tests_properties(slurm.start PROPERTIES FIXTURES_SETUP slurm_cluster LABELS "sweep;slurm")
+set_tests_properties(slurm.stop PROPERTIES FIXTURES_CLEANUP slurm_cluster LABELS "sweep;slurm")
+foreach(case slurm_same_as_local slurm_scancel_then_resume)
+  add_test(NAME cli.sweep_${case}
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/sweep/sweep_test.py $<TARGET_FILE:nodsim>
+                   ${CMAKE_BINARY_DIR}/test_out/sweep/${case} ${case})
+  # One at a time: both use the cluster's two CPUs.
+  set_tests_properties(cli.sweep_${case} PROPERTIES LABELS "cli;sweep;slurm" TIMEOUT 300 FIXTURES_REQUIRED slurm_cluster
+                       ENVIRONMENT "SLURM_CONF=${slurm_dir}/slurm.conf" RESOURCE_LOCK slurm_cluster)
+endforeach()
 
 add_test(NAME cli.demo_twice_same_hash
          COMMAND ${CMAKE_COMMAND} -DNODSIM=$<TARGET_FILE:nodsim> -DSCENARIO=${PROJECT_SOURCE_DIR}/scenarios/demo.yaml

@@ -45,6 +45,12 @@ int main(int argc, char** argv) {
   sweep_cmd->add_option("--max-runs", sweep.max_runs, "A sweep with more runs is refused (default 10000)")->check(CLI::PositiveNumber);
   sweep_cmd->add_flag("--force", sweep.force, "Run into an --out made by a different version of the sweep file");
   sweep_cmd->add_option("--package-path", sweep.package_path, "Folder searched for package:// URIs (repeatable)");
+  sweep_cmd->add_option("--executor", sweep.executor, "local (a process pool, default) or slurm (job arrays through sbatch)");
+  sweep_cmd->add_option("--partition", sweep.partition, "Slurm: the partition (default: the cluster's)");
+  sweep_cmd->add_option("--time", sweep.time_limit, "Slurm: each array task's time limit, as sbatch --time takes it");
+  sweep_cmd->add_option("--mem", sweep.memory, "Slurm: each array task's memory, as sbatch --mem takes it");
+  sweep_cmd->add_option("--chunk", sweep.chunk, "Slurm: runs per array task (default 10)")->check(CLI::Range(1, 100000));
+  sweep_cmd->add_option("--only-runs", sweep.only_runs, "Internal: an array task's runs (indices), run here")->group("");
 
   apps::RenderOptions render;
   auto* render_cmd = app.add_subcommand("render", "Render the state of a scenario at a sim time to a PNG (off-screen, no display needed)");

@@ -22,6 +22,8 @@
 #include "apps/package_roots.h"
 #include "apps/sweep_plan.h"
 #include "apps/sweep_results.h"
+#include "sweep_progress.h"
+#include "sweep_slurm.h"
 #include "config/load_error.h"
 #include "sim/scenario.h"
 
@@ -128,35 +130,6 @@ std::vector<std::string> run_args(const SweepPlan& plan, const SweepRun& run, co
   return a;
 }
 
-class Progress {
- public:
-  Progress(std::size_t total, std::size_t done) : total_(total), done_(done), resumed_(done), tty_(isatty(STDOUT_FILENO) != 0) {}
-  void finished(const std::string& outcome) {
-    ++done_;
-    failed_ += outcome == "failed" ? 1 : 0;
-    errors_ += outcome == "error" ? 1 : 0;
-    const double elapsed = std::chrono::duration<double>(Clock::now() - start_).count();
-    const double rate = elapsed > 0 ? static_cast<double>(done_ - resumed_) / elapsed : 0.0;
-    const double eta = rate > 0 ? static_cast<double>(total_ - done_) / rate : 0.0;
-    char line[160];
-    std::snprintf(line, sizeof line, "sweep: %zu/%zu done, %zu failed, %zu errors, %.2f runs/s, ETA %.0f s", done_, total_, failed_,
-                  errors_, rate, eta);
-    if (tty_) {
-      const int width = 30;
-      const int filled = static_cast<int>(width * static_cast<double>(done_) / static_cast<double>(std::max<std::size_t>(total_, 1)));
-      std::cout << "\r[" << std::string(filled, '#') << std::string(width - filled, ' ') << "] " << line << std::flush;
-      if (done_ == total_) std::cout << "\n";
-    } else {
-      std::cout << line << "\n" << std::flush;
-    }
-  }
-
- private:
-  std::size_t total_, done_, resumed_, failed_ = 0, errors_ = 0;
-  bool tty_;
-  Clock::time_point start_ = Clock::now();
-};
-
 struct Pool {
   const SweepPlan& plan;
   const std::vector<SweepRun>& runs;
@@ -167,13 +140,9 @@ struct Pool {
   Progress& progress;
 
   fs::path dir(std::size_t i) const { return out / "runs" / runs[i].id; }
+  bool worker = false;  // an array task's: the sweep that submitted it keeps the results
   void write_results() const {
-    std::vector<nlohmann::json> done;
-    for (const auto& r : records) {
-      if (!r.is_null()) done.push_back(r);
-    }
-    write_file(out / "results.csv", results_csv(plan, done));
-    write_file(out / "results.json", results_json(plan, done).dump(2) + "\n");
+    if (!worker) write_sweep_results(plan, out, records);
   }
   pid_t start(std::size_t i) const {
     fs::remove_all(dir(i));  // what a killed attempt left
@@ -212,49 +181,67 @@ struct Pool {
   }
 };
 
-bool same_inputs(const SweepPlan& plan, const SweepRun& run, const nlohmann::json& record) {
-  const nlohmann::json expected = run_inputs(plan, run);
-  for (const char* key : {"scenario", "seed", "overrides"}) {
-    if (record.value(key, nlohmann::json()) != expected[key]) return false;
+// --only-runs "3,4,9": an array task's share of the runs.
+std::vector<std::size_t> only_runs(const std::string& list, std::size_t count) {
+  std::vector<std::size_t> out;
+  std::size_t at = 0;
+  while (at < list.size()) {
+    const std::size_t end = std::min(list.find(',', at), list.size());
+    const std::string item = list.substr(at, end - at);
+    char* stop = nullptr;
+    const unsigned long long i = std::strtoull(item.c_str(), &stop, 10);
+    if (item.empty() || *stop != '\0' || i >= count) {
+      throw config::LoadError("--only-runs " + list, 0, "", "expected run indices below " + std::to_string(count) + ", got '" + item + "'");
+    }
+    out.push_back(static_cast<std::size_t>(i));
+    at = end + 1;
   }
-  return true;
+  return out;
+}
+
+std::size_t count_outcome(const std::vector<nlohmann::json>& records, const char* outcome) {
+  std::size_t n = 0;
+  for (const auto& r : records) n += r.is_object() && r["outcome"] == outcome ? 1 : 0;
+  return n;
 }
 
 }  // namespace
 
 int sweep_command(const SweepOptions& options, const std::string& nodsim_executable) {
+  if (options.executor != "local" && options.executor != "slurm") {
+    throw config::LoadError("--executor " + options.executor, 0, "", "expected local or slurm");
+  }
   const SweepPlan plan = load_sweep(options.sweep, options.max_runs);
   const std::vector<SweepRun> runs = expand_sweep(plan, options.max_runs);
-  validate_overrides(plan, options);
   const fs::path out(options.out_dir);
-  claim_out_dir(plan, out, options.force, runs.size());
-
-  std::vector<nlohmann::json> records(runs.size());
+  const bool worker = !options.only_runs.empty();
+  if (!worker) {  // an array task's sweep was checked by the one that submitted it
+    validate_overrides(plan, options);
+    claim_out_dir(plan, out, options.force, runs.size());
+  }
+  std::vector<nlohmann::json> records = load_run_records(plan, runs, out);
   std::vector<std::size_t> todo;
-  for (std::size_t i = 0; i < runs.size(); ++i) {
-    std::ifstream in(out / "runs" / runs[i].id / "run.json");
-    if (in) records[i] = nlohmann::json::parse(in, nullptr, false);
-    // An error is not a result: a resumed sweep tries the run again. A
-    // record of other inputs (a --force'd, changed sweep) is not this run's.
-    if (records[i].is_discarded() || (records[i].is_object() && (records[i].value("outcome", "") == "error" ||
-                                                                 !same_inputs(plan, runs[i], records[i])))) {
-      records[i] = nullptr;
-    }
+  for (const std::size_t i : worker ? only_runs(options.only_runs, runs.size()) : std::vector<std::size_t>{}) {
     if (records[i].is_null()) todo.push_back(i);
   }
-  std::cout << "nodsim: sweep " << plan.name << ": " << runs.size() << " runs, " << runs.size() - todo.size() << " already done, "
+  for (std::size_t i = 0; !worker && i < runs.size(); ++i) {
+    if (records[i].is_null()) todo.push_back(i);
+  }
+  const std::size_t done = runs.size() - todo.size();
+  std::cout << "nodsim: sweep " << plan.name << ": " << runs.size() << " runs, " << (worker ? todo.size() : done) << (worker ? " in this task" : " already done") << ", "
             << todo.size() << " to run\n"
             << std::flush;
-  Progress progress(runs.size(), runs.size() - todo.size());
-  Pool pool{plan, runs, options, out, nodsim_executable, records, progress};
-  pool.write_results();
-  pool.run_all(todo);
-  std::size_t failed = 0, errors = 0;
-  for (const auto& r : records) {
-    failed += r["outcome"] == "failed" ? 1 : 0;
-    errors += r["outcome"] == "error" ? 1 : 0;
+  Progress progress(worker ? todo.size() : runs.size(), worker ? 0 : done);
+  if (options.executor == "slurm" && !worker) {
+    run_on_slurm(plan, runs, options, out, nodsim_executable, todo, records, progress);
+  } else {
+    Pool pool{plan, runs, options, out, nodsim_executable, records, progress, worker};
+    pool.write_results();
+    pool.run_all(todo);
   }
-  std::cout << "nodsim: sweep " << plan.name << ": " << runs.size() - failed - errors << " passed, " << failed << " failed, " << errors
+  if (worker) return count_outcome(records, "error") > 0 ? kInternalError : kPassed;
+  const std::size_t failed = count_outcome(records, "failed"), errors = count_outcome(records, "error");
+  std::cout << "nodsim: sweep " << plan.name << ": " << count_outcome(records, "passed") << " passed, " << failed << " failed, " << errors
             << " errors; results in " << fs::weakly_canonical(out / "results.csv").string() << "\n";
   return errors > 0 ? kInternalError : kPassed;
 }

@@ -1,5 +1,7 @@
 #include "apps/sweep_results.h"
 
+#include "apps/output_files.h"
+
 #include <fstream>
 #include <sstream>
 #include <unistd.h>
@@ -109,6 +111,30 @@ nlohmann::json results_json(const SweepPlan& plan, const std::vector<nlohmann::j
   if (plan.samples) j["samples"] = {{"paths", plan.samples->paths}, {"rows", plan.samples->rows}};
   j["runs"] = records;
   return j;
+}
+
+void write_sweep_results(const SweepPlan& plan, const fs::path& out, const std::vector<nlohmann::json>& records) {
+  std::vector<nlohmann::json> done;
+  for (const auto& r : records) {
+    if (!r.is_null()) done.push_back(r);
+  }
+  write_file(out / "results.csv", results_csv(plan, done));
+  write_file(out / "results.json", results_json(plan, done).dump(2) + "\n");
+}
+
+std::vector<nlohmann::json> load_run_records(const SweepPlan& plan, const std::vector<SweepRun>& runs, const fs::path& out) {
+  std::vector<nlohmann::json> records(runs.size());
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    std::ifstream in(out / "runs" / runs[i].id / "run.json");
+    if (!in) continue;
+    nlohmann::json r = nlohmann::json::parse(in, nullptr, false);
+    if (r.is_discarded() || !r.is_object() || r.value("outcome", "") == "error") continue;
+    const nlohmann::json expected = run_inputs(plan, runs[i]);
+    bool same = true;
+    for (const char* key : {"scenario", "seed", "overrides"}) same = same && r.value(key, nlohmann::json()) == expected[key];
+    if (same) records[i] = std::move(r);
+  }
+  return records;
 }
 
 }  // namespace apps

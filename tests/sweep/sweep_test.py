@@ -5,7 +5,8 @@ file refused.
 
   sweep_test.py NODSIM OUT_DIR CASE
 CASE: resume_after_kill, crashed_run_retried, crash_without_retries,
-same_results_any_jobs, changed_sweep_refused.
+same_results_any_jobs, changed_sweep_refused; slurm_same_as_local,
+slurm_scancel_then_resume (these need SLURM_CONF: scripts/slurm-local).
 """
 import csv
 import json
@@ -149,6 +150,42 @@ def changed_sweep_refused(nodsim, out):
     expect(r.returncode == 2 and "the sweep file changed" in r.stderr and "--force" in r.stderr, f"exit {r.returncode}: {r.stderr}")
     r = sweep(nodsim, out, "--force", sweep_file=changed)
     expect(r.returncode == 0 and "4 runs, 4 already done" in r.stdout, r.stdout + r.stderr)
+
+
+def hashes(out):
+    return {k: v["state_hash"] for k, v in records(out).items()}
+
+
+def local_reference(nodsim, out):
+    ref = out.parent / (out.name + "_local")
+    shutil.rmtree(ref, ignore_errors=True)
+    expect(sweep(nodsim, ref, "-j", "2").returncode == 0, "the local reference sweep failed")
+    return hashes(ref)
+
+
+def slurm_same_as_local(nodsim, out):
+    r = sweep(nodsim, out, "--executor", "slurm", "--chunk", "3")
+    expect(r.returncode == 0, f"exit {r.returncode}: {r.stdout}{r.stderr}")
+    expect("submitted job array" in r.stdout and "(3 tasks)" in r.stdout, r.stdout)
+    expect(len(rows(out)) == RUNS, f"{len(rows(out))} rows")
+    expect(hashes(out) == local_reference(nodsim, out), "Slurm and local runs differ")
+
+
+def slurm_scancel_then_resume(nodsim, out):
+    args = [nodsim, "sweep", str(SHORT), "--out", str(out), "--executor", "slurm", "--chunk", "2", "--retries", "0"]
+    p = subprocess.Popen(args, cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    wait_for(lambda: len(records(out)) >= 1, 120, "a first run on Slurm")
+    job = (out / "slurm" / "active_job").read_text().strip()
+    subprocess.run(["scancel", job], check=True)
+    text, _ = p.communicate(timeout=120)
+    done = len(records(out))
+    expect(p.returncode == 3 and done < RUNS, f"after scancel: exit {p.returncode}, {done} runs done: {text}")
+    expect(f"{RUNS - done} errors" in text, text)
+    r = subprocess.run(args, cwd=ROOT, capture_output=True, text=True)
+    expect(r.returncode == 0 and f"{done} already done, {RUNS - done} to run" in r.stdout, r.stdout + r.stderr)
+    ids = [row["id"] for row in rows(out)]
+    expect(len(ids) == RUNS and len(set(ids)) == RUNS, f"{len(ids)} rows, {len(set(ids))} distinct")
+    expect(hashes(out) == local_reference(nodsim, out), "the resumed Slurm sweep differs from a local one")
 
 
 def main():

@@ -45,6 +45,12 @@ struct SweepOptions {
   std::size_t max_runs = 10000;  // a larger sweep is refused
   bool force = false;         // run into a DIR made by a different sweep file
   std::vector<std::string> package_path;
+  std::string executor = "local";  // local: a process pool; slurm: job arrays (sbatch --array)
+  std::string partition;      // Slurm: the partition (empty: the cluster's default)
+  std::string time_limit;     // Slurm: each array task's time limit (sbatch --time; empty: the partition's)
+  std::string memory;         // Slurm: each array task's memory (sbatch --mem; empty: the partition's)
+  int chunk = 0;              // Slurm: runs per array task (0: about 4 tasks a CPU... see docs/sweeps.md)
+  std::string only_runs;      // internal: an array task's runs (indices, comma-separated), run here with -j 1
 };
 int sweep_command(const SweepOptions& options, const std::string& nodsim_executable);
 

@@ -24,4 +24,14 @@ nlohmann::json run_record(const SweepPlan& plan, const SweepRun& run, int exit_c
 std::string results_csv(const SweepPlan& plan, const std::vector<nlohmann::json>& records);
 nlohmann::json results_json(const SweepPlan& plan, const std::vector<nlohmann::json>& records);
 
+// results.csv and results.json in `out` from the records that are not null.
+void write_sweep_results(const SweepPlan& plan, const std::filesystem::path& out, const std::vector<nlohmann::json>& records);
+
+// Each run's run.json below out/runs, by run index; null where the run is
+// still to do: no record, an unreadable one, an error (not a result: a
+// resumed sweep tries again) or one of other inputs (a --force'd, changed
+// sweep's).
+std::vector<nlohmann::json> load_run_records(const SweepPlan& plan, const std::vector<SweepRun>& runs,
+                                             const std::filesystem::path& out);
+
 }  // namespace apps
