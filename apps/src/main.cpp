@@ -43,6 +43,7 @@ int main(int argc, char** argv) {
   sweep_cmd->add_option("-j,--jobs", sweep.jobs, "Runs at once (default: the number of cores)")->check(CLI::Range(1, 1024));
   sweep_cmd->add_option("--retries", sweep.retries, "Times a run that crashes or exits 3 runs again (default 1)")->check(CLI::Range(0, 100));
   sweep_cmd->add_option("--max-runs", sweep.max_runs, "A sweep with more runs is refused (default 10000)")->check(CLI::PositiveNumber);
+  sweep_cmd->add_flag("--dry-run", sweep.dry_run, "Check the sweep file and list its runs; run nothing, write nothing");
   sweep_cmd->add_flag("--force", sweep.force, "Run into an --out made by a different version of the sweep file");
   sweep_cmd->add_option("--package-path", sweep.package_path, "Folder searched for package:// URIs (repeatable)");
   sweep_cmd->add_option("--executor", sweep.executor, "local (a process pool, default) or slurm (job arrays through sbatch)");

@@ -215,6 +215,16 @@ int sweep_command(const SweepOptions& options, const std::string& nodsim_executa
   const std::vector<SweepRun> runs = expand_sweep(plan, options.max_runs);
   const fs::path out(options.out_dir);
   const bool worker = !options.only_runs.empty();
+  if (options.dry_run) {
+    validate_overrides(plan, options);
+    for (const SweepRun& r : runs) {
+      std::cout << r.id << " seed=" << r.seed;
+      for (const auto& o : r.overrides) std::cout << " " << o;
+      std::cout << "\n";
+    }
+    std::cout << "nodsim: sweep " << plan.name << ": " << runs.size() << " runs (dry run: nothing run)\n";
+    return kPassed;
+  }
   if (!worker) {  // an array task's sweep was checked by the one that submitted it
     validate_overrides(plan, options);
     claim_out_dir(plan, out, options.force, runs.size());

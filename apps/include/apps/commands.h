@@ -50,6 +50,7 @@ struct SweepOptions {
   std::string time_limit;     // Slurm: each array task's time limit (sbatch --time; empty: the partition's)
   std::string memory;         // Slurm: each array task's memory (sbatch --mem; empty: the partition's)
   int chunk = 0;              // Slurm: runs per array task (0: about 4 tasks a CPU... see docs/sweeps.md)
+  bool dry_run = false;       // check the sweep and list its runs, run nothing
   std::string only_runs;      // internal: an array task's runs (indices, comma-separated), run here with -j 1
 };
 int sweep_command(const SweepOptions& options, const std::string& nodsim_executable);
