@@ -8,7 +8,9 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cerrno>
 #include <csignal>
+#include <cstring>
 #include <cstdio>
 #include <fcntl.h>
 #include <fstream>
@@ -103,6 +105,7 @@ pid_t spawn(const std::string& exe, const std::vector<std::string>& args, const 
   argv.push_back(nullptr);
   const pid_t parent = getpid();
   const pid_t pid = fork();
+  if (pid < 0) throw std::runtime_error("cannot start a run: fork failed (" + std::string(std::strerror(errno)) + ")");
   if (pid != 0) return pid;
   prctl(PR_SET_PDEATHSIG, SIGKILL);
   if (getppid() != parent) _exit(127);
