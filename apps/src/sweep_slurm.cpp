@@ -107,12 +107,11 @@ void run_on_slurm(const SweepPlan& plan, const std::vector<SweepRun>& runs, cons
                   Progress& progress) {
   const fs::path slurm_dir = out / "slurm";
   fs::create_directories(slurm_dir);
-  int round = 0;
+  int round = 0;  // numbered after an earlier start's, whose scripts and logs stay
+  while (fs::exists(slurm_dir / ("round_" + std::to_string(round) + ".sh"))) ++round;
   if (std::ifstream in(slurm_dir / "active_job"); in) {
     std::string job;
     std::getline(in, job);
-    for (; fs::exists(slurm_dir / ("round_" + std::to_string(round) + ".sh")); ++round) {
-    }
     if (!job.empty() && job_alive(job)) {
       // A killed sweep's array still runs: its runs are not to start twice.
       std::cout << "nodsim: sweep " << plan.name << ": waiting for job array " << job << " of an earlier start\n" << std::flush;
