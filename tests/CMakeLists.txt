@@ -263,7 +263,7 @@ add_test(NAME slurm.start COMMAND ${PROJECT_SOURCE_DIR}/scripts/slurm-local star
 add_test(NAME slurm.stop COMMAND ${PROJECT_SOURCE_DIR}/scripts/slurm-local stop ${slurm_dir})
 set_tests_properties(slurm.start PROPERTIES FIXTURES_SETUP slurm_cluster LABELS "sweep;slurm")
 set_tests_properties(slurm.stop PROPERTIES FIXTURES_CLEANUP slurm_cluster LABELS "sweep;slurm")
-foreach(case slurm_same_as_local slurm_scancel_then_resume)
+foreach(case slurm_same_as_local slurm_scancel_then_resume slurm_settings_from_the_file)
   add_test(NAME cli.sweep_${case}
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/sweep/sweep_test.py $<TARGET_FILE:nodsim>
                    ${CMAKE_BINARY_DIR}/test_out/sweep/${case} ${case})

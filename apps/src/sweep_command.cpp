@@ -246,7 +246,12 @@ int sweep_command(const SweepOptions& options, const std::string& nodsim_executa
             << std::flush;
   Progress progress(worker ? todo.size() : runs.size(), worker ? 0 : done);
   if (options.executor == "slurm" && !worker) {
-    run_on_slurm(plan, runs, options, out, nodsim_executable, todo, records, progress);
+    SweepOptions slurm = options;  // the sweep file's settings where no flag gives one
+    if (slurm.partition.empty()) slurm.partition = plan.slurm.partition;
+    if (slurm.time_limit.empty()) slurm.time_limit = plan.slurm.time_limit;
+    if (slurm.memory.empty()) slurm.memory = plan.slurm.memory;
+    if (slurm.chunk == 0) slurm.chunk = plan.slurm.chunk;
+    run_on_slurm(plan, runs, slurm, out, nodsim_executable, todo, records, progress);
   } else {
     Pool pool{plan, runs, options, out, nodsim_executable, records, progress, worker};
     pool.write_results();

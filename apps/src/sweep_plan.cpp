@@ -146,7 +146,7 @@ std::vector<std::string> swept_paths(const SweepPlan& plan) {
 
 SweepPlan load_sweep(const fs::path& file, std::size_t max_runs) {
   const config::YamlNode root = config::YamlNode::load_file(file);
-  root.allow_only({"name", "scenarios", "seeds", "parameters", "samples"});
+  root.allow_only({"name", "scenarios", "seeds", "parameters", "samples", "slurm"});
   SweepPlan plan;
   plan.file = file;
   plan.name = root.string_or("name", file.stem().string());
@@ -173,6 +173,13 @@ SweepPlan load_sweep(const fs::path& file, std::size_t max_runs) {
     for (std::size_t i = 0; i < params->size(); ++i) plan.parameters.push_back(load_parameter(params->at(i), max_runs));
   }
   if (const auto samples = root.optional("samples")) plan.samples = load_samples(*samples, max_runs);
+  if (const auto slurm = root.optional("slurm")) {
+    slurm->allow_only({"partition", "time", "mem", "chunk"});
+    plan.slurm.partition = slurm->string_or("partition", "");
+    plan.slurm.time_limit = slurm->string_or("time", "");
+    plan.slurm.memory = slurm->string_or("mem", "");
+    if (const auto c = slurm->optional("chunk")) plan.slurm.chunk = static_cast<int>(c->integer(1, 100000));
+  }
   std::ifstream in(file, std::ios::binary);
   plan.content_hash = fnv1a(std::string(std::istreambuf_iterator<char>(in), {}));
   return plan;

@@ -78,6 +78,17 @@ TEST(SweepPlan, ALatinHypercubeHasOnePointPerStratumOfEachRangeAndTheSameOnesFor
   EXPECT_EQ(runs[3].overrides, (std::vector<std::string>{"u=" + p.samples->rows[3][0], "v=" + p.samples->rows[3][1]}));
 }
 
+TEST(SweepPlan, TheSlurmSettingsOfTheFile) {
+  const SweepPlan p = load_sweep(write_sweep("slurm.yaml", "scenarios: [a.yaml]\nseeds: [1]\n"
+                                                           "slurm: {partition: batch, time: '00:10:00', mem: 2G, chunk: 4}\n"),
+                                 100);
+  EXPECT_EQ(p.slurm.partition, "batch");
+  EXPECT_EQ(p.slurm.time_limit, "00:10:00");
+  EXPECT_EQ(p.slurm.memory, "2G");
+  EXPECT_EQ(p.slurm.chunk, 4);
+  EXPECT_THROW(load_sweep(write_sweep("slurm_bad.yaml", "scenarios: [a.yaml]\nseeds: [1]\nslurm: {queue: x}\n"), 100), config::LoadError);
+}
+
 TEST(SweepPlan, ALogRangeMustLieAboveZero) {
   EXPECT_THROW(load_sweep(write_sweep("log0.yaml", "scenarios: [a.yaml]\nseeds: [1]\nsamples: {count: 3, seed: 1, parameters: "
                                                    "[{path: v, range: [0, 1], log: true}]}\n"),

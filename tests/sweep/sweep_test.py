@@ -6,7 +6,7 @@ file refused.
   sweep_test.py NODSIM OUT_DIR CASE
 CASE: resume_after_kill, crashed_run_retried, crash_without_retries,
 same_results_any_jobs, changed_sweep_refused; slurm_same_as_local,
-slurm_scancel_then_resume (these need SLURM_CONF: scripts/slurm-local).
+slurm_scancel_then_resume, slurm_settings_from_the_file (these need SLURM_CONF: scripts/slurm-local).
 """
 import csv
 import json
@@ -186,6 +186,17 @@ def slurm_scancel_then_resume(nodsim, out):
     ids = [row["id"] for row in rows(out)]
     expect(len(ids) == RUNS and len(set(ids)) == RUNS, f"{len(ids)} rows, {len(set(ids))} distinct")
     expect(hashes(out) == local_reference(nodsim, out), "the resumed Slurm sweep differs from a local one")
+
+
+def slurm_settings_from_the_file(nodsim, out):
+    f = out.parent / (out.name + "_sweep.yaml")
+    f.write_text(SHORT.read_text().replace("../../../scenarios/", str(ROOT / "scenarios") + "/") + "slurm: {chunk: 4}\n")
+    r = sweep(nodsim, out, "--executor", "slurm", sweep_file=f)
+    expect(r.returncode == 0 and "(2 tasks)" in r.stdout, "the file's chunk of 4: " + r.stdout + r.stderr)
+    other = out.parent / (out.name + "_flag")
+    shutil.rmtree(other, ignore_errors=True)
+    r = sweep(nodsim, other, "--executor", "slurm", "--chunk", "8", sweep_file=f)
+    expect(r.returncode == 0 and "(1 tasks)" in r.stdout, "--chunk 8 over the file's 4: " + r.stdout + r.stderr)
 
 
 def main():

@@ -26,6 +26,12 @@ struct SweepSamples {
   int line = 0;
 };
 
+// The Slurm executor's settings a sweep file may hold (flags win).
+struct SweepSlurm {
+  std::string partition, time_limit, memory;
+  int chunk = 0;
+};
+
 struct SweepPlan {
   std::filesystem::path file;                   // the sweep file
   std::string name;
@@ -34,6 +40,7 @@ struct SweepPlan {
   std::vector<std::uint64_t> seeds;             // replace each scenario's seed and trials
   std::vector<SweepParameter> parameters;       // their product is swept ...
   std::optional<SweepSamples> samples;          // ... with each sample row
+  SweepSlurm slurm;
 
   std::uint64_t content_hash = 0;               // FNV-1a of the file's bytes: a changed file is refused on resume
 };
