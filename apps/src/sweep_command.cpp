@@ -7,6 +7,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cerrno>
 #include <csignal>
@@ -208,6 +209,27 @@ std::size_t count_outcome(const std::vector<nlohmann::json>& records, const char
   return n;
 }
 
+// Over the seeds, per scenario and combination: what a sweep over seeds
+// is for (Table 3's success rate), before anyone opens results.csv.
+void print_success_rates(const SweepPlan& plan, const std::vector<SweepRun>& runs, const std::vector<nlohmann::json>& records) {
+  if (plan.seeds.size() < 2) return;
+  std::map<std::pair<std::size_t, std::size_t>, std::pair<int, int>> rate;  // (scenario, combination) -> (passed, finished)
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    if (!records[i].is_object()) continue;
+    auto& [passed, finished] = rate[{runs[i].scenario, runs[i].combination}];
+    passed += records[i]["outcome"] == "passed" ? 1 : 0;
+    ++finished;
+  }
+  for (const auto& [key, value] : rate) {
+    const SweepRun& first = *std::find_if(runs.begin(), runs.end(), [&key = key](const SweepRun& r) {
+      return r.scenario == key.first && r.combination == key.second;
+    });
+    std::string overrides;
+    for (const auto& o : first.overrides) overrides += " " + o;
+    std::cout << "  " << plan.scenarios[key.first].stem().string() << overrides << ": " << value.first << "/" << value.second << " passed\n";
+  }
+}
+
 }  // namespace
 
 int sweep_command(const SweepOptions& options, const std::string& nodsim_executable) {
@@ -258,6 +280,7 @@ int sweep_command(const SweepOptions& options, const std::string& nodsim_executa
     pool.run_all(todo);
   }
   if (worker) return count_outcome(records, "error") > 0 ? kInternalError : kPassed;
+  print_success_rates(plan, runs, records);
   const std::size_t failed = count_outcome(records, "failed"), errors = count_outcome(records, "error");
   std::cout << "nodsim: sweep " << plan.name << ": " << count_outcome(records, "passed") << " passed, " << failed << " failed, " << errors
             << " errors; results in " << fs::weakly_canonical(out / "results.csv").string() << "\n";
