@@ -122,18 +122,21 @@ void write_sweep_results(const SweepPlan& plan, const fs::path& out, const std::
   write_file(out / "results.json", results_json(plan, done).dump(2) + "\n");
 }
 
+nlohmann::json load_run_record(const SweepPlan& plan, const SweepRun& run, const fs::path& out) {
+  std::ifstream in(out / "runs" / run.id / "run.json");
+  if (!in) return nullptr;
+  nlohmann::json r = nlohmann::json::parse(in, nullptr, false);
+  if (r.is_discarded() || !r.is_object() || r.value("outcome", "") == "error") return nullptr;
+  const nlohmann::json expected = run_inputs(plan, run);
+  for (const char* key : {"scenario", "seed", "overrides"}) {
+    if (r.value(key, nlohmann::json()) != expected[key]) return nullptr;
+  }
+  return r;
+}
+
 std::vector<nlohmann::json> load_run_records(const SweepPlan& plan, const std::vector<SweepRun>& runs, const fs::path& out) {
   std::vector<nlohmann::json> records(runs.size());
-  for (std::size_t i = 0; i < runs.size(); ++i) {
-    std::ifstream in(out / "runs" / runs[i].id / "run.json");
-    if (!in) continue;
-    nlohmann::json r = nlohmann::json::parse(in, nullptr, false);
-    if (r.is_discarded() || !r.is_object() || r.value("outcome", "") == "error") continue;
-    const nlohmann::json expected = run_inputs(plan, runs[i]);
-    bool same = true;
-    for (const char* key : {"scenario", "seed", "overrides"}) same = same && r.value(key, nlohmann::json()) == expected[key];
-    if (same) records[i] = std::move(r);
-  }
+  for (std::size_t i = 0; i < runs.size(); ++i) records[i] = load_run_record(plan, runs[i], out);
   return records;
 }
 

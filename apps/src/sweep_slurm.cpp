@@ -86,11 +86,11 @@ void follow(const SweepPlan& plan, const std::vector<SweepRun>& runs, const fs::
             const std::vector<std::size_t>& mine, std::vector<nlohmann::json>& records, Progress& progress) {
   for (bool alive = true; alive;) {
     alive = job_alive(job);
-    const std::vector<nlohmann::json> now = load_run_records(plan, runs, out);
     bool changed = false;
     for (const std::size_t i : mine) {
-      if (records[i].is_null() && !now[i].is_null()) {
-        records[i] = now[i];
+      if (!records[i].is_null()) continue;
+      if (nlohmann::json r = load_run_record(plan, runs[i], out); !r.is_null()) {
+        records[i] = std::move(r);
         progress.finished(records[i]["outcome"].get<std::string>());
         changed = true;
       }
@@ -143,12 +143,8 @@ void run_on_slurm(const SweepPlan& plan, const std::vector<SweepRun>& runs, cons
     std::ifstream in(out / "runs" / runs[i].id / "run.json");
     nlohmann::json r = in ? nlohmann::json::parse(in, nullptr, false) : nlohmann::json();
     if (!r.is_object()) {
-      r = run_inputs(plan, runs[i]);
-      r["outcome"] = "error";
-      r["attempts"] = options.retries + 1;
-      r["failures"] = nlohmann::json::array();
-      r["exit_code"] = r["signal"] = r["state_hash"] = r["sim_time_s"] = nullptr;
-      r["wall_time_s"] = 0.0;
+      r = run_record(plan, runs[i], -1, 0, options.retries + 1, 0.0, out / "runs" / runs[i].id);
+      r["exit_code"] = nullptr;
       r["error"] = "no result after " + std::to_string(options.retries + 1) + " Slurm submissions (task logs in " + slurm_dir.string() + ")";
     }
     records[i] = r;
