@@ -255,13 +255,13 @@ int sweep_command(const SweepOptions& options, const std::string& nodsim_executa
     claim_out_dir(plan, out, options.force, runs.size());
   }
   std::vector<nlohmann::json> records = load_run_records(plan, runs, out);
-  std::vector<std::size_t> todo;
-  for (const std::size_t i : worker ? only_runs(options.only_runs, runs.size()) : std::vector<std::size_t>{}) {
-    if (records[i].is_null()) todo.push_back(i);
+  std::vector<std::size_t> mine;  // an array task's share, or every run
+  if (worker) {
+    mine = only_runs(options.only_runs, runs.size());
+  } else {
+    for (std::size_t i = 0; i < runs.size(); ++i) mine.push_back(i);
   }
-  for (std::size_t i = 0; !worker && i < runs.size(); ++i) {
-    if (records[i].is_null()) todo.push_back(i);
-  }
+  const std::vector<std::size_t> todo = still_to_do(mine, records);
   const std::size_t done = runs.size() - todo.size();
   std::cout << "nodsim: sweep " << plan.name << ": " << runs.size() << " runs, " << (worker ? todo.size() : done) << (worker ? " in this task" : " already done") << ", "
             << todo.size() << " to run\n"

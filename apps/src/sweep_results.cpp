@@ -122,6 +122,14 @@ void write_sweep_results(const SweepPlan& plan, const fs::path& out, const std::
   write_file(out / "results.json", results_json(plan, done).dump(2) + "\n");
 }
 
+std::vector<std::size_t> still_to_do(const std::vector<std::size_t>& runs, const std::vector<nlohmann::json>& records) {
+  std::vector<std::size_t> out;
+  for (const std::size_t i : runs) {
+    if (records[i].is_null()) out.push_back(i);
+  }
+  return out;
+}
+
 nlohmann::json load_run_record(const SweepPlan& plan, const SweepRun& run, const fs::path& out) {
   std::ifstream in(out / "runs" / run.id / "run.json");
   if (!in) return nullptr;

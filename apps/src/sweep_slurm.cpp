@@ -116,11 +116,7 @@ void run_on_slurm(const SweepPlan& plan, const std::vector<SweepRun>& runs, cons
       // A killed sweep's array still runs: its runs are not to start twice.
       std::cout << "nodsim: sweep " << plan.name << ": waiting for job array " << job << " of an earlier start\n" << std::flush;
       follow(plan, runs, out, job, todo, records, progress);
-      std::vector<std::size_t> left;
-      for (const std::size_t i : todo) {
-        if (records[i].is_null()) left.push_back(i);
-      }
-      todo = left;
+      todo = still_to_do(todo, records);
     }
   }
   const std::size_t chunk = static_cast<std::size_t>(options.chunk > 0 ? options.chunk : 10);
@@ -131,11 +127,7 @@ void run_on_slurm(const SweepPlan& plan, const std::vector<SweepRun>& runs, cons
     }
     const std::string job = submit(plan, options, slurm_dir, round, chunks, nodsim_executable);
     follow(plan, runs, out, job, todo, records, progress);
-    std::vector<std::size_t> left;
-    for (const std::size_t i : todo) {
-      if (records[i].is_null()) left.push_back(i);
-    }
-    todo = left;
+    todo = still_to_do(todo, records);
   }
   // What no submission finished is an error of the sweep's, recorded as
   // such (the task's own run.json when it wrote one).

@@ -314,4 +314,9 @@ Eigen::Isometry3d YamlNode::pose() const {
   return pose;
 }
 
+bool field_within(const std::string& field, const std::string& path) {
+  const auto starts = [&field](const std::string& prefix) { return field.compare(0, prefix.size(), prefix) == 0; };
+  return field == path || starts(path + ".") || starts(path + "[");
+}
+
 }  // namespace config

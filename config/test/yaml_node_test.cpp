@@ -89,4 +89,12 @@ TEST(YamlNode, RejectsTrailingGarbageAndIntegersThatAreNot) {
 }
 
 }  // namespace
+TEST(FieldWithin, ThePathItselfAndWhatLiesInsideItNotANameThatMerelyStartsLikeIt) {
+  EXPECT_TRUE(config::field_within("stack.viewpoint", "stack.viewpoint"));
+  EXPECT_TRUE(config::field_within("stack.viewpoint.tracker.trim", "stack.viewpoint"));
+  EXPECT_TRUE(config::field_within("bodies[3].shapes[0]", "bodies[3]"));
+  EXPECT_FALSE(config::field_within("stack.viewpoints", "stack.viewpoint"));
+  EXPECT_FALSE(config::field_within("stack", "stack.viewpoint"));
+}
+
 }  // namespace config

@@ -31,6 +31,9 @@ void write_sweep_results(const SweepPlan& plan, const std::filesystem::path& out
 // still to do: no record, an unreadable one, an error (not a result: a
 // resumed sweep tries again) or one of other inputs (a --force'd, changed
 // sweep's).
+// Of `runs` (indices), those whose record is still null, in order.
+std::vector<std::size_t> still_to_do(const std::vector<std::size_t>& runs, const std::vector<nlohmann::json>& records);
+
 nlohmann::json load_run_record(const SweepPlan& plan, const SweepRun& run, const std::filesystem::path& out);
 std::vector<nlohmann::json> load_run_records(const SweepPlan& plan, const std::vector<SweepRun>& runs,
                                              const std::filesystem::path& out);

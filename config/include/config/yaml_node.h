@@ -86,4 +86,9 @@ class YamlNode {
   bool has_lines_ = true;  // false for values that come from no file
 };
 
+// Whether a field path names `path` or a field inside it ("a.b" is within
+// "a", "a[2].c" within "a[2]"; "ab" is not within "a"): an error about what
+// set_path wrote, rather than about a section above it.
+bool field_within(const std::string& field, const std::string& path);
+
 }  // namespace config

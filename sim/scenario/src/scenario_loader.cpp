@@ -296,11 +296,7 @@ std::vector<WorldOverride> world_overrides(const std::vector<ScenarioOverride>& 
 // Whether a load error is about what an override wrote: the field it
 // replaced or the first one it added (an unknown key, say), or inside it.
 // Not an error about a section above it (a stack the robot lacks sensors for).
-bool concerns(const config::LoadError& e, const ScenarioOverride& o) {
-  const std::string& f = e.field();
-  const auto starts = [](const std::string& s, const std::string& prefix) { return s.compare(0, prefix.size(), prefix) == 0; };
-  return f == o.written || starts(f, o.written + ".") || starts(f, o.written + "[");
-}
+bool concerns(const config::LoadError& e, const ScenarioOverride& o) { return config::field_within(e.field(), o.written); }
 
 // The sections load in this order, so that a file with several errors
 // always reports the same one first.

@@ -2,6 +2,7 @@
 #include <set>
 
 #include "config/load_error.h"
+#include "config/yaml_node.h"
 #include "sim/world_model.h"
 
 namespace fs = std::filesystem;
@@ -199,10 +200,8 @@ WorldModel load_world(const fs::path& file, const PackageResolver& resolver, con
     return load_world_tree(root, file, resolver);
   } catch (const config::LoadError& e) {
     // The last override of a field is the one in force.
-    const auto starts = [](const std::string& s, const std::string& p) { return s.compare(0, p.size(), p) == 0; };
     for (auto it = written.rbegin(); it != written.rend(); ++it) {
-      const std::string& w = it->first;
-      if (e.field() == w || starts(e.field(), w + ".") || starts(e.field(), w + "[")) {
+      if (config::field_within(e.field(), it->first)) {
         throw config::LoadError(it->second->origin, 0, "world." + e.field(), e.message() + " (world " + file.string() + ")");
       }
     }
