@@ -135,42 +135,69 @@ void write_png(const std::filesystem::path& file, const Image& img) {
   std::filesystem::rename(tmp, file);
 }
 
-}  // namespace
+struct Footprint {
+  std::string body;
+  double top_z;
+  std::vector<Eigen::Vector2d> hull;  // world (m)
+  Rgb colour;
+  std::array<double, 3> rgb;  // shaded, 0..1
+};
 
-void write_plan_view_png(const std::filesystem::path& file, const sim::World& world,
-                         const std::vector<sim::TrajectorySample>& trajectory, int pixels_per_metre) {
-  struct Footprint {
-    double top_z;
-    std::vector<Eigen::Vector2d> hull;
-    Rgb colour;
-  };
+// Every shape's footprint, lowest first (taller ones drawn over them).
+std::vector<Footprint> footprints(const sim::World& world) {
   std::vector<Footprint> prints;
-  double min_x = 1e18, max_x = -1e18, min_y = 1e18, max_y = -1e18;
   for (const auto& g : world.shapes()) {
-    const auto points = outline_points(g);
-    Footprint f{-1e18, {}, {}};
+    Footprint f{g.body, -1e18, {}, {}, {}};
     std::vector<Eigen::Vector2d> xy;
-    for (const auto& p : points) {
+    for (const auto& p : outline_points(g)) {
       f.top_z = std::max(f.top_z, p.z());
       xy.emplace_back(p.x(), p.y());
-      min_x = std::min(min_x, p.x()), max_x = std::max(max_x, p.x()), min_y = std::min(min_y, p.y()), max_y = std::max(max_y, p.y());
     }
     f.hull = hull(xy);
     // Brighter the taller: floors dark, table tops mid, walls bright.
     const double shade = 0.45 + 0.55 * std::clamp((f.top_z + 1.0) / 2.5, 0.0, 1.0);
-    for (int i = 0; i < 3; ++i) {
-      f.colour[static_cast<std::size_t>(i)] = static_cast<std::uint8_t>(std::lround(255.0 * std::clamp(g.material->rgba[static_cast<std::size_t>(i)] * shade, 0.0, 1.0)));
+    for (std::size_t i = 0; i < 3; ++i) {
+      f.rgb[i] = std::clamp(g.material->rgba[i] * shade, 0.0, 1.0);
+      f.colour[i] = static_cast<std::uint8_t>(std::lround(255.0 * f.rgb[i]));
     }
     prints.push_back(std::move(f));
   }
   if (prints.empty()) throw std::runtime_error("plan view: the world has no shapes");
+  std::stable_sort(prints.begin(), prints.end(), [](const auto& a, const auto& b) { return a.top_z < b.top_z; });
+  return prints;
+}
+
+}  // namespace
+
+nlohmann::json plan_view_json(const sim::World& world, const render::Bounds& focus) {
+  nlohmann::json j;
+  j["focus_m"] = {{focus.min.x(), focus.min.y()}, {focus.max.x(), focus.max.y()}};
+  j["footprints"] = nlohmann::json::array();
+  for (const auto& f : footprints(world)) {
+    nlohmann::json hull_m = nlohmann::json::array();
+    for (const auto& p : f.hull) hull_m.push_back({p.x(), p.y()});
+    j["footprints"].push_back({{"body", f.body}, {"top_z_m", f.top_z}, {"rgb", f.rgb}, {"hull_m", hull_m}});
+  }
+  return j;
+}
+
+void write_plan_view_png(const std::filesystem::path& file, const sim::World& world,
+                         const std::vector<sim::TrajectorySample>& trajectory, const render::Bounds* focus, int pixels_per_metre) {
+  std::vector<Footprint> prints = footprints(world);
+  double min_x = 1e18, max_x = -1e18, min_y = 1e18, max_y = -1e18;
+  if (focus != nullptr) {
+    min_x = focus->min.x(), max_x = focus->max.x(), min_y = focus->min.y(), max_y = focus->max.y();
+  } else {
+    for (const auto& f : prints) {
+      for (const auto& p : f.hull) min_x = std::min(min_x, p.x()), max_x = std::max(max_x, p.x()), min_y = std::min(min_y, p.y()), max_y = std::max(max_y, p.y());
+    }
+  }
   const double ppm = pixels_per_metre;
   Image img;
   img.width = std::clamp(static_cast<int>(std::ceil((max_x - min_x) * ppm)), 1, 4096);
   img.height = std::clamp(static_cast<int>(std::ceil((max_y - min_y) * ppm)), 1, 4096);
   img.rgb.assign(static_cast<std::size_t>(3 * img.width * img.height), 30);
   const Frame frame{min_x, max_y, ppm};
-  std::stable_sort(prints.begin(), prints.end(), [](const auto& a, const auto& b) { return a.top_z < b.top_z; });
   for (auto& f : prints) {
     for (auto& p : f.hull) p = frame.to_pixel(p);
     fill_convex(&img, f.hull, f.colour);

@@ -10,6 +10,7 @@
 #include "apps/stack_attachment.h"
 #include "apps/stack_overlays.h"
 #include "config/load_error.h"
+#include "apps/framing.h"
 #include "render/camera.h"
 #include "render/png_io.h"
 #include "render/renderer.h"
@@ -39,8 +40,9 @@ int render_command(const RenderOptions& options) {
   const sim::RunResult& result = runner.run();
 
   render::CameraSpec camera;
+  const render::Bounds focus = run_focus(scenario, runner.world(), result.trajectory, nullptr);
   try {
-    camera = render::resolve_camera(options.camera, runner.world(), scenario.sensors.stereo);
+    camera = render::resolve_camera(options.camera, runner.world(), scenario.sensors.stereo, &focus);
   } catch (const std::invalid_argument& e) {
     throw config::LoadError(scenario.source.string(), 0, "--camera", e.what());
   }

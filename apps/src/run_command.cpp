@@ -8,6 +8,7 @@
 
 #include "apps/commands.h"
 #include "apps/exit_codes.h"
+#include "apps/framing.h"
 #include "apps/junit_report.h"
 #include "apps/output_files.h"
 #include "apps/package_roots.h"
@@ -53,7 +54,17 @@ RunRecord run_once(const sim::Scenario& scenario, std::optional<std::uint64_t> s
   record.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
 
   write_file(dir / "trajectory.csv", trajectory_csv(record.result));
-  write_plan_view_png(dir / "snapshot_plan.png", runner.world(), record.result.trajectory);
+  // The plan frames every assertion's figure as the run left it (the body touched, the viewpoint computed).
+  sim::AssertionFigure figures;
+  for (const auto& a : record.result.assertions) {
+    figures.regions.insert(figures.regions.end(), a.figure.regions.begin(), a.figure.regions.end());
+    figures.segments.insert(figures.segments.end(), a.figure.segments.begin(), a.figure.segments.end());
+    figures.circles.insert(figures.circles.end(), a.figure.circles.begin(), a.figure.circles.end());
+    figures.bodies.insert(figures.bodies.end(), a.figure.bodies.begin(), a.figure.bodies.end());
+  }
+  const render::Bounds focus = run_focus(scenario, runner.world(), record.result.trajectory, &figures);
+  write_plan_view_png(dir / "snapshot_plan.png", runner.world(), record.result.trajectory, &focus);
+  write_file(dir / "plan.json", plan_view_json(runner.world(), focus).dump() + "\n");
   write_file(dir / "events.log", events_log(record.result));
   if (options.step_hashes) write_file(dir / "step_hashes.txt", step_hashes_text(record.result));
   return record;

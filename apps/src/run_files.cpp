@@ -1,6 +1,7 @@
 #include "apps/run_files.h"
 
 #include <algorithm>
+#include <cmath>
 #include <iomanip>
 #include <sstream>
 
@@ -9,16 +10,29 @@
 
 namespace apps {
 
+namespace {
+
+// NaN (nothing near, no laser) as an empty cell, which every CSV reader takes as missing.
+std::string optional_number(double v) {
+  if (std::isnan(v)) return "";
+  std::ostringstream out;
+  out << std::setprecision(9) << v;
+  return out.str();
+}
+
+}  // namespace
+
 std::string trajectory_csv(const sim::RunResult& r) {
   std::ostringstream out;
   out << std::setprecision(9);
-  out << "t_s,x_m,y_m,z_m,yaw_rad,vx_mps,vy_mps,vz_mps,wz_radps,odom_x_m,odom_y_m,odom_yaw_rad\n";
+  out << "t_s,x_m,y_m,z_m,yaw_rad,vx_mps,vy_mps,vz_mps,wz_radps,odom_x_m,odom_y_m,odom_yaw_rad,clearance_m,laser_pitch_rad\n";
   for (const auto& s : r.trajectory) {
     const auto& p = s.robot.pose;
     out << drivers::ns_to_seconds(s.stamp_ns) << "," << p.translation().x() << "," << p.translation().y() << ","
         << p.translation().z() << "," << drivers::yaw_of(p) << "," << s.robot.linear_velocity.x() << ","
         << s.robot.linear_velocity.y() << "," << s.robot.linear_velocity.z() << "," << s.robot.angular_velocity.z() << ","
-        << s.odometry.pose.x_m << "," << s.odometry.pose.y_m << "," << s.odometry.pose.yaw_rad << "\n";
+        << s.odometry.pose.x_m << "," << s.odometry.pose.y_m << "," << s.odometry.pose.yaw_rad << "," << optional_number(s.clearance_m)
+        << "," << optional_number(s.laser_pitch_rad) << "\n";
   }
   return out.str();
 }

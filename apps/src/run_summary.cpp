@@ -41,6 +41,35 @@ nlohmann::json trials_summary_json(const sim::Scenario& scenario, const std::vec
   return summary;
 }
 
+nlohmann::json xy(const Eigen::Vector2d& p) { return nlohmann::json::array({p.x(), p.y()}); }
+
+// The geometry a report draws for the assertion (world, m).
+nlohmann::json figure_json(const sim::AssertionFigure& f) {
+  nlohmann::json j = nlohmann::json::object();
+  if (!f.regions.empty()) {
+    j["regions_m"] = nlohmann::json::array();
+    for (const auto& r : f.regions) {
+      nlohmann::json ring = nlohmann::json::array();
+      for (const auto& p : r) ring.push_back(xy(p));
+      j["regions_m"].push_back(ring);
+    }
+  }
+  if (!f.segments.empty()) {
+    j["segments_m"] = nlohmann::json::array();
+    for (const auto& s : f.segments) j["segments_m"].push_back({xy(s[0]), xy(s[1])});
+  }
+  if (!f.circles.empty()) {
+    j["circles"] = nlohmann::json::array();
+    for (const auto& c : f.circles) {
+      nlohmann::json circle = {{"centre_m", xy(c.centre)}, {"radius_m", c.radius_m}};
+      if (c.yaw_rad) circle["yaw_rad"] = *c.yaw_rad;
+      j["circles"].push_back(circle);
+    }
+  }
+  if (!f.bodies.empty()) j["bodies"] = f.bodies;
+  return j;
+}
+
 }  // namespace
 
 nlohmann::json assertion_json(const sim::AssertionResult& a) {
@@ -51,6 +80,7 @@ nlohmann::json assertion_json(const sim::AssertionResult& a) {
   j["message"] = a.message;
   j["t_s"] = seconds_or_null(a.at_ns);
   if (!a.snapshot.empty()) j["snapshot"] = a.snapshot;
+  if (!a.figure.empty()) j["figure"] = figure_json(a.figure);
   return j;
 }
 

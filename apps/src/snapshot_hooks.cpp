@@ -6,6 +6,7 @@
 #include "render/camera.h"
 #include "render/png_io.h"
 #include "render/renderer.h"
+#include "apps/framing.h"
 #include "apps/stack_overlays.h"
 
 namespace apps {
@@ -25,25 +26,28 @@ sim::SnapshotHooks make_snapshot_hooks(const std::filesystem::path& out_dir, con
     if (!*renderer) *renderer = std::make_unique<render::Renderer>(kWidth, kHeight);
     return **renderer;
   };
-  const auto camera = [&scenario, &world](const std::string& name) {
+  const auto camera = [&scenario, &world, trajectory](const std::string& name, const render::Bounds& focus) {
     try {
-      return render::resolve_camera(name, world, scenario.sensors.stereo);
+      return render::resolve_camera(name, world, scenario.sensors.stereo, &focus);
     } catch (const std::invalid_argument& e) {
       throw config::LoadError(scenario.source.string(), 0, "camera", e.what());
     }
   };
   sim::SnapshotHooks hooks;
-  hooks.snapshot = [=, &scenario, &world](const std::string& name, const std::string& camera_name) {
-    const render::CameraSpec spec = camera(camera_name);
+  hooks.snapshot = [=, &scenario, &world](const std::string& name, const std::string& camera_name, const sim::AssertionFigure* failed) {
+    const render::Bounds focus = run_focus(scenario, world, *trajectory, failed);
+    const render::CameraSpec spec = camera(camera_name, focus);
     render::Overlays overlays = stack_overlays(*stack, scenario, world, *trajectory);
+    if (failed != nullptr) add_figure_overlays(*failed, world, scenario.start_floor_z_m, &overlays);
     // From straight above, tables would hide the path driven under them.
     overlays.always_on_top = spec.projection == render::Projection::kOrthographic;
+    if (overlays.always_on_top) add_scale_bar(focus, scenario.start_floor_z_m, &overlays);
     const std::string file = name + ".png";
     render::write_png(get().render(world, spec, overlays), out_dir / file);
     return file;
   };
-  hooks.visible_pixels = [=, &world](const std::string& camera_name, const std::string& body) {
-    return get().visible_pixels(world, camera(camera_name), body);
+  hooks.visible_pixels = [=, &scenario, &world](const std::string& camera_name, const std::string& body) {
+    return get().visible_pixels(world, camera(camera_name, run_focus(scenario, world, *trajectory, nullptr)), body);
   };
   return hooks;
 }

@@ -28,7 +28,7 @@ RunRecord run_with(std::vector<sim::AssertionResult> assertions) {
 }
 
 TEST(JunitXml, OneCasePerAssertionAndTheFailuresCounted) {
-  const RunRecord run = run_with({{"no_contact", 10, true, "held", -1, ""}, {"reaches_goal", 11, false, "not reached", 5, ""}});
+  const RunRecord run = run_with({{"no_contact", 10, true, "held", -1, "", {}}, {"reaches_goal", 11, false, "not reached", 5, "", {}}});
   const std::string xml = junit_xml(named_scenario("cans"), {run}, false);
   EXPECT_EQ(xml.rfind("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites tests=\"2\" failures=\"1\" time=\"1.5\">\n", 0), 0u) << xml;
   EXPECT_NE(xml.find("<testsuite name=\"scenario.cans\" tests=\"2\" failures=\"1\" errors=\"0\" time=\"1.5\">"), std::string::npos) << xml;
@@ -44,7 +44,7 @@ TEST(JunitXml, OneCasePerAssertionAndTheFailuresCounted) {
 
 // The robot falling out of the world is the run's own check, not a line of the file.
 TEST(JunitXml, AResultWithNoLineIsNamedByItsKindAlone) {
-  const RunRecord run = run_with({{"stays_in_world", 0, false, "the robot fell out of the world at t = 3.620 s", 3, ""}});
+  const RunRecord run = run_with({{"stays_in_world", 0, false, "the robot fell out of the world at t = 3.620 s", 3, "", {}}});
   const std::string xml = junit_xml(named_scenario("edge"), {run}, false);
   EXPECT_NE(xml.find("name=\"stays_in_world\" time=\"0\">\n      <failure message=\"the robot fell out of the world at t = 3.620 s\">"),
             std::string::npos)
@@ -53,7 +53,7 @@ TEST(JunitXml, AResultWithNoLineIsNamedByItsKindAlone) {
 }
 
 TEST(JunitXml, MessagesAndNamesAreEscaped) {
-  const RunRecord run = run_with({{"no_contact", 3, false, "x < 0.2 & \"can_1\" 'hit'", 5, ""}});
+  const RunRecord run = run_with({{"no_contact", 3, false, "x < 0.2 & \"can_1\" 'hit'", 5, "", {}}});
   const std::string xml = junit_xml(named_scenario("a<b&\"c\""), {run}, false);
   EXPECT_NE(xml.find("name=\"scenario.a&lt;b&amp;&quot;c&quot;\""), std::string::npos) << xml;
   const std::string escaped = "x &lt; 0.2 &amp; &quot;can_1&quot; &apos;hit&apos;";
@@ -71,7 +71,7 @@ TEST(JunitXml, ARunWithoutAssertionsIsOneCaseTimedByTheRun) {
 }
 
 TEST(JunitXml, ADivergingBodyFailsAPhysicsCase) {
-  RunRecord run = run_with({{"no_contact", 3, true, "held", -1, ""}});
+  RunRecord run = run_with({{"no_contact", 3, true, "held", -1, "", {}}});
   run.result.passed = false;
   run.result.failures = {"physics diverged: body 'can_1' has a non-finite state at t=1.000000 s"};
   const std::string xml = junit_xml(named_scenario("demo"), {run}, false);
@@ -82,9 +82,9 @@ TEST(JunitXml, ADivergingBodyFailsAPhysicsCase) {
 TEST(JunitXml, TrialsNameTheirSeedAndAddTheSuccessRate) {
   sim::Scenario s = named_scenario("fig5");
   s.trials = sim::Trials{{4, 9}, 1.0};
-  RunRecord a = run_with({{"reaches_goal", 8, true, "reached", 5, ""}});
+  RunRecord a = run_with({{"reaches_goal", 8, true, "reached", 5, "", {}}});
   a.result.seed = 4;
-  RunRecord b = run_with({{"reaches_goal", 8, false, "not reached", 5, ""}});
+  RunRecord b = run_with({{"reaches_goal", 8, false, "not reached", 5, "", {}}});
   b.result.seed = 9;
   const std::string xml = junit_xml(s, {a, b}, false);
   EXPECT_EQ(count(xml, "<testcase "), 3);

@@ -20,8 +20,8 @@ RunRecord one_run() {
   r.result.stereo_frames = 0;
   r.result.touched = {"floor", "can_1"};
   r.result.snapshots.push_back({drivers::seconds_to_ns(1.5), "chase", "chase.png"});
-  sim::AssertionResult held{"no_contact", 12, true, "held", -1, ""};
-  sim::AssertionResult failed{"reaches_goal", 14, false, "not reached", drivers::seconds_to_ns(9.0), "failure.png"};
+  sim::AssertionResult held{"no_contact", 12, true, "held", -1, "", {}};
+  sim::AssertionResult failed{"reaches_goal", 14, false, "not reached", drivers::seconds_to_ns(9.0), "failure.png", {}};
   r.result.assertions = {held, failed};
   r.result.passed = false;
   r.result.failures = {"reaches_goal (s.yaml:14): not reached"};

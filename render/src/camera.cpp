@@ -39,6 +39,21 @@ std::string valid_names() {
   return out;
 }
 
+// High to the south-west of the focus, far enough back that its diagonal
+// fits the field of view; moved in before a wall that would fill the view.
+Eigen::Vector3d focus_eye(const sim::World& world, const Bounds& focus, double hfov_deg) {
+  const Eigen::Vector3d centre = (focus.min + focus.max) / 2.0;
+  const Eigen::Vector2d extent = (focus.max - focus.min).head<2>();
+  const double half_view = 0.5 * extent.norm();
+  const double distance = std::max(1.5, 1.1 * half_view / std::tan(hfov_deg * M_PI / 360.0));
+  const Eigen::Vector3d target(centre.x(), centre.y(), std::max(focus.min.z(), 0.0));
+  const Eigen::Vector3d away = Eigen::Vector3d(-1.0, -1.0, 1.2).normalized();
+  Eigen::Vector3d eye = target + distance * away;
+  const sim::BulletRayHit hit = world.bullet_ray_test(target + Eigen::Vector3d(0, 0, 0.5), (eye - target).normalized(), distance);
+  if (hit.hit) eye = target + Eigen::Vector3d(0, 0, 0.5) + (eye - target).normalized() * std::max(0.5, hit.range_m - 0.15);
+  return eye;
+}
+
 }  // namespace
 
 Bounds visual_bounds(const sim::World& world) {
@@ -63,7 +78,7 @@ const std::vector<std::string>& camera_names() {
   return names;
 }
 
-CameraSpec resolve_camera(const std::string& name, const sim::World& world, const sim::StereoGeometry& stereo) {
+CameraSpec resolve_camera(const std::string& name, const sim::World& world, const sim::StereoGeometry& stereo, const Bounds* focus) {
   CameraSpec c;
   c.name = name;
   const bool robot_camera = name == "chase" || name == "stereo_left" || name == "stereo_right";
@@ -71,10 +86,15 @@ CameraSpec resolve_camera(const std::string& name, const sim::World& world, cons
     throw std::invalid_argument("unknown camera '" + name + "' (valid: " + valid_names() + ")");
   }
   if (robot_camera && !world.has_robot()) throw std::invalid_argument("camera '" + name + "' needs a robot in the world");
-  const Bounds b = visual_bounds(world);
+  const Bounds all = visual_bounds(world);
+  const Bounds b = focus != nullptr ? *focus : all;
   const Eigen::Vector3d size = b.max - b.min;
   const Eigen::Vector3d centre = (b.min + b.max) / 2.0;
-  if (name == "world") {
+  if (name == "world" && focus != nullptr) {
+    c.hfov_deg = 60.0;
+    c.pose = look_at(focus_eye(world, b, c.hfov_deg), {centre.x(), centre.y(), std::max(b.min.z(), 0.0)});
+    c.far_m = 2.0 * (all.max - all.min).norm() + 1.0;
+  } else if (name == "world") {
     // Inside the room (walls would hide it from outside), high in a corner.
     const Eigen::Vector3d eye(b.min.x() + 0.1 * size.x(), b.min.y() + 0.1 * size.y(), std::clamp(0.8 * b.max.z(), 1.0, 3.0));
     c.pose = look_at(eye, {centre.x(), centre.y(), std::max(b.min.z(), 0.0)});
@@ -101,11 +121,12 @@ CameraSpec resolve_camera(const std::string& name, const sim::World& world, cons
     c.pose.linear() << 1, 0, 0,  //
         0, -1, 0,                //
         0, 0, -1;
-    c.pose.translation() = Eigen::Vector3d(centre.x(), centre.y(), b.max.z() + 1.0);
-    c.ortho_half_width_m = 0.51 * size.x();
-    c.ortho_half_height_m = 0.51 * size.y();
+    // Above everything (a focus on the floor must not cut a table top off).
+    c.pose.translation() = Eigen::Vector3d(centre.x(), centre.y(), std::max(b.max.z(), all.max.z()) + 1.0);
+    c.ortho_half_width_m = std::max(0.51 * size.x(), 0.05);
+    c.ortho_half_height_m = std::max(0.51 * size.y(), 0.05);
     c.near_m = 0.5;
-    c.far_m = size.z() + 2.0;
+    c.far_m = c.pose.translation().z() - std::min(b.min.z(), all.min.z()) + 1.0;
   } else {
     const std::string& link = name == "stereo_left" ? stereo.left_link : stereo.right_link;
     c.pose = world.robot_state().pose * world.robot_link_in_base(link);

@@ -37,13 +37,17 @@ Bounds visual_bounds(const sim::World& world);
 const std::vector<std::string>& camera_names();
 
 // The camera `name` for the world as it is now:
-//   world         fixed, from inside the south-west corner of the bounds, looking at their centre
+//   world         fixed, high to the south-west of the focus, looking at its centre
 //   chase         behind and above the robot, looking past it
-//   top           orthographic, straight down over the bounds, north up
+//   top           orthographic, straight down over the focus, north up
 //   stereo_left   the robot's stereo cameras: mount and field of view from `stereo`
 //   stereo_right
+// The focus is what the picture is about (the robot's path, the bodies and
+// regions the assertions name); without one, the world's visual bounds. On
+// the papers' 20 x 20 m floors the bounds would make the experiment a speck.
 // Throws std::invalid_argument for another name (listing the valid ones) or a
 // robot camera in a world without a robot.
-CameraSpec resolve_camera(const std::string& name, const sim::World& world, const sim::StereoGeometry& stereo = {});
+CameraSpec resolve_camera(const std::string& name, const sim::World& world, const sim::StereoGeometry& stereo = {},
+                          const Bounds* focus = nullptr);
 
 }  // namespace render

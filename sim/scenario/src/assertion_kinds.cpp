@@ -45,6 +45,12 @@ const AssertionKind* find_assertion_kind(std::string_view name) {
   return nullptr;
 }
 
+AssertionFigure assertion_figure(const Assertion& assertion) {
+  const AssertionKind* kind = find_assertion_kind(assertion.kind);
+  if (kind == nullptr || kind->figure == nullptr) return {};
+  return kind->figure(assertion.check);
+}
+
 std::string assertion_kind_names() {
   std::string out;
   for (const auto& k : assertion_kinds()) out += (out.empty() ? "" : ", ") + std::string(k.name);

@@ -18,7 +18,7 @@ AssertionMonitor::AssertionMonitor(const Scenario& scenario, const World& world,
   results_.reserve(scenario.assertions.size());
   verdicts_.reserve(scenario.assertions.size());
   for (const auto& a : scenario.assertions) {
-    results_.push_back({a.kind, a.line, true, "", -1, ""});
+    results_.push_back({a.kind, a.line, true, "", -1, "", assertion_figure(a)});
     verdicts_.emplace_back(&results_.back(), &context_);
     const AssertionKind* kind = find_assertion_kind(a.kind);
     if (kind == nullptr) throw std::invalid_argument("no assertion kind '" + a.kind + "'");

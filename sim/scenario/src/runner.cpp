@@ -5,6 +5,7 @@
 #include <optional>
 #include <sstream>
 
+#include "nearest_body.h"
 #include "out_of_world.h"
 #include "sim/scheduler.h"
 #include "sim/state_hasher.h"
@@ -116,7 +117,7 @@ class RunSession {
       result_.left_world = exit->body;
       const std::string what = bounds_->describe(*exit, tick.now_ns);
       result_.events.push_back({tick.now_ns, what + "; the run ends"});
-      if (exit->is_robot) fell_out_ = AssertionResult{"stays_in_world", 0, false, what, tick.now_ns, ""};
+      if (exit->is_robot) fell_out_ = AssertionResult{"stays_in_world", 0, false, what, tick.now_ns, "", {}};
     });
   }
 
@@ -135,8 +136,13 @@ class RunSession {
     const World& view = view_;
     if (view.has_robot()) {
       desired_(initial_command(scenario_));
+      nearest_ = std::make_unique<NearestBody>(view, scenario_.floors);
+      if (scenario_.sensors.laser_enabled && view.robot_has_joint(scenario_.sensors.laser.tilt_joint)) pitch_joint_ = scenario_.sensors.laser.tilt_joint;
       scheduler_.add_periodic("trajectory", options_.trajectory_period_ns, 0, [this, &view](const Tick& tick) {
-        result_.trajectory.push_back({tick.now_ns, view.robot_state(), view.odometry()});
+        TrajectorySample s{tick.now_ns, view.robot_state(), view.odometry()};
+        s.clearance_m = nearest_->clearance();
+        if (!pitch_joint_.empty()) s.laser_pitch_rad = view.robot_joint_position(pitch_joint_);
+        result_.trajectory.push_back(s);
       });
       if (!scenario_.assertions.empty()) {
         monitor_ = std::make_unique<AssertionMonitor>(scenario_, view, stack_.probe, hooks_);
@@ -156,7 +162,7 @@ class RunSession {
   }
 
   void take_snapshot(const SnapshotRequest& r, drivers::TimeNs now) {
-    const std::string file = hooks_.snapshot ? hooks_.snapshot(r.name, r.camera) : std::string();
+    const std::string file = hooks_.snapshot ? hooks_.snapshot(r.name, r.camera, nullptr) : std::string();
     result_.snapshots.push_back({now, r.name, file});
   }
 
@@ -244,6 +250,8 @@ class RunSession {
   SnapshotHooks hooks_;
   std::unique_ptr<AssertionMonitor> monitor_;
   std::unique_ptr<OutOfWorldWatch> bounds_;
+  std::unique_ptr<NearestBody> nearest_;  // for the trajectory's clearance
+  std::string pitch_joint_;               // the laser's tilt joint, when the robot has one
   std::optional<AssertionResult> fell_out_;  // the robot fell out of the world
 };
 

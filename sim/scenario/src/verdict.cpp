@@ -26,7 +26,7 @@ void Verdict::fail(const std::string& message) {
   r.at_ns = context_->world.time_ns();
   r.message = message + " at " + text::seconds(r.at_ns) + ", " + where();
   if (context_->hooks.snapshot) {
-    r.snapshot = context_->hooks.snapshot("failure_" + r.kind + "_line" + std::to_string(r.line), "top");
+    r.snapshot = context_->hooks.snapshot("failure_" + r.kind + "_line" + std::to_string(r.line), "top", &r.figure);
     if (!r.snapshot.empty()) r.message += "; snapshot " + r.snapshot;
   }
 }

@@ -107,11 +107,13 @@ assertions:
   - stops_before_edge: {from: [1.2, -1], to: [1.2, 1], min: 0.0, max: 0.5}
 )");
   std::vector<std::string> snapshots;
+  std::vector<AssertionFigure> drawn;  // what each failure snapshot was asked to draw
   RunOptions options;
   options.make_snapshot_hooks = [&](const World&) {
     SnapshotHooks h;
-    h.snapshot = [&](const std::string& name, const std::string&) {
+    h.snapshot = [&](const std::string& name, const std::string&, const AssertionFigure* failed) {
       snapshots.push_back(name);
+      if (failed != nullptr) drawn.push_back(*failed);
       return name + ".png";
     };
     return h;
@@ -139,6 +141,19 @@ assertions:
   EXPECT_FALSE(r.passed);
   EXPECT_THAT(snapshots, ::testing::Contains("failure_no_contact_line9"));
   EXPECT_EQ(r.failures.size(), 4u);
+  // Each result carries its geometry; a failure's snapshot was given it.
+  EXPECT_EQ(a[0].figure.bodies, std::vector<std::string>{"box"});
+  ASSERT_EQ(a[4].figure.regions.size(), 1u);
+  EXPECT_EQ(a[4].figure.regions[0].size(), 4u);
+  EXPECT_TRUE(a[4].figure.regions[0][2].isApprox(Eigen::Vector2d(1.4, 0.5)));
+  ASSERT_EQ(a[5].figure.circles.size(), 1u);
+  EXPECT_DOUBLE_EQ(a[5].figure.circles[0].radius_m, 0.1);
+  EXPECT_FALSE(a[5].figure.circles[0].yaw_rad.has_value());  // any heading
+  ASSERT_EQ(a[9].figure.segments.size(), 1u);
+  EXPECT_TRUE(a[9].figure.segments[0][0].isApprox(Eigen::Vector2d(1.2, -1)));
+  EXPECT_TRUE(a[3].figure.empty());  // never_falls has nothing to draw
+  ASSERT_EQ(drawn.size(), 4u);
+  EXPECT_EQ(drawn[0].bodies, std::vector<std::string>{"box"});
 }
 
 }  // namespace

@@ -115,6 +115,10 @@ double World::robot_joint_position(const std::string& joint) const {
   return impl_->robot_joints[static_cast<std::size_t>(j)];
 }
 
+bool World::robot_has_joint(const std::string& joint) const {
+  return has_robot() && impl_->robot->articulation->joint_index(joint) >= 0;
+}
+
 void World::set_robot_joint_position(const std::string& joint, double position) {
   if (!has_robot()) throw std::logic_error("World has no robot");
   const RobotModel& r = *impl_->robot;

@@ -28,7 +28,12 @@ struct AssertionKind {
   AssertionCheck (*load)(const AssertionInput& in);
   // @pre assertion.check holds what this kind's load returned. @throws config::LoadError (see Judge).
   std::unique_ptr<Judge> (*make_judge)(const Assertion& assertion, const JudgeContext& context);
+  // Its geometry, from its parameters alone (null: none to draw).
+  AssertionFigure (*figure)(const AssertionCheck& check) = nullptr;
 };
+
+// The figure of `assertion` from its kind's parameters (empty when its kind draws nothing).
+AssertionFigure assertion_figure(const Assertion& assertion);
 
 // make_judge for the common case: a judge built from its kind's parameters
 // (what load returned) and the context.

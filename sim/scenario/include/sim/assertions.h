@@ -1,7 +1,9 @@
 #pragma once
 #include <Eigen/Geometry>
-#include <string>
 #include <any>
+#include <array>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "drivers/pose2d.h"
@@ -94,6 +96,22 @@ struct Assertion {
   AssertionCheck check;
 };
 
+// What an assertion is about, as geometry on the floor, so a picture of its
+// run can show it without the YAML: regions it forbids or requires, edges
+// and lines, goals with their tolerance, and the bodies it names.
+struct FigureCircle {
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero();  // world (m)
+  double radius_m = 0.0;                             // tolerance (m)
+  std::optional<double> yaw_rad;                     // a goal heading, when it has one (rad)
+};
+struct AssertionFigure {
+  std::vector<std::vector<Eigen::Vector2d>> regions;    // closed polygons (world, m)
+  std::vector<std::array<Eigen::Vector2d, 2>> segments;  // edges and lines (world, m)
+  std::vector<FigureCircle> circles;                    // goals and points with their tolerance
+  std::vector<std::string> bodies;                      // bodies named, or touched when it failed
+  bool empty() const { return regions.empty() && segments.empty() && circles.empty() && bodies.empty(); }
+};
+
 // The outcome of one assertion in one run.
 struct AssertionResult {
   std::string kind;
@@ -102,6 +120,7 @@ struct AssertionResult {
   std::string message;            // what held, or what failed, when and where
   drivers::TimeNs at_ns = -1;     // sim time it was decided (ns); -1 at the end
   std::string snapshot;           // file of the snapshot taken when it failed (empty: none)
+  AssertionFigure figure;         // what it is about (AssertionKind::figure, and what the judge adds)
 };
 
 }  // namespace sim

@@ -47,6 +47,10 @@ class Verdict {
   // A picture behind the decision (visible: what the camera saw); a
   // failure's own snapshot replaces it.
   void attach_snapshot(std::string file) { result_->snapshot = std::move(file); }
+  // What the assertion is about, for pictures: a judge adds what it learns
+  // only as it runs (the body touched, the viewpoint computed) before it
+  // fails, so the failure's snapshot shows it.
+  AssertionFigure& figure() { return result_->figure; }
 
  private:
   std::string where() const;

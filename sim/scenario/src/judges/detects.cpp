@@ -55,8 +55,15 @@ AssertionCheck load_detects(const AssertionInput& in) {
   return c;
 }
 
+AssertionFigure figure_of_detects(const AssertionCheck& check) {
+  const auto& c = std::any_cast<const Detects&>(check);
+  AssertionFigure f;
+  f.bodies = {c.body};
+  return f;
+}
+
 }  // namespace
 
-AssertionKind detects_kind() { return {"detects", load_detects, make_judge_from<DetectsJudge, Detects>}; }
+AssertionKind detects_kind() { return {"detects", load_detects, make_judge_from<DetectsJudge, Detects>, figure_of_detects}; }
 
 }  // namespace sim

@@ -44,8 +44,15 @@ AssertionCheck load_ends_at(const AssertionInput& in) {
   return c;
 }
 
+AssertionFigure figure_of_ends_at(const AssertionCheck& check) {
+  const auto& c = std::any_cast<const EndsAt&>(check);
+  AssertionFigure f;
+  f.circles.push_back({{c.pose.x_m, c.pose.y_m}, c.tolerance_m, c.yaw_tolerance_rad < 3.14 ? std::optional<double>(c.pose.yaw_rad) : std::nullopt});
+  return f;
+}
+
 }  // namespace
 
-AssertionKind ends_at_kind() { return {"ends_at", load_ends_at, make_judge_from<EndsAtJudge, EndsAt>}; }
+AssertionKind ends_at_kind() { return {"ends_at", load_ends_at, make_judge_from<EndsAtJudge, EndsAt>, figure_of_ends_at}; }
 
 }  // namespace sim

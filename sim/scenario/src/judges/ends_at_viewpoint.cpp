@@ -46,6 +46,7 @@ class EndsAtViewpointJudge : public Judge {
   void initialize(Verdict& verdict) override {
     if (!check_.from_selection) {
       expected_ = paper_viewpoint(context_.world, check_.body, context_.scenario.start, check_.standoff_m);
+      draw_viewpoint(verdict);
     } else if (context_.probe == nullptr || !context_.probe->reports_target()) {
       verdict.fail("the stack reports no target selection for 'from: selection' (use stack: viewpoint)");
     }
@@ -63,6 +64,7 @@ class EndsAtViewpointJudge : public Judge {
         return;
       }
       expected_ = paper_viewpoint(context_.world, check_.body, *selected_at_, check_.standoff_m);
+      draw_viewpoint(verdict);
     }
     const std::string from = check_.from_selection ? "the selection pose (" + text::fmt(selected_at_->x_m) + ", " + text::fmt(selected_at_->y_m) +
                                                          ", yaw " + text::fmt(selected_at_->yaw_rad) + ")"
@@ -74,6 +76,10 @@ class EndsAtViewpointJudge : public Judge {
   drivers::TimeNs goal_met_ns() const override { return path_.first_arrival_ns(); }
 
  private:
+  void draw_viewpoint(Verdict& verdict) const {
+    verdict.figure().circles.push_back({{expected_->x_m, expected_->y_m}, check_.tolerance_m, expected_->yaw_rad});
+  }
+
   const EndsAtViewpoint& check_;
   const JudgeContext& context_;
   EndPosePath path_;
@@ -95,10 +101,17 @@ AssertionCheck load_ends_at_viewpoint(const AssertionInput& in) {
   return c;
 }
 
+AssertionFigure figure_of_ends_at_viewpoint(const AssertionCheck& check) {
+  const auto& c = std::any_cast<const EndsAtViewpoint&>(check);
+  AssertionFigure f;
+  f.bodies = {c.body};
+  return f;
+}
+
 }  // namespace
 
 AssertionKind ends_at_viewpoint_kind() {
-  return {"ends_at_viewpoint", load_ends_at_viewpoint, make_judge_from<EndsAtViewpointJudge, EndsAtViewpoint>};
+  return {"ends_at_viewpoint", load_ends_at_viewpoint, make_judge_from<EndsAtViewpointJudge, EndsAtViewpoint>, figure_of_ends_at_viewpoint};
 }
 
 }  // namespace sim

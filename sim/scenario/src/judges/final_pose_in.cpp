@@ -32,8 +32,15 @@ AssertionCheck load_final_pose_in(const AssertionInput& in) {
   return c;
 }
 
+AssertionFigure figure_of_final_pose_in(const AssertionCheck& check) {
+  const auto& c = std::any_cast<const FinalPoseIn&>(check);
+  AssertionFigure f;
+  f.regions.push_back({c.min, {c.max.x(), c.min.y()}, c.max, {c.min.x(), c.max.y()}});
+  return f;
+}
+
 }  // namespace
 
-AssertionKind final_pose_in_kind() { return {"final_pose_in", load_final_pose_in, make_judge_from<FinalPoseInJudge, FinalPoseIn>}; }
+AssertionKind final_pose_in_kind() { return {"final_pose_in", load_final_pose_in, make_judge_from<FinalPoseInJudge, FinalPoseIn>, figure_of_final_pose_in}; }
 
 }  // namespace sim

@@ -35,8 +35,15 @@ AssertionCheck load_min_clearance(const AssertionInput& in) {
   return MinClearance{fields::body_name(in.value["to"], in.bodies), in.value["distance"].number(0.0, 10.0, "m")};
 }
 
+AssertionFigure figure_of_min_clearance(const AssertionCheck& check) {
+  const auto& c = std::any_cast<const MinClearance&>(check);
+  AssertionFigure f;
+  f.bodies = {c.body};
+  return f;
+}
+
 }  // namespace
 
-AssertionKind min_clearance_kind() { return {"min_clearance", load_min_clearance, make_judge_from<MinClearanceJudge, MinClearance>}; }
+AssertionKind min_clearance_kind() { return {"min_clearance", load_min_clearance, make_judge_from<MinClearanceJudge, MinClearance>, figure_of_min_clearance}; }
 
 }  // namespace sim

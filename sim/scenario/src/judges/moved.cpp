@@ -36,8 +36,15 @@ AssertionCheck load_moved(const AssertionInput& in) {
   return Moved{fields::body_name(in.value["body"], in.bodies), in.value.number_or("min_distance", 0.05, 0.0, 100.0, "m")};
 }
 
+AssertionFigure figure_of_moved(const AssertionCheck& check) {
+  const auto& c = std::any_cast<const Moved&>(check);
+  AssertionFigure f;
+  f.bodies = {c.body};
+  return f;
+}
+
 }  // namespace
 
-AssertionKind moved_kind() { return {"moved", load_moved, make_judge_from<MovedJudge, Moved>}; }
+AssertionKind moved_kind() { return {"moved", load_moved, make_judge_from<MovedJudge, Moved>, figure_of_moved}; }
 
 }  // namespace sim

@@ -52,8 +52,15 @@ AssertionCheck load_never_crosses(const AssertionInput& in) {
 
 std::unique_ptr<Judge> make_never_crosses(const Assertion& a, const JudgeContext& context) { return std::make_unique<NeverCrossesJudge>(a, context); }
 
+AssertionFigure figure_of_never_crosses(const AssertionCheck& check) {
+  const auto& c = std::any_cast<const NeverCrosses&>(check);
+  AssertionFigure f;
+  f.segments.push_back({c.from, c.to});
+  return f;
+}
+
 }  // namespace
 
-AssertionKind never_crosses_kind() { return {"never_crosses", load_never_crosses, make_never_crosses}; }
+AssertionKind never_crosses_kind() { return {"never_crosses", load_never_crosses, make_never_crosses, figure_of_never_crosses}; }
 
 }  // namespace sim

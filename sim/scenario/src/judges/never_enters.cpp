@@ -77,8 +77,15 @@ AssertionCheck load_never_enters(const AssertionInput& in) {
   return c;
 }
 
+AssertionFigure figure_of_never_enters(const AssertionCheck& check) {
+  const auto& c = std::any_cast<const NeverEnters&>(check);
+  AssertionFigure f;
+  f.regions.push_back(c.region);
+  return f;
+}
+
 }  // namespace
 
-AssertionKind never_enters_kind() { return {"never_enters", load_never_enters, make_judge_from<NeverEntersJudge, NeverEnters>}; }
+AssertionKind never_enters_kind() { return {"never_enters", load_never_enters, make_judge_from<NeverEntersJudge, NeverEnters>, figure_of_never_enters}; }
 
 }  // namespace sim

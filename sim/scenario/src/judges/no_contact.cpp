@@ -18,6 +18,7 @@ class NoContactJudge : public Judge {
     for (const auto& b : step.contacts) {
       if (contains(floors_, b)) continue;
       if (check_.bodies.empty() || contains(check_.bodies, b)) {
+        verdict.figure().bodies = {b};  // the one it touched, of those named
         verdict.fail("the robot touched '" + b + "'");
         break;
       }
@@ -39,8 +40,15 @@ AssertionCheck load_no_contact(const AssertionInput& in) {
   return c;
 }
 
+AssertionFigure figure_of_no_contact(const AssertionCheck& check) {
+  const auto& c = std::any_cast<const NoContact&>(check);
+  AssertionFigure f;
+  f.bodies = c.bodies;
+  return f;
+}
+
 }  // namespace
 
-AssertionKind no_contact_kind() { return {"no_contact", load_no_contact, make_judge_from<NoContactJudge, NoContact>}; }
+AssertionKind no_contact_kind() { return {"no_contact", load_no_contact, make_judge_from<NoContactJudge, NoContact>, figure_of_no_contact}; }
 
 }  // namespace sim

@@ -52,8 +52,15 @@ AssertionCheck load_obstacle_at(const AssertionInput& in) {
   return c;
 }
 
+AssertionFigure figure_of_obstacle_at(const AssertionCheck& check) {
+  const auto& c = std::any_cast<const ObstacleAt&>(check);
+  AssertionFigure f;
+  f.circles.push_back({c.point, c.tolerance_m, std::nullopt});
+  return f;
+}
+
 }  // namespace
 
-AssertionKind obstacle_at_kind() { return {"obstacle_at", load_obstacle_at, make_judge_from<ObstacleAtJudge, ObstacleAt>}; }
+AssertionKind obstacle_at_kind() { return {"obstacle_at", load_obstacle_at, make_judge_from<ObstacleAtJudge, ObstacleAt>, figure_of_obstacle_at}; }
 
 }  // namespace sim

@@ -35,8 +35,15 @@ AssertionCheck load_passes_under(const AssertionInput& in) {
   return PassesUnder{fields::body_name(in.value["body"], in.bodies)};
 }
 
+AssertionFigure figure_of_passes_under(const AssertionCheck& check) {
+  const auto& c = std::any_cast<const PassesUnder&>(check);
+  AssertionFigure f;
+  f.bodies = {c.body};
+  return f;
+}
+
 }  // namespace
 
-AssertionKind passes_under_kind() { return {"passes_under", load_passes_under, make_judge_from<PassesUnderJudge, PassesUnder>}; }
+AssertionKind passes_under_kind() { return {"passes_under", load_passes_under, make_judge_from<PassesUnderJudge, PassesUnder>, figure_of_passes_under}; }
 
 }  // namespace sim

@@ -48,8 +48,15 @@ AssertionCheck load_reaches(const AssertionInput& in) {
   return c;
 }
 
+AssertionFigure figure_of_reaches(const AssertionCheck& check) {
+  const auto& c = std::any_cast<const Reaches&>(check);
+  AssertionFigure f;
+  f.regions.push_back({c.min, {c.max.x(), c.min.y()}, c.max, {c.min.x(), c.max.y()}});
+  return f;
+}
+
 }  // namespace
 
-AssertionKind reaches_kind() { return {"reaches", load_reaches, make_judge_from<ReachesJudge, Reaches>}; }
+AssertionKind reaches_kind() { return {"reaches", load_reaches, make_judge_from<ReachesJudge, Reaches>, figure_of_reaches}; }
 
 }  // namespace sim

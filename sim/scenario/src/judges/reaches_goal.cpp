@@ -55,8 +55,15 @@ AssertionCheck load_reaches_goal(const AssertionInput& in) {
   return c;
 }
 
+AssertionFigure figure_of_reaches_goal(const AssertionCheck& check) {
+  const auto& c = std::any_cast<const ReachesGoal&>(check);
+  AssertionFigure f;
+  f.circles.push_back({{c.goal.x_m, c.goal.y_m}, c.tolerance_m, c.yaw_tolerance_rad < 3.14 ? std::optional<double>(c.goal.yaw_rad) : std::nullopt});
+  return f;
+}
+
 }  // namespace
 
-AssertionKind reaches_goal_kind() { return {"reaches_goal", load_reaches_goal, make_judge_from<ReachesGoalJudge, ReachesGoal>}; }
+AssertionKind reaches_goal_kind() { return {"reaches_goal", load_reaches_goal, make_judge_from<ReachesGoalJudge, ReachesGoal>, figure_of_reaches_goal}; }
 
 }  // namespace sim

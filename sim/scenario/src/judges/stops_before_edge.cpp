@@ -160,8 +160,15 @@ AssertionCheck load_stops_before_edge(const AssertionInput& in) {
 
 std::unique_ptr<Judge> make_stops_before_edge(const Assertion& a, const JudgeContext& context) { return std::make_unique<StopsBeforeEdgeJudge>(a, context); }
 
+AssertionFigure figure_of_stops_before_edge(const AssertionCheck& check) {
+  const auto& c = std::any_cast<const StopsBeforeEdge&>(check);
+  AssertionFigure f;
+  f.segments.push_back({c.from, c.to});
+  return f;
+}
+
 }  // namespace
 
-AssertionKind stops_before_edge_kind() { return {"stops_before_edge", load_stops_before_edge, make_stops_before_edge}; }
+AssertionKind stops_before_edge_kind() { return {"stops_before_edge", load_stops_before_edge, make_stops_before_edge, figure_of_stops_before_edge}; }
 
 }  // namespace sim

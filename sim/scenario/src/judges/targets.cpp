@@ -85,8 +85,15 @@ AssertionCheck load_targets(const AssertionInput& in) {
   return c;
 }
 
+AssertionFigure figure_of_targets(const AssertionCheck& check) {
+  const auto& c = std::any_cast<const Targets&>(check);
+  AssertionFigure f;
+  f.bodies = {c.body};
+  return f;
+}
+
 }  // namespace
 
-AssertionKind targets_kind() { return {"targets", load_targets, make_judge_from<TargetsJudge, Targets>}; }
+AssertionKind targets_kind() { return {"targets", load_targets, make_judge_from<TargetsJudge, Targets>, figure_of_targets}; }
 
 }  // namespace sim

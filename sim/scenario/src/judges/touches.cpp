@@ -31,8 +31,15 @@ AssertionCheck load_touches(const AssertionInput& in) {
   return Touches{fields::body_list(in.value["any_of"], in.bodies)};
 }
 
+AssertionFigure figure_of_touches(const AssertionCheck& check) {
+  const auto& c = std::any_cast<const Touches&>(check);
+  AssertionFigure f;
+  f.bodies = c.bodies;
+  return f;
+}
+
 }  // namespace
 
-AssertionKind touches_kind() { return {"touches", load_touches, make_judge_from<TouchesJudge, Touches>}; }
+AssertionKind touches_kind() { return {"touches", load_touches, make_judge_from<TouchesJudge, Touches>, figure_of_touches}; }
 
 }  // namespace sim

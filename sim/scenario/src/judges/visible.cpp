@@ -18,7 +18,7 @@ class VisibleJudge : public Judge {
       verdict.fail("no renderer is attached to count pixels");
       return;
     }
-    if (hooks_.snapshot) verdict.attach_snapshot(hooks_.snapshot("visible_" + v.body + "_" + v.camera + "_line" + std::to_string(line_), v.camera));
+    if (hooks_.snapshot) verdict.attach_snapshot(hooks_.snapshot("visible_" + v.body + "_" + v.camera + "_line" + std::to_string(line_), v.camera, nullptr));
     const std::string seen = "camera '" + v.camera + "' saw " + std::to_string(pixels) + " pixels of '" + v.body + "'";
     const bool ok = v.visible ? pixels >= v.min_pixels : pixels == 0;
     if (ok) verdict.pass(seen + " at " + text::seconds(poll.now_ns));
@@ -46,9 +46,16 @@ AssertionCheck load_visible(const AssertionInput& in) {
 
 std::unique_ptr<Judge> make_visible(const Assertion& a, const JudgeContext& context) { return std::make_unique<VisibleJudge>(a, context); }
 
+AssertionFigure figure_of_visible(const AssertionCheck& check) {
+  const auto& c = std::any_cast<const Visible&>(check);
+  AssertionFigure f;
+  f.bodies = {c.body};
+  return f;
+}
+
 }  // namespace
 
-AssertionKind visible_kind() { return {"visible", load_visible, make_visible}; }
-AssertionKind not_visible_kind() { return {"not_visible", load_visible, make_visible}; }
+AssertionKind visible_kind() { return {"visible", load_visible, make_visible, figure_of_visible}; }
+AssertionKind not_visible_kind() { return {"not_visible", load_visible, make_visible, figure_of_visible}; }
 
 }  // namespace sim

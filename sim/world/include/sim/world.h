@@ -115,6 +115,7 @@ class World {
   BodyState robot_state() const;  // base_link frame
   drivers::Odometry odometry() const;  // exact: the true base motion since the start
   double robot_joint_position(const std::string& joint) const;
+  bool robot_has_joint(const std::string& joint) const;
   // Sets a kinematic robot joint (the laser's pitch servo); throws
   // std::invalid_argument for an unknown joint or one of the drive wheels.
   void set_robot_joint_position(const std::string& joint, double position);
