@@ -274,6 +274,18 @@ foreach(case slurm_same_as_local slurm_scancel_then_resume slurm_settings_from_t
                        ENVIRONMENT "SLURM_CONF=${slurm_dir}/slurm.conf" RESOURCE_LOCK slurm_cluster)
 endforeach()
 
+# nodsim report end to end: real runs and a real sweep, each page opened in
+# headless Chromium (Debian's chromium and chromedriver through Selenium):
+# no console errors, every image decoded, a screenshot kept in
+# test-artifacts/. Debian's python3, where python3-matplotlib and
+# python3-selenium are (a pyenv python3 on PATH would not see them).
+foreach(case failed_run trials sweep broken_page_caught bad_input)
+  add_test(NAME report.${case}
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/report/report_test.py $<TARGET_FILE:nodsim>
+                   ${CMAKE_BINARY_DIR}/test_out/report/${case} ${CMAKE_BINARY_DIR}/test-artifacts ${case})
+  set_tests_properties(report.${case} PROPERTIES LABELS "cli;report" TIMEOUT 300)
+endforeach()
+
 add_test(NAME cli.demo_twice_same_hash
          COMMAND ${CMAKE_COMMAND} -DNODSIM=$<TARGET_FILE:nodsim> -DSCENARIO=${PROJECT_SOURCE_DIR}/scenarios/demo.yaml
                  -DOUT=${CMAKE_BINARY_DIR}/test_out/demo_twice -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/same_hash_twice.cmake)

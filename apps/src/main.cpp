@@ -1,4 +1,4 @@
-// nodsim: run, inspect and render scenarios. Exit codes in exit_codes.h.
+// nodsim: run, inspect, render, sweep and report scenarios. Exit codes in exit_codes.h.
 #include <CLI/CLI.hpp>
 #include <filesystem>
 #include <iostream>
@@ -53,6 +53,11 @@ int main(int argc, char** argv) {
   sweep_cmd->add_option("--chunk", sweep.chunk, "Slurm: runs per array task (default 10)")->check(CLI::Range(1, 100000));
   sweep_cmd->add_option("--only-runs", sweep.only_runs, "Internal: an array task's runs (indices), run here")->group("");
 
+  apps::ReportOptions report;
+  auto* report_cmd = app.add_subcommand("report", "Write one self-contained HTML report of a run, a trials run or a sweep (docs/reports.md)");
+  report_cmd->add_option("DIR", report.dir, "The --out folder of nodsim run or nodsim sweep")->required();
+  report_cmd->add_option("--out", report.out, "HTML file to write")->required();
+
   apps::RenderOptions render;
   auto* render_cmd = app.add_subcommand("render", "Render the state of a scenario at a sim time to a PNG (off-screen, no display needed)");
   render_cmd->add_option("SCENARIO", render.scenario, "Scenario YAML file")->required();
@@ -74,6 +79,7 @@ int main(int argc, char** argv) {
   try {
     if (*inspect_cmd) return apps::inspect_command(inspect);
     if (*render_cmd) return apps::render_command(render);
+    if (*report_cmd) return apps::report_command(report);
     if (*sweep_cmd) return apps::sweep_command(sweep, std::filesystem::read_symlink("/proc/self/exe").string());
     return apps::run_command(run);
   } catch (const config::LoadError& e) {

@@ -53,6 +53,14 @@ struct SweepOptions {
   bool dry_run = false;       // check the sweep and list its runs, run nothing
   std::string only_runs;      // internal: an array task's runs (indices, comma-separated), run here with -j 1
 };
+// nodsim report DIR --out FILE (docs/reports.md): one self-contained HTML
+// page of a run, a trials run or a sweep. Exit 0 written, 2 bad input.
+struct ReportOptions {
+  std::string dir;  // a nodsim run or nodsim sweep --out folder
+  std::string out;  // the HTML file
+};
+int report_command(const ReportOptions& options);
+
 int sweep_command(const SweepOptions& options, const std::string& nodsim_executable);
 
 }  // namespace apps
