@@ -240,11 +240,11 @@ nodsim_cli_test(sweep_over_a_lower_max_runs 2 "short.yaml:1: the sweep has more 
                 ARGS sweep ${sweeps}/short.yaml --max-runs 5 --out ${CMAKE_BINARY_DIR}/cli_out/sweep_max_5)
 nodsim_cli_test(sweep_dry_run 0 "cans_crossing_the_path/p0001_s4 seed=4 duration=5 task.velocity.linear=0.4.*short: 8 runs \\(dry run: nothing run\\)"
                 ARGS sweep ${sweeps}/short.yaml --dry-run --out ${CMAKE_BINARY_DIR}/cli_out/sweep_dry_run)
-nodsim_cli_test(sweep_example_aoi_is_valid 0 "area_of_interest: 270 runs \\(dry run"
+nodsim_cli_test(sweep_example_aoi_is_valid 0 "area_of_interest: 450 runs \\(dry run"
                 ARGS sweep scenarios/sweeps/area_of_interest.yaml --dry-run --out ${CMAKE_BINARY_DIR}/cli_out/sweep_aoi_dry)
 nodsim_cli_test(sweep_example_viewpoint_family_is_valid 0 "viewpoint_family: 160 runs \\(dry run"
                 ARGS sweep scenarios/sweeps/viewpoint_family.yaml --dry-run --out ${CMAKE_BINARY_DIR}/cli_out/sweep_vp_dry)
-nodsim_cli_test(sweep_example_geometry_is_valid 0 "can_geometry: 24 runs \\(dry run"
+nodsim_cli_test(sweep_example_geometry_is_valid 0 "can_geometry: 60 runs \\(dry run"
                 ARGS sweep scenarios/sweeps/can_geometry.yaml --dry-run --out ${CMAKE_BINARY_DIR}/cli_out/sweep_geo_dry)
 # The example sweep: every speed over the cans and the stairs holds.
 nodsim_cli_test(sweep_example 0 "sweep speed_and_seed: 18 runs, 0 already done, 18 to run.*stairs_descending_head_on task.velocity.linear=0.5: 3/3 passed.*18 passed, 0 failed, 0 errors"

@@ -8,7 +8,7 @@ namespace nav {
 
 AoiConfig load_aoi_config(const config::YamlNode& n) {
   n.allow_only({"laser_x", "laser_z", "robot_height", "front", "d_min_slow", "d_min_fast", "max_speed", "d_min_top",
-                "top_speed", "look_up_slow_deg", "travel_per_nod"});
+                "top_speed", "look_up_slow_deg", "travel_per_nod", "min_rate_deg", "max_rate_deg"});
   constexpr double kDeg = std::numbers::pi / 180.0;
   AoiConfig c;
   c.laser_x_m = n.number_or("laser_x", c.laser_x_m, -2.0, 2.0, "m");
@@ -22,6 +22,10 @@ AoiConfig load_aoi_config(const config::YamlNode& n) {
   c.top_speed_mps = n.number_or("top_speed", std::max(c.top_speed_mps, c.max_speed_mps), c.max_speed_mps, 10.0, "m/s");
   c.look_up_slow_rad = n.number_or("look_up_slow_deg", c.look_up_slow_rad / kDeg, 0.0, 60.0, "deg") * kDeg;
   c.travel_per_nod_m = n.number_or("travel_per_nod", c.travel_per_nod_m, 0.01, 5.0, "m");
+  // The servo's pitch-rate limits, per scan: the paper's 1..6 deg (section 3.3).
+  // Read only when given: a degree round trip of the defaults is not bit-exact.
+  if (n.has("min_rate_deg")) c.min_rate_rad = n["min_rate_deg"].number(0.01, 30.0, "deg per scan") * kDeg;
+  if (n.has("max_rate_deg")) c.max_rate_rad = n["max_rate_deg"].number(c.min_rate_rad / kDeg, 30.0, "deg per scan") * kDeg;
   return c;
 }
 

@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
+
+#include "config/load_error.h"
 
 namespace nav {
 namespace {
@@ -56,6 +59,19 @@ TEST(AreaOfInterest, TheTwoDimensionalBaselineHoldsTheScannerLevel) {
   EXPECT_EQ(flat.pitch_min_rad, 0.0);
   EXPECT_EQ(flat.pitch_max_rad, 0.0);
   EXPECT_EQ(flat.rate_rad_per_scan, 0.0);
+}
+
+// The servo's pitch-rate limits are configuration (issue 14: swept), and
+// left out they are the paper's 1..6 deg per scan to the bit.
+TEST(AreaOfInterest, ThePitchRateLimitsAreConfiguration) {
+  const AoiConfig defaults = load_aoi_config(config::YamlNode::from_text("{}", "test.yaml", ""));
+  EXPECT_EQ(defaults.min_rate_rad, AoiConfig{}.min_rate_rad);
+  EXPECT_EQ(defaults.max_rate_rad, AoiConfig{}.max_rate_rad);
+  const AoiConfig slow = load_aoi_config(config::YamlNode::from_text("{min_rate_deg: 0.1, max_rate_deg: 0.5}", "test.yaml", ""));
+  EXPECT_NEAR(slow.max_rate_rad, 0.5 * std::numbers::pi / 180.0, 1e-12);
+  // A slower limit nods slower at speed.
+  EXPECT_GT(aoi_nod_period_s(slow, 0.6), 2.0 * aoi_nod_period_s(defaults, 0.6));
+  EXPECT_THROW(load_aoi_config(config::YamlNode::from_text("{min_rate_deg: 2, max_rate_deg: 1}", "test.yaml", "")), config::LoadError);
 }
 
 }  // namespace

@@ -6,7 +6,7 @@
 # that assertion fails by design: read no_contact in results.csv.
 name: can_geometry
 scenarios: [../cans_avoided_in_3d.yaml]
-seeds: [1, 2]
+seeds: [1, 2, 3, 4, 5]
 parameters:
   - path: events[0].place.pose.xyz[1]
     values: [-0.3, -0.15, 0.05, 0.2]

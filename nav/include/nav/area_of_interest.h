@@ -20,7 +20,7 @@ struct AoiConfig {
   double top_speed_mps = 1.2;       // the Pioneer's max_linear_speed (m/s)
   double look_up_slow_rad = 0.4363; // upper bound when standing still (25 deg up), to see walls
   double travel_per_nod_m = 0.10;   // the robot may move at most this far per full nod (m)
-  double min_rate_rad = 0.0175;     // pitch change per scan, bounds (1 deg ...
+  double min_rate_rad = 0.0175;     // pitch change per scan, bounds (1 deg ...   (YAML: min_rate_deg, max_rate_deg)
   double max_rate_rad = 0.1047;     // ... 6 deg)
   double scan_period_s = 0.01332;   // (s)
 };
