@@ -26,6 +26,7 @@ struct Instance {
   RTCScene scene = nullptr;        // what it instances
   int body = -1;                   // world body index (-1: the static scene)
   Eigen::Matrix3f rotation = Eigen::Matrix3f::Identity();  // instance to world, for normals
+  Eigen::Matrix4f transform = Eigen::Matrix4f::Zero();      // as last given to Embree (instance to world)
   SceneShapes shapes;
 };
 
@@ -95,11 +96,16 @@ struct RayCaster::Impl {
     if (id + 1 != instances.size()) throw std::logic_error("RayCaster: unexpected instance id");
   }
 
-  static void set_pose(Instance* inst, const Eigen::Isometry3d& pose) {
+  // Whether the pose changed what Embree holds: a resting body (Bullet keeps
+  // it asleep, its transform exactly still) costs no commit.
+  static bool set_pose(Instance* inst, const Eigen::Isometry3d& pose) {
     const Eigen::Matrix4f m = to_matrix(pose);
+    if (m == inst->transform) return false;
+    inst->transform = m;
     rtcSetGeometryTransform(inst->geometry, 0, RTC_FORMAT_FLOAT4X4_COLUMN_MAJOR, m.data());
     rtcCommitGeometry(inst->geometry);
     inst->rotation = m.topLeftCorner<3, 3>();
+    return true;
   }
 
   void fill(RayHit* out, const RTCRayHit& rh) const {
@@ -149,11 +155,14 @@ RayCaster::~RayCaster() = default;
 
 void RayCaster::sync(const World& world) {
   const auto poses = world.body_poses();
+  bool moved = false;
   for (std::size_t i : impl_->dynamic) {
     Instance* inst = impl_->instances[i].get();
-    Impl::set_pose(inst, poses.at(static_cast<std::size_t>(inst->body)));
+    moved = Impl::set_pose(inst, poses.at(static_cast<std::size_t>(inst->body))) || moved;
   }
-  Impl::commit(impl_->top);
+  // Nothing moved: the top scene Embree built is the one these poses give
+  // (builds are deterministic, commit()), so the rebuild is skipped.
+  if (moved) Impl::commit(impl_->top);
 }
 
 RayHit RayCaster::cast(const Ray& ray) const {

@@ -34,6 +34,9 @@ World::World(const WorldModel& world, const RobotModel* robot, const RobotPlacem
   s.solver = std::make_unique<btSequentialImpulseConstraintSolver>();
   s.dynamics = std::make_unique<btDiscreteDynamicsWorld>(s.dispatcher.get(), s.broadphase.get(), s.solver.get(), s.config.get());
   s.dynamics->setGravity(bt(world.gravity));
+  // A sleeping body's bounds cannot change: Bullet need not recompute them
+  // every step (by default it does, for every body).
+  s.dynamics->setForceUpdateAllAabbs(false);
   for (const auto& b : world.bodies) s.build_scene_body(b);
   for (const auto& m : world.models) s.build_model(m);
   if (robot != nullptr) s.build_robot();
