@@ -146,13 +146,17 @@ def timeline(events, failures, duration_s):
 def rate_plot(parameter, series):
     """Success rate against one swept parameter, a line per outcome.
     series: [(label, xs, rates, lows, highs, numeric)]."""
-    fig, ax = plt.subplots(figsize=(7, 4))
+    fig, ax = plt.subplots(figsize=(7, 4.4))
+    markers = ["o", "s", "^", "D", "v", "P", "X", "*"]
+    styles = ["-", "--", ":", "-.", (0, (5, 1)), (0, (1, 1)), "-", "--"]
     for i, (label, xs, rates, lows, highs, numeric) in enumerate(series):
-        colour = PATH_COLOURS[(i + 1) % len(PATH_COLOURS)] if i else "#222222"
+        colour = PATH_COLOURS[(i + 1) % len(PATH_COLOURS)]
         positions = xs if numeric else list(range(len(xs)))
         err = [[r - lo for r, lo in zip(rates, lows)], [hi - r for r, hi in zip(rates, highs)]]
-        ax.errorbar(positions, rates, yerr=err, marker="o", capsize=4, color=colour, label=label,
-                    linewidth=2.2 if i == 0 else 1.3)
+        # Series often coincide (a collision fails every assertion at once):
+        # each its own marker and dash, wider ones under narrower, so all show.
+        ax.errorbar(positions, rates, yerr=err, marker=markers[i % len(markers)], markersize=9 - i, capsize=4, color=colour,
+                    label=label, linestyle=styles[i % len(styles)], linewidth=max(1.0, 3.2 - 0.4 * i), alpha=0.9)
         if not numeric:
             ax.set_xticks(positions)
             ax.set_xticklabels([str(x) for x in xs], rotation=30, ha="right")
@@ -160,7 +164,7 @@ def rate_plot(parameter, series):
     ax.set_xlabel(parameter)
     ax.set_ylabel("success rate")
     ax.grid(True, alpha=0.3)
-    ax.legend(fontsize=8, loc="best")
+    ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.18), ncol=2)
     fig.tight_layout()
     return png_of(fig)
 

@@ -11,7 +11,7 @@ from run_files import ReportError, load_json, read_png
 
 MAX_SERIES = 8
 MAX_THUMBNAILS = 36
-MAX_HEAT_MAPS = 6
+MAX_HEAT_MAPS = 8
 
 
 def as_number(text):
@@ -55,6 +55,8 @@ def measures(runs):
                 key = (a["kind"], a.get("line"))
                 if not a["passed"] and key not in failed_kinds:
                     failed_kinds.append(key)
+        # Collisions first: they are what a sweep looks for.
+        failed_kinds.sort(key=lambda k: (k[0] != "no_contact", k))
         for key in failed_kinds:
             out.append((scenario, "%s (line %s) held" % key, lambda r, key=key: r.held(key)))
     return out
