@@ -274,6 +274,21 @@ foreach(case slurm_same_as_local slurm_scancel_then_resume slurm_settings_from_t
                        ENVIRONMENT "SLURM_CONF=${slurm_dir}/slurm.conf" RESOURCE_LOCK slurm_cluster)
 endforeach()
 
+# A scenario's own cameras (docs/scenarios.md, "Cameras"): snapshots and
+# visible through them, at their sizes; bad ones exit 2 naming the field.
+set(cameras_fixture ${fixtures}/scenario_cameras.yaml)
+nodsim_cli_test(scenario_cameras 0 "scenario_cameras: passed"
+                ARGS run ${cameras_fixture} --out ${CMAKE_BINARY_DIR}/cli_out/scenario_cameras
+                FILE ${CMAKE_BINARY_DIR}/cli_out/scenario_cameras/over_the_table.png)
+nodsim_cli_test(render_scenario_camera 0 "camera side, 320x200"
+                ARGS render ${cameras_fixture} --at 1 --camera side --out ${CMAKE_BINARY_DIR}/cli_out/scenario_camera_side.png)
+nodsim_cli_test(scenario_camera_both_kinds 2 "cameras\\[0\\]': expected exactly one of 'position'"
+                ARGS run ${cameras_fixture} --out ${CMAKE_BINARY_DIR}/cli_out/camera_bad --set "cameras[0].top={min: [0, 0], max: [1, 1]}")
+nodsim_cli_test(scenario_camera_named_like_the_renderers 2 "cameras\\[1\\].name': a name none of the renderer's cameras has"
+                ARGS run ${cameras_fixture} --out ${CMAKE_BINARY_DIR}/cli_out/camera_bad --set cameras[1].name=top)
+nodsim_cli_test(scenario_camera_unknown_in_a_snapshot 2 "snapshots\\[0\\].camera': expected a camera \\(world, chase, top, stereo_left, stereo_right, side, on_the_table, table_area\\), got 'sied'"
+                ARGS run ${cameras_fixture} --out ${CMAKE_BINARY_DIR}/cli_out/camera_bad --set snapshots[0].camera=sied)
+
 # nodsim report end to end: real runs and a real sweep, each page opened in
 # headless Chromium (Debian's chromium and chromedriver through Selenium):
 # no console errors, every image decoded, a screenshot kept in

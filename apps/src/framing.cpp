@@ -100,9 +100,11 @@ void add_figure_overlays(const sim::AssertionFigure& figure, const sim::World& w
   }
 }
 
-void add_scale_bar(const render::Bounds& focus, double floor_z_m, render::Overlays* out) {
+void add_scale_bar(const render::CameraSpec& top, double floor_z_m, render::Overlays* out) {
   const double z = floor_z_m + 0.04;
-  const Eigen::Vector3d start(focus.min.x() + 0.2, focus.min.y() + 0.2, z);
+  // The lower left corner of what the view must show (north up: -x, -y).
+  const Eigen::Vector3d centre = top.pose.translation();
+  const Eigen::Vector3d start(centre.x() - top.ortho_half_width_m + 0.2, centre.y() - top.ortho_half_height_m + 0.2, z);
   render::Polyline black, white;
   black.points = {start, start + Eigen::Vector3d(0.5, 0, 0)};
   black.colour = {0.0f, 0.0f, 0.0f, 1.0f};

@@ -62,7 +62,7 @@ int main(int argc, char** argv) {
   auto* render_cmd = app.add_subcommand("render", "Render the state of a scenario at a sim time to a PNG (off-screen, no display needed)");
   render_cmd->add_option("SCENARIO", render.scenario, "Scenario YAML file")->required();
   render_cmd->add_option("--at", render.at_s, "Sim time to render (s)")->required();
-  render_cmd->add_option("--camera", render.camera, "world, chase, top, stereo_left or stereo_right");
+  render_cmd->add_option("--camera", render.camera, "world, chase, top, stereo_left, stereo_right or one of the scenario's cameras");
   render_cmd->add_option("--out", render.out, "PNG file to write")->required();
   render_cmd->add_option("--width", render.width, "Image width (pixels)")->check(CLI::Range(1, 4096));
   render_cmd->add_option("--height", render.height, "Image height (pixels)")->check(CLI::Range(1, 4096));

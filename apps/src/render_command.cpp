@@ -11,6 +11,7 @@
 #include "apps/stack_overlays.h"
 #include "config/load_error.h"
 #include "apps/framing.h"
+#include "apps/scenario_cameras.h"
 #include "render/camera.h"
 #include "render/png_io.h"
 #include "render/renderer.h"
@@ -42,7 +43,7 @@ int render_command(const RenderOptions& options) {
   render::CameraSpec camera;
   const render::Bounds focus = run_focus(scenario, runner.world(), result.trajectory, nullptr);
   try {
-    camera = render::resolve_camera(options.camera, runner.world(), scenario.sensors.stereo, &focus);
+    camera = camera_for(options.camera, scenario, runner.world(), focus);
   } catch (const std::invalid_argument& e) {
     throw config::LoadError(scenario.source.string(), 0, "--camera", e.what());
   }
@@ -50,7 +51,9 @@ int render_command(const RenderOptions& options) {
   if (!options.no_overlays) overlays = stack_overlays(stack, scenario, runner.world(), result.trajectory);
   // From straight above, tables would hide the path driven under them.
   overlays.always_on_top = camera.projection == render::Projection::kOrthographic;
-  render::Renderer renderer(options.width, options.height);
+  // A scenario camera has its own size; the renderer's take --width and --height.
+  const auto [width, height] = camera_size(options.camera, scenario, options.width, options.height);
+  render::Renderer renderer(width, height);
   const render::Image image = renderer.render(runner.world(), camera, overlays);
   try {
     render::write_png(image, options.out);
@@ -58,7 +61,7 @@ int render_command(const RenderOptions& options) {
     throw config::LoadError(options.out, 0, "--out", e.what());
   }
   std::cout << "nodsim: " << scenario.name << " at " << options.at_s << " s, camera " << camera.name << ", "
-            << options.width << "x" << options.height << " -> " << options.out << "\n";
+            << width << "x" << height << " -> " << options.out << "\n";
   return kPassed;
 }
 

@@ -15,6 +15,7 @@
 #include "apps/plan_view.h"
 #include "apps/run_files.h"
 #include "apps/run_summary.h"
+#include "apps/scenario_cameras.h"
 #include "apps/snapshot_hooks.h"
 #include "apps/stack_attachment.h"
 #include "config/load_error.h"
@@ -68,25 +69,6 @@ RunRecord run_once(const sim::Scenario& scenario, std::optional<std::uint64_t> s
   write_file(dir / "events.log", events_log(record.result));
   if (options.step_hashes) write_file(dir / "step_hashes.txt", step_hashes_text(record.result));
   return record;
-}
-
-// Camera names are the renderer's, which the simulator's loader does not know.
-void check_cameras(const sim::Scenario& scenario) {
-  const auto& names = render::camera_names();
-  std::string known;
-  for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
-  const auto check = [&](const std::string& camera, int line, const std::string& field) {
-    if (std::find(names.begin(), names.end(), camera) == names.end()) {
-      throw config::LoadError(scenario.source.string(), line, field, "expected a camera (" + known + "), got '" + camera + "'");
-    }
-  };
-  for (std::size_t i = 0; i < scenario.snapshots.size(); ++i) {
-    check(scenario.snapshots[i].camera, scenario.snapshots[i].line, "snapshots[" + std::to_string(i) + "].camera");
-  }
-  for (std::size_t i = 0; i < scenario.assertions.size(); ++i) {
-    const sim::Assertion& a = scenario.assertions[i];
-    if (const auto* v = std::any_cast<sim::Visible>(&a.check)) check(v->camera, a.line, "assertions[" + std::to_string(i) + "]." + a.kind + ".camera");
-  }
 }
 
 void print_summary(const sim::Scenario& scenario, const nlohmann::json& summary, const fs::path& out_dir) {

@@ -1,5 +1,6 @@
 #include "apps/snapshot_hooks.h"
 
+#include <map>
 #include <memory>
 
 #include "config/load_error.h"
@@ -7,6 +8,7 @@
 #include "render/png_io.h"
 #include "render/renderer.h"
 #include "apps/framing.h"
+#include "apps/scenario_cameras.h"
 #include "apps/stack_overlays.h"
 
 namespace apps {
@@ -20,15 +22,19 @@ constexpr int kHeight = 480;  // pixels
 sim::SnapshotHooks make_snapshot_hooks(const std::filesystem::path& out_dir, const sim::Scenario& scenario,
                                        const sim::World& world, const std::vector<sim::TrajectorySample>* trajectory,
                                        const AttachedStack* stack) {
-  // Shared by both hooks, made when the first picture is asked for.
-  auto renderer = std::make_shared<std::unique_ptr<render::Renderer>>();
-  const auto get = [renderer]() -> render::Renderer& {
-    if (!*renderer) *renderer = std::make_unique<render::Renderer>(kWidth, kHeight);
-    return **renderer;
+  // Shared by both hooks, one per image size, made when the first picture
+  // of that size is asked for: a run without pictures never loads OSMesa's
+  // context.
+  auto renderers = std::make_shared<std::map<std::pair<int, int>, std::unique_ptr<render::Renderer>>>();
+  const auto get = [renderers, &scenario](const std::string& camera_name) -> render::Renderer& {
+    const auto size = camera_size(camera_name, scenario, kWidth, kHeight);
+    auto& r = (*renderers)[size];
+    if (!r) r = std::make_unique<render::Renderer>(size.first, size.second);
+    return *r;
   };
-  const auto camera = [&scenario, &world, trajectory](const std::string& name, const render::Bounds& focus) {
+  const auto camera = [&scenario, &world](const std::string& name, const render::Bounds& focus) {
     try {
-      return render::resolve_camera(name, world, scenario.sensors.stereo, &focus);
+      return camera_for(name, scenario, world, focus);
     } catch (const std::invalid_argument& e) {
       throw config::LoadError(scenario.source.string(), 0, "camera", e.what());
     }
@@ -41,13 +47,13 @@ sim::SnapshotHooks make_snapshot_hooks(const std::filesystem::path& out_dir, con
     if (failed != nullptr) add_figure_overlays(*failed, world, scenario.start_floor_z_m, &overlays);
     // From straight above, tables would hide the path driven under them.
     overlays.always_on_top = spec.projection == render::Projection::kOrthographic;
-    if (overlays.always_on_top) add_scale_bar(focus, scenario.start_floor_z_m, &overlays);
+    if (overlays.always_on_top) add_scale_bar(spec, scenario.start_floor_z_m, &overlays);
     const std::string file = name + ".png";
-    render::write_png(get().render(world, spec, overlays), out_dir / file);
+    render::write_png(get(camera_name).render(world, spec, overlays), out_dir / file);
     return file;
   };
   hooks.visible_pixels = [=, &scenario, &world](const std::string& camera_name, const std::string& body) {
-    return get().visible_pixels(world, camera(camera_name, run_focus(scenario, world, *trajectory, nullptr)), body);
+    return get(camera_name).visible_pixels(world, camera(camera_name, run_focus(scenario, world, *trajectory, nullptr)), body);
   };
   return hooks;
 }

@@ -21,17 +21,7 @@ Eigen::Matrix3d optical_in_link() {
   return r;
 }
 
-// Optical frame at `eye` looking at `target`, image y toward the world's -z.
-Eigen::Isometry3d look_at(const Eigen::Vector3d& eye, const Eigen::Vector3d& target) {
-  const Eigen::Vector3d forward = (target - eye).normalized();
-  const Eigen::Vector3d right = forward.cross(Eigen::Vector3d::UnitZ()).normalized();
-  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-  pose.linear().col(0) = right;
-  pose.linear().col(1) = forward.cross(right);
-  pose.linear().col(2) = forward;
-  pose.translation() = eye;
-  return pose;
-}
+Eigen::Isometry3d look_at(const Eigen::Vector3d& eye, const Eigen::Vector3d& target) { return look_at_pose(eye, target); }
 
 std::string valid_names() {
   std::string out;
@@ -55,6 +45,19 @@ Eigen::Vector3d focus_eye(const sim::World& world, const Bounds& focus, double h
 }
 
 }  // namespace
+
+Eigen::Isometry3d look_at_pose(const Eigen::Vector3d& eye, const Eigen::Vector3d& target) {
+  const Eigen::Vector3d forward = (target - eye).normalized();
+  Eigen::Vector3d right = forward.cross(Eigen::Vector3d::UnitZ());
+  // Looking straight down or up: no horizon to level with, so x stays world +x.
+  right = right.norm() < 1e-9 ? Eigen::Vector3d::UnitX() : right.normalized();
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.linear().col(0) = right;
+  pose.linear().col(1) = forward.cross(right);
+  pose.linear().col(2) = forward;
+  pose.translation() = eye;
+  return pose;
+}
 
 Bounds visual_bounds(const sim::World& world) {
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());

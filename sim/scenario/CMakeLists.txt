@@ -16,6 +16,7 @@ add_library(nodsim_sim_scenario
   src/end_pose.cpp
   src/body_extent.cpp
   src/nearest_body.cpp
+  src/camera_loader.cpp
   src/judges/no_contact.cpp
   src/judges/touches.cpp
   src/judges/min_clearance.cpp

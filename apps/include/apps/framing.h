@@ -23,10 +23,10 @@ render::Bounds run_focus(const sim::Scenario& scenario, const sim::World& world,
 
 // The figure drawn on the floor at `floor_z_m` in the failure colour: regions
 // closed, segments, tolerance circles with the goal's heading, and each named
-// body's footprint box; and a 1 m scale bar in the focus's lower left corner
-// (black and white halves of 0.5 m), for top views.
+// body's footprint box; and for a top (orthographic, north-up) view a 1 m
+// scale bar in its lower left corner (black and white halves of 0.5 m).
 void add_figure_overlays(const sim::AssertionFigure& figure, const sim::World& world, double floor_z_m, render::Overlays* out);
-void add_scale_bar(const render::Bounds& focus, double floor_z_m, render::Overlays* out);
+void add_scale_bar(const render::CameraSpec& top, double floor_z_m, render::Overlays* out);
 
 constexpr double kMinFocusM = 3.0;     // (m)
 constexpr double kFocusMarginM = 0.75;  // (m)

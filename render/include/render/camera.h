@@ -33,6 +33,10 @@ struct Bounds {
 };
 Bounds visual_bounds(const sim::World& world);
 
+// The optical frame at `eye` looking at `target` (at least 1 mm away), image
+// y toward the world's -z; straight down or up, image x along world +x.
+Eigen::Isometry3d look_at_pose(const Eigen::Vector3d& eye, const Eigen::Vector3d& target);
+
 // The names resolve_camera knows, in a fixed order.
 const std::vector<std::string>& camera_names();
 

@@ -3,6 +3,7 @@
 
 #include "config/load_error.h"
 #include "config/yaml_node.h"
+#include "camera_loader.h"
 #include "out_of_world.h"
 #include "sim/assertion_loader.h"
 #include "sim/scenario.h"
@@ -303,7 +304,7 @@ bool concerns(const config::LoadError& e, const ScenarioOverride& o) { return co
 Scenario load_scenario_tree(const config::YamlNode& root, const fs::path& file, const PackageResolver& base_resolver,
                             const std::vector<WorldOverride>& world) {
   root.allow_only({"name", "family", "description", "world", "robot", "package_path", "seed", "duration", "physics_step",
-                   "start", "task", "events", "floors", "sensors", "stack", "snapshots", "assertions", "trials", "end_on_goal",
+                   "start", "task", "events", "floors", "sensors", "stack", "cameras", "snapshots", "assertions", "trials", "end_on_goal",
                    "out_of_world_depth"});
   Scenario s;
   s.source = file;
@@ -315,6 +316,7 @@ Scenario load_scenario_tree(const config::YamlNode& root, const fs::path& file, 
   load_events(root, &s);
   const std::vector<std::string> bodies = scene_body_names(*s.world);
   load_floors(root, bodies, &s);
+  s.cameras = load_cameras(root, bodies);
   load_snapshots(root, &s);
   load_assertions(root, bodies, &s);
   load_trials(root, &s);

@@ -1,4 +1,5 @@
 #pragma once
+#include <Eigen/Geometry>
 #include <cstdint>
 #include <filesystem>
 #include <memory>
@@ -61,10 +62,26 @@ using Task = std::variant<VelocityTask, GoalTask, ViewpointTask>;
 // A picture to take during the run, at a time or when a named event fires.
 struct SnapshotRequest {
   std::string name;             // file stem of the PNG
-  std::string camera;           // a renderer camera: world, chase, top, stereo_left, stereo_right
+  std::string camera;           // a renderer camera (world, chase, top, stereo_left, stereo_right) or one of `cameras`
   drivers::TimeNs at_ns = -1;   // (ns); -1 when it fires on an event
   std::string on_event;         // event name (empty when timed)
   int line = 0;                 // in the scenario file (1-based)
+};
+
+// A camera the scenario defines for its snapshots and `visible` assertions
+// (docs/scenarios.md, "Cameras"): a perspective camera at a position looking
+// at a point or at a body where it is when the picture is taken, or a view
+// straight down over a region.
+struct ScenarioCamera {
+  std::string name;
+  int line = 0;                                 // in the scenario file (1-based)
+  std::optional<Eigen::Vector3d> position_m;    // perspective: the eye (world, m)
+  std::optional<Eigen::Vector3d> look_at_m;     // looking at this point (world, m) ...
+  std::string look_at_body;                     // ... or at this body's centre
+  std::optional<Eigen::AlignedBox2d> top_m;     // top view: the region that must show (world, m)
+  double hfov_deg = 60.0;                       // perspective (deg)
+  int width_px = 640;                           // image size (pixels)
+  int height_px = 480;
 };
 
 // The same scenario over several seeds, summarised like the second paper's
@@ -99,6 +116,7 @@ struct Scenario {
   Task task;                            // default: stand still
   std::vector<ScenarioEvent> events;    // in file order
   std::vector<std::string> floors;      // bodies the robot may stand on (not contacts)
+  std::vector<ScenarioCamera> cameras;  // the scenario's own, besides the renderer's
   std::vector<SnapshotRequest> snapshots;
   std::vector<Assertion> assertions;
   std::optional<Trials> trials;
