@@ -97,14 +97,34 @@ struct Child {
   Clock::time_point started;
 };
 
-// fork + exec of `nodsim run`; the child dies with the sweep (a killed sweep
-// leaves no orphan writing into a folder the resumed one clears).
-pid_t spawn(const std::string& exe, const std::vector<std::string>& args, const fs::path& log) {
-  std::vector<char*> argv;
-  argv.push_back(const_cast<char*>(exe.c_str()));
-  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
+// A run in a forked child of the sweep, without exec: the sweep's process
+// has loaded every library already (OSMesa with LLVM, PCL, Embree), which
+// was about 0.2 s of a 0.5 s reactive run. Still a process of its own, so a
+// run that crashes takes only itself down and nothing it changes reaches the
+// next; the sweep's process runs no threads, so the fork copies no lock
+// held. As `nodsim run` would: its stdout and stderr in run.log, its exit
+// code the same (main.cpp's handling of errors).
+[[noreturn]] void run_in_child(const RunOptions& run) {
+  int code = kInternalError;
+  try {
+    code = run_command(run);
+  } catch (const config::LoadError& e) {
+    std::cerr << "nodsim: error: " << e.what() << "\n";
+    code = kBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "nodsim: internal error: " << e.what() << "\n";
+  }
+  std::cout.flush();
+  std::cerr.flush();
+  std::fflush(nullptr);
+  _exit(code);
+}
+
+// The child dies with the sweep (a killed sweep leaves no orphan writing
+// into a folder the resumed one clears).
+pid_t spawn(const RunOptions& run, const fs::path& log) {
   const pid_t parent = getpid();
+  std::cout.flush();  // what the sweep printed is not printed again by the child
   const pid_t pid = fork();
   if (pid < 0) throw std::runtime_error("cannot start a run: fork failed (" + std::string(std::strerror(errno)) + ")");
   if (pid != 0) return pid;
@@ -116,22 +136,19 @@ pid_t spawn(const std::string& exe, const std::vector<std::string>& args, const 
     dup2(fd, STDERR_FILENO);
     close(fd);
   }
-  execv(exe.c_str(), argv.data());
-  _exit(127);
+  run_in_child(run);
 }
 
-std::vector<std::string> run_args(const SweepPlan& plan, const SweepRun& run, const fs::path& dir, const SweepOptions& options) {
-  std::vector<std::string> a = {"run", plan.scenarios[run.scenario].string(), "--out", dir.string(), "--threads", "1",
-                                "--seed", std::to_string(run.seed)};
-  for (const auto& o : run.overrides) {
-    a.push_back("--set");
-    a.push_back(o);
-  }
-  for (const auto& p : options.package_path) {
-    a.push_back("--package-path");
-    a.push_back(p);
-  }
-  return a;
+// What `nodsim run SCENARIO --out DIR --threads 1 --seed S --set PATH=VALUE...` would be given.
+RunOptions run_options(const SweepPlan& plan, const SweepRun& run, const fs::path& dir, const SweepOptions& options) {
+  RunOptions r;
+  r.scenario = plan.scenarios[run.scenario].string();
+  r.out_dir = dir.string();
+  r.threads = 1;
+  r.seed = run.seed;
+  r.set = run.overrides;
+  r.package_path = options.package_path;
+  return r;
 }
 
 struct Pool {
@@ -139,7 +156,6 @@ struct Pool {
   const std::vector<SweepRun>& runs;
   const SweepOptions& options;
   const fs::path out;
-  const std::string exe;
   std::vector<nlohmann::json>& records;  // by run index; null: not done
   Progress& progress;
 
@@ -151,7 +167,7 @@ struct Pool {
   pid_t start(std::size_t i) const {
     fs::remove_all(dir(i));  // what a killed attempt left
     fs::create_directories(dir(i));
-    return spawn(exe, run_args(plan, runs[i], dir(i), options), dir(i) / "run.log");
+    return spawn(run_options(plan, runs[i], dir(i), options), dir(i) / "run.log");
   }
   void run_all(std::vector<std::size_t> todo) {
     const std::size_t jobs = static_cast<std::size_t>(options.jobs > 0 ? options.jobs : std::max(1u, std::thread::hardware_concurrency()));
@@ -275,7 +291,7 @@ int sweep_command(const SweepOptions& options, const std::string& nodsim_executa
     if (slurm.chunk == 0) slurm.chunk = plan.slurm.chunk;
     run_on_slurm(plan, runs, slurm, out, nodsim_executable, todo, records, progress);
   } else {
-    Pool pool{plan, runs, options, out, nodsim_executable, records, progress, worker};
+    Pool pool{plan, runs, options, out, records, progress, worker};
     pool.write_results();
     pool.run_all(todo);
   }

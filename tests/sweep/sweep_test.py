@@ -44,15 +44,24 @@ def expect(cond, what):
         sys.exit(1)
 
 
+def run_log_of(pid):
+    """The run.log a run's process writes its stdout to, or None (from /proc)."""
+    try:
+        target = os.readlink(Path("/proc") / str(pid) / "fd" / "1")
+    except OSError:
+        return None
+    return Path(target) if target.endswith("/run.log") else None
+
+
 def children_running(out):
-    """`nodsim run` processes writing below `out` (from /proc)."""
+    """The runs' processes writing below `out`: each a fork of the sweep with
+    its stdout on its run folder's run.log (from /proc)."""
     found = []
     for d in Path("/proc").iterdir():
-        try:
-            cmd = (d / "cmdline").read_bytes().split(b"\0")
-        except OSError:
+        if not d.name.isdigit():
             continue
-        if len(cmd) > 1 and cmd[1] == b"run" and any(str(out).encode() in a for a in cmd):
+        log = run_log_of(d.name)
+        if log is not None and str(out) in str(log):
             found.append(int(d.name))
     return found
 
@@ -98,8 +107,7 @@ def kill_one_run(nodsim, out, retries):
                          stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     wait_for(lambda: children_running(out), 60, "a run to start")
     victim = children_running(out)[0]
-    cmd = (Path("/proc") / str(victim) / "cmdline").read_bytes().split(b"\0")
-    run_dir = Path(cmd[cmd.index(b"--out") + 1].decode())
+    run_dir = run_log_of(victim).parent
     os.kill(victim, signal.SIGKILL)  # a crash, as a run's own SIGSEGV would be
     text, _ = p.communicate(timeout=300)
     return p.returncode, text, run_dir.relative_to(out / "runs").as_posix()
