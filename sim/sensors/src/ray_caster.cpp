@@ -27,6 +27,7 @@ struct Instance {
   int body = -1;                   // world body index (-1: the static scene)
   Eigen::Matrix3f rotation = Eigen::Matrix3f::Identity();  // instance to world, for normals
   Eigen::Matrix4f transform = Eigen::Matrix4f::Zero();      // as last given to Embree (instance to world)
+  bool awake = true;                                        // at the last sync
   SceneShapes shapes;
 };
 
@@ -154,11 +155,17 @@ RayCaster::RayCaster(const World& world, const std::vector<std::string>& exclude
 RayCaster::~RayCaster() = default;
 
 void RayCaster::sync(const World& world) {
-  const auto poses = world.body_poses();
   bool moved = false;
   for (std::size_t i : impl_->dynamic) {
     Instance* inst = impl_->instances[i].get();
-    moved = Impl::set_pose(inst, poses.at(static_cast<std::size_t>(inst->body))) || moved;
+    const auto body = static_cast<std::size_t>(inst->body);
+    // Asleep now and at the last sync: it has not moved since (whatever
+    // moves a body wakes it), so its pose is not even read. Asleep now but
+    // awake then: its last step's pose is still to take.
+    const bool awake = world.body_awake(body);
+    if (!awake && !inst->awake) continue;
+    inst->awake = awake;
+    moved = Impl::set_pose(inst, world.body_pose(body)) || moved;
   }
   // Nothing moved: the top scene Embree built is the one these poses give
   // (builds are deterministic, commit()), so the rebuild is skipped.

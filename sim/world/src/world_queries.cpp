@@ -71,6 +71,13 @@ std::vector<Eigen::Isometry3d> World::body_poses() const {
   return out;
 }
 
+Eigen::Isometry3d World::body_pose(std::size_t index) const { return impl_->bodies.at(index)->body_pose(); }
+
+bool World::body_awake(std::size_t index) const {
+  const auto& b = *impl_->bodies.at(index);
+  return b.rigid != nullptr && b.rigid->isActive();
+}
+
 BulletRayHit World::bullet_ray_test(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double max_range_m,
                                     bool include_robot) const {
   // Closest hit, optionally ignoring the robot that carries the sensor.

@@ -104,6 +104,11 @@ class World {
   std::vector<PlacedGeometry> shapes() const;    // every collision shape, in the world
   std::vector<BodyView> bodies() const;          // in creation order
   std::vector<Eigen::Isometry3d> body_poses() const;  // in creation order, cheap
+  // One body's pose, by creation index (m); and whether Bullet has it awake.
+  // An asleep body does not move until something wakes it (a contact, or
+  // set_body_pose, set_body_velocity or a joint command, which all do).
+  Eigen::Isometry3d body_pose(std::size_t index) const;
+  bool body_awake(std::size_t index) const;
 
   // One plain Bullet rayTest from `origin` along unit `direction` up to
   // `max_range_m`; the robot's own body is skipped unless `include_robot`.
