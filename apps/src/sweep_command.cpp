@@ -173,11 +173,14 @@ struct Pool {
     const std::size_t jobs = static_cast<std::size_t>(options.jobs > 0 ? options.jobs : std::max(1u, std::thread::hardware_concurrency()));
     std::map<pid_t, Child> children;
     std::size_t next = 0;
-    while (next < todo.size() || !children.empty()) {
+    const auto fill = [&] {
       while (next < todo.size() && children.size() < jobs) {
         const std::size_t i = todo[next++];
         children[start(i)] = {i, 1, Clock::now()};
       }
+    };
+    while (next < todo.size() || !children.empty()) {
+      fill();
       int status = 0;
       const pid_t pid = waitpid(-1, &status, 0);
       if (pid < 0) throw std::runtime_error("waitpid failed while running the sweep");
@@ -193,6 +196,7 @@ struct Pool {
         continue;
       }
       const double wall = std::chrono::duration<double>(Clock::now() - c.started).count();
+      fill();  // the next run first: the records below need not keep a core idle
       records[c.run] = run_record(plan, runs[c.run], code, sig, c.attempt, wall, dir(c.run));
       write_file(dir(c.run) / "run.json", records[c.run].dump(2) + "\n");
       write_results();
