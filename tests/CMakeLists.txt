@@ -289,6 +289,11 @@ nodsim_cli_test(scenario_camera_named_like_the_renderers 2 "cameras\\[1\\].name'
 nodsim_cli_test(scenario_camera_unknown_in_a_snapshot 2 "snapshots\\[0\\].camera': expected a camera \\(world, chase, top, stereo_left, stereo_right, side, on_the_table, table_area\\), got 'sied'"
                 ARGS run ${cameras_fixture} --out ${CMAKE_BINARY_DIR}/cli_out/camera_bad --set snapshots[0].camera=sied)
 
+# --profile: where a run's wall time went, by phase and scheduler client.
+nodsim_cli_test(run_profile 0 "passed"
+                ARGS run scenarios/demo.yaml --profile --out ${CMAKE_BINARY_DIR}/cli_out/run_profile
+                FILE ${CMAKE_BINARY_DIR}/cli_out/run_profile/profile.json)
+
 # nodsim report end to end: real runs and a real sweep, each page opened in
 # headless Chromium (Debian's chromium and chromedriver through Selenium):
 # no console errors, every image decoded, a screenshot kept in

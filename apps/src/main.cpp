@@ -35,6 +35,7 @@ int main(int argc, char** argv) {
                     "gets it; a scenario that still passes asserts nothing about motion");
 
   run_cmd->add_option("--seed", run.seed, "One run with this seed, in place of the scenario's seed and its trials");
+  run_cmd->add_flag("--profile", run.profile, "Also write profile.json: the wall time of loading, building, each scheduler client (physics, sensors, stack, ...) and the outputs");
 
   apps::SweepOptions sweep;
   auto* sweep_cmd = app.add_subcommand("sweep", "Run scenarios x parameter values x seeds (docs/sweeps.md); resumable");
@@ -51,6 +52,7 @@ int main(int argc, char** argv) {
   sweep_cmd->add_option("--time", sweep.time_limit, "Slurm: each array task's time limit, as sbatch --time takes it");
   sweep_cmd->add_option("--mem", sweep.memory, "Slurm: each array task's memory, as sbatch --mem takes it");
   sweep_cmd->add_option("--chunk", sweep.chunk, "Slurm: runs per array task (default 10)")->check(CLI::Range(1, 100000));
+  sweep_cmd->add_flag("--profile", sweep.profile, "Each run also writes profile.json (nodsim run --profile)");
   sweep_cmd->add_option("--only-runs", sweep.only_runs, "Internal: an array task's runs (indices), run here")->group("");
 
   apps::ReportOptions report;

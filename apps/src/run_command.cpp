@@ -14,6 +14,7 @@
 #include "apps/package_roots.h"
 #include "apps/plan_view.h"
 #include "apps/run_files.h"
+#include "apps/run_profile.h"
 #include "apps/run_summary.h"
 #include "apps/scenario_cameras.h"
 #include "apps/snapshot_hooks.h"
@@ -34,13 +35,17 @@ void create_out_dir(const fs::path& dir) {
 }
 
 // One run into `dir`: trajectory, events, snapshots, step hashes.
-RunRecord run_once(const sim::Scenario& scenario, std::optional<std::uint64_t> seed, const fs::path& dir, const RunOptions& options) {
+RunRecord run_once(const sim::Scenario& scenario, std::optional<std::uint64_t> seed, const fs::path& dir, const RunOptions& options,
+                   double load_s) {
+  const auto build_start = RunProfile::Clock::now();
   create_out_dir(dir);
+  RunProfile profile;
   sim::RunOptions run_options;
   run_options.record_step_hashes = options.step_hashes;
   run_options.threads = options.threads;
   run_options.seed = seed;
   run_options.motionless = options.motionless;
+  if (options.profile) run_options.tick_observer = profile.observer();
   AttachedStack stack;
   if (scenario.stack) run_options.attach_stack = attach_stack(scenario, &stack);
   const sim::ScenarioRunner* runner_ptr = nullptr;
@@ -49,10 +54,12 @@ RunRecord run_once(const sim::Scenario& scenario, std::optional<std::uint64_t> s
   };
   sim::ScenarioRunner runner(scenario, run_options);
   runner_ptr = &runner;
+  const double build_s = seconds_since(build_start);
   const auto wall_start = std::chrono::steady_clock::now();
   RunRecord record;
   record.result = runner.run();
   record.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  const auto outputs_start = RunProfile::Clock::now();
 
   write_file(dir / "trajectory.csv", trajectory_csv(record.result));
   // The plan frames every assertion's figure as the run left it (the body touched, the viewpoint computed).
@@ -68,6 +75,15 @@ RunRecord run_once(const sim::Scenario& scenario, std::optional<std::uint64_t> s
   write_file(dir / "plan.json", plan_view_json(runner.world(), focus).dump() + "\n");
   write_file(dir / "events.log", events_log(record.result));
   if (options.step_hashes) write_file(dir / "step_hashes.txt", step_hashes_text(record.result));
+  if (options.profile) {
+    profile.add_phase("load", load_s);
+    profile.add_phase("build", build_s);
+    profile.add_phase("simulate", record.wall_s);
+    profile.add_phase("outputs", seconds_since(outputs_start));
+    nlohmann::json j = profile.json();
+    j["sim_time_s"] = drivers::ns_to_seconds(record.result.sim_time_ns);
+    write_file(dir / "profile.json", j.dump(2) + "\n");
+  }
   return record;
 }
 
@@ -114,17 +130,26 @@ int run_command(const RunOptions& options) {
   const fs::path scenario_file(options.scenario);
   const fs::path out_dir(options.out_dir);
   create_out_dir(out_dir);
-  sim::Scenario scenario =
-      sim::load_scenario(scenario_file, make_resolver(options.package_path, scenario_file), overrides(options.set));
+  const auto load_start = RunProfile::Clock::now();
+  sim::PackageResolver resolver = make_resolver(options.package_path, scenario_file);
+  if (options.meshes) resolver.set_mesh_cache(options.meshes);
+  sim::Scenario scenario = sim::load_scenario(scenario_file, resolver, overrides(options.set));
   check_cameras(scenario);
+  // Loaded once for every trial: the first run's profile counts it.
+  double load_s = seconds_since(load_start);
+  const auto once = [&](std::optional<std::uint64_t> seed, const fs::path& dir) {
+    RunRecord r = run_once(scenario, seed, dir, options, load_s);
+    load_s = 0.0;
+    return r;
+  };
 
   std::vector<RunRecord> runs;
   if (options.seed) {
     // One run of a trials scenario (a sweep's): its assertions, not its rate.
     scenario.trials.reset();
-    runs.push_back(run_once(scenario, options.seed, out_dir, options));
+    runs.push_back(once(options.seed, out_dir));
   } else if (!scenario.trials) {
-    runs.push_back(run_once(scenario, std::nullopt, out_dir, options));
+    runs.push_back(once(std::nullopt, out_dir));
   } else {
     // A line per trial: ten viewpoint trials take minutes, and CI logs and
     // terminals alike should show they are moving.
@@ -132,7 +157,7 @@ int run_command(const RunOptions& options) {
     double wall = 0.0;
     std::size_t failed = 0;
     for (const std::uint64_t seed : scenario.trials->seeds) {
-      runs.push_back(run_once(scenario, seed, out_dir / ("seed_" + std::to_string(seed)), options));
+      runs.push_back(once(seed, out_dir / ("seed_" + std::to_string(seed))));
       wall += runs.back().wall_s;
       failed += runs.back().result.passed ? 0 : 1;
       const double eta = wall / static_cast<double>(runs.size()) * static_cast<double>(n - runs.size());

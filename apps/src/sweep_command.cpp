@@ -50,10 +50,11 @@ void validate_one(const SweepPlan& plan, const fs::path& scenario, const sim::Pa
 
 // Each parameter value (and each sampled range's ends) against each
 // scenario: a bad path or value fails here, before any run.
-void validate_overrides(const SweepPlan& plan, const SweepOptions& options) {
+void validate_overrides(const SweepPlan& plan, const SweepOptions& options, const std::shared_ptr<sim::MeshCache>& meshes) {
   for (std::size_t s = 0; s < plan.scenarios.size(); ++s) {
     const fs::path& file = plan.scenarios[s];
-    const sim::PackageResolver resolver = make_resolver(options.package_path, file);
+    sim::PackageResolver resolver = make_resolver(options.package_path, file);
+    resolver.set_mesh_cache(meshes);
     try {
       (void)sim::load_scenario(file, resolver, {});
     } catch (const config::LoadError& e) {
@@ -96,6 +97,20 @@ struct Child {
   int attempt = 1;
   Clock::time_point started;
 };
+
+// An array task's sweep was validated by the one that submitted it: it only
+// loads each scenario once, so that the runs it forks find the meshes
+// loaded. A scenario that does not load is for its runs to report.
+void warm_meshes(const SweepPlan& plan, const SweepOptions& options, const std::shared_ptr<sim::MeshCache>& meshes) {
+  for (const fs::path& file : plan.scenarios) {
+    sim::PackageResolver resolver = make_resolver(options.package_path, file);
+    resolver.set_mesh_cache(meshes);
+    try {
+      (void)sim::load_scenario(file, resolver, {});
+    } catch (const config::LoadError&) {
+    }
+  }
+}
 
 // A run in a forked child of the sweep, without exec: the sweep's process
 // has loaded every library already (OSMesa with LLVM, PCL, Embree), which
@@ -140,14 +155,17 @@ pid_t spawn(const RunOptions& run, const fs::path& log) {
 }
 
 // What `nodsim run SCENARIO --out DIR --threads 1 --seed S --set PATH=VALUE...` would be given.
-RunOptions run_options(const SweepPlan& plan, const SweepRun& run, const fs::path& dir, const SweepOptions& options) {
+RunOptions run_options(const SweepPlan& plan, const SweepRun& run, const fs::path& dir, const SweepOptions& options,
+                       std::shared_ptr<sim::MeshCache> meshes) {
   RunOptions r;
+  r.meshes = std::move(meshes);
   r.scenario = plan.scenarios[run.scenario].string();
   r.out_dir = dir.string();
   r.threads = 1;
   r.seed = run.seed;
   r.set = run.overrides;
   r.package_path = options.package_path;
+  r.profile = options.profile;
   return r;
 }
 
@@ -158,6 +176,7 @@ struct Pool {
   const fs::path out;
   std::vector<nlohmann::json>& records;  // by run index; null: not done
   Progress& progress;
+  std::shared_ptr<sim::MeshCache> meshes;  // filled before the first fork: every run inherits it
 
   fs::path dir(std::size_t i) const { return out / "runs" / runs[i].id; }
   bool worker = false;  // an array task's: the sweep that submitted it keeps the results
@@ -167,7 +186,7 @@ struct Pool {
   pid_t start(std::size_t i) const {
     fs::remove_all(dir(i));  // what a killed attempt left
     fs::create_directories(dir(i));
-    return spawn(run_options(plan, runs[i], dir(i), options), dir(i) / "run.log");
+    return spawn(run_options(plan, runs[i], dir(i), options, meshes), dir(i) / "run.log");
   }
   void run_all(std::vector<std::size_t> todo) {
     const std::size_t jobs = static_cast<std::size_t>(options.jobs > 0 ? options.jobs : std::max(1u, std::thread::hardware_concurrency()));
@@ -260,8 +279,10 @@ int sweep_command(const SweepOptions& options, const std::string& nodsim_executa
   const std::vector<SweepRun> runs = expand_sweep(plan, options.max_runs);
   const fs::path out(options.out_dir);
   const bool worker = !options.only_runs.empty();
+  // Filled by validation, before any run is forked: each run inherits the loaded meshes.
+  const auto meshes = std::make_shared<sim::MeshCache>();
   if (options.dry_run) {
-    validate_overrides(plan, options);
+    validate_overrides(plan, options, meshes);
     for (const SweepRun& r : runs) {
       std::cout << r.id << " seed=" << r.seed;
       for (const auto& o : r.overrides) std::cout << " " << o;
@@ -271,8 +292,10 @@ int sweep_command(const SweepOptions& options, const std::string& nodsim_executa
     return kPassed;
   }
   if (!worker) {  // an array task's sweep was checked by the one that submitted it
-    validate_overrides(plan, options);
+    validate_overrides(plan, options, meshes);
     claim_out_dir(plan, out, options.force, runs.size());
+  } else {
+    warm_meshes(plan, options, meshes);
   }
   std::vector<nlohmann::json> records = load_run_records(plan, runs, out);
   std::vector<std::size_t> mine;  // an array task's share, or every run
@@ -295,7 +318,7 @@ int sweep_command(const SweepOptions& options, const std::string& nodsim_executa
     if (slurm.chunk == 0) slurm.chunk = plan.slurm.chunk;
     run_on_slurm(plan, runs, slurm, out, nodsim_executable, todo, records, progress);
   } else {
-    Pool pool{plan, runs, options, out, records, progress, worker};
+    Pool pool{plan, runs, options, out, records, progress, meshes, worker};
     pool.write_results();
     pool.run_all(todo);
   }

@@ -1,8 +1,11 @@
 #pragma once
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
+
+#include "sim/triangle_mesh.h"
 
 namespace apps {
 
@@ -21,6 +24,8 @@ struct RunOptions {
   std::vector<std::string> set;  // PATH=VALUE overrides of the scenario's fields (--set)
   bool motionless = false;       // negative control: every velocity command replaced by zero (sim::RunOptions::motionless)
   std::optional<std::uint64_t> seed;  // one run with this seed, in place of the scenario's seed and trials (--seed)
+  bool profile = false;               // also write profile.json: where the wall time went (--profile)
+  std::shared_ptr<sim::MeshCache> meshes;  // meshes loaded before (a sweep's); null: load them
 };
 int run_command(const RunOptions& options);
 
@@ -51,6 +56,7 @@ struct SweepOptions {
   std::string memory;         // Slurm: each array task's memory (sbatch --mem; empty: the partition's)
   int chunk = 0;              // Slurm: runs per array task (0: about 4 tasks a CPU... see docs/sweeps.md)
   bool dry_run = false;       // check the sweep and list its runs, run nothing
+  bool profile = false;       // each run writes profile.json
   std::string only_runs;      // internal: an array task's runs (indices, comma-separated), run here with -j 1
 };
 // nodsim report DIR --out FILE (docs/reports.md): one self-contained HTML

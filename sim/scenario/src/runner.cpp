@@ -66,6 +66,7 @@ class RunSession {
   RunSession& operator=(const RunSession&) = delete;
 
   void run() {
+    if (options_.tick_observer) scheduler_.set_observer(options_.tick_observer);
     add_physics();
     add_world_bounds();
     attach_stack();

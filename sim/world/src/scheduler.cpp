@@ -27,7 +27,15 @@ void Scheduler::run_until(drivers::TimeNs end_ns) {
     const Tick tick{now_ns_, next->next_index};
     ++next->next_index;
     if (next->period_ns == 0) next->done = true;
-    next->callback(tick);
+    if (observer_) {
+      // By value: a callback may add clients, and the name must outlive it.
+      const std::string name = next->name;
+      observer_(name, true);
+      next->callback(tick);
+      observer_(name, false);
+    } else {
+      next->callback(tick);
+    }
   }
   now_ns_ = std::max(now_ns_, end_ns);
 }

@@ -67,4 +67,15 @@ std::shared_ptr<const TriangleMesh> load_mesh(const std::filesystem::path& file,
   return mesh;
 }
 
+std::shared_ptr<const TriangleMesh> MeshCache::load(const std::filesystem::path& file, const config::SourceRef& where) {
+  std::error_code size_error, time_error;
+  const std::uintmax_t bytes = std::filesystem::file_size(file, size_error);
+  const auto modified = std::filesystem::last_write_time(file, time_error);
+  // A file that cannot be stat'ed is for load_mesh to report.
+  if (size_error || time_error) return load_mesh(file, where);
+  Entry& e = entries_[file.string()];
+  if (!e.mesh || e.bytes != bytes || e.modified != modified) e = Entry{bytes, modified, load_mesh(file, where)};
+  return e.mesh;
+}
+
 }  // namespace sim

@@ -177,7 +177,7 @@ class Converter {
         check(scale.allFinite() && scale.minCoeff() > 0.0 && scale.maxCoeff() <= kMaxSize, where, "a positive finite mesh scale");
         const fs::path path = resolver_.resolve(m->filename, where);
         auto& cached = meshes_[path.string()];
-        if (!cached) cached = load_mesh(path, where);
+        if (!cached) cached = resolver_.load_mesh(path, where);
         return Mesh{cached, scale};
       }
     }

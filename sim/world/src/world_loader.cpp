@@ -28,7 +28,7 @@ Geometry load_geometry(const config::YamlNode& node, const std::string& kind, co
   const auto uri = node["uri"];
   const config::SourceRef where{node.file(), uri.line(), uri.path()};
   Mesh mesh;
-  mesh.mesh = load_mesh(resolver.resolve(uri.string(), where), where);
+  mesh.mesh = resolver.load_mesh(resolver.resolve(uri.string(), where), where);
   if (const auto scale = node.optional("scale")) mesh.scale = scale->vector3(1e-6, kMaxSize, "");
   return mesh;
 }

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <filesystem>
 #include <set>
 
 #include "sim/articulation.h"
@@ -8,6 +10,8 @@
 
 namespace sim {
 namespace {
+
+namespace fs = std::filesystem;
 
 TEST(UrdfLoader, PioneerHasItsLinksJointsAndMeshesInThreeFormats) {
   const auto a = load_urdf(test::source_dir() / "robots/pioneer3dx/urdf/pioneer3dx.urdf", test::repo_resolver());
@@ -27,6 +31,41 @@ TEST(UrdfLoader, PioneerHasItsLinksJointsAndMeshesInThreeFormats) {
   EXPECT_EQ(tilt.type, JointType::kRevolute);
   EXPECT_NEAR(tilt.upper, 1.0472, 1e-9);
   EXPECT_EQ(a->joints[static_cast<std::size_t>(a->joint_index("left_wheel_joint"))].type, JointType::kContinuous);
+}
+
+const TriangleMesh* first_mesh(const Articulation& a) {
+  for (const auto& l : a.links) {
+    for (const auto& v : l.visuals) {
+      if (const auto* m = std::get_if<Mesh>(&v.geometry)) return m->mesh.get();
+    }
+  }
+  return nullptr;
+}
+
+// A sweep's runs share one cache (issue 14): the second load parses no mesh
+// again, and a file changed since is read anew.
+TEST(UrdfLoader, ResolversSharingAMeshCacheLoadEachMeshOnce) {
+  PackageResolver resolver = test::repo_resolver();
+  const auto cache = std::make_shared<MeshCache>();
+  resolver.set_mesh_cache(cache);
+  const fs::path urdf = test::source_dir() / "robots/pioneer3dx/urdf/pioneer3dx.urdf";
+  const auto a = load_urdf(urdf, resolver);
+  const auto b = load_urdf(urdf, resolver);
+  EXPECT_EQ(cache->size(), 3u);
+  ASSERT_NE(first_mesh(*a), nullptr);
+  EXPECT_EQ(first_mesh(*a), first_mesh(*b));  // the same mesh, not a copy
+  const auto uncached = load_urdf(urdf, test::repo_resolver());
+  EXPECT_NE(first_mesh(*a), first_mesh(*uncached));
+  EXPECT_EQ(first_mesh(*a)->vertices, first_mesh(*uncached)->vertices);
+
+  // A changed file: copy a mesh, load it, touch it, load again.
+  const fs::path dir = test::scratch_dir("mesh_cache");
+  const fs::path copy = dir / "chassis.stl";
+  fs::copy_file(test::source_dir() / "robots/pioneer3dx/meshes/chassis.stl", copy, fs::copy_options::overwrite_existing);
+  const auto m1 = cache->load(copy, config::SourceRef{copy.string(), 0, ""});
+  EXPECT_EQ(cache->load(copy, config::SourceRef{copy.string(), 0, ""}), m1);
+  fs::last_write_time(copy, fs::last_write_time(copy) + std::chrono::seconds(5));
+  EXPECT_NE(cache->load(copy, config::SourceRef{copy.string(), 0, ""}), m1);
 }
 
 TEST(UrdfLoader, ForwardKinematicsPlacesTheLaserAndCameras) {

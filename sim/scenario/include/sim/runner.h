@@ -44,6 +44,9 @@ struct RunOptions {
   // stack's, the task's, a command event's) is replaced by zero before the
   // base acts on it, so a suite whose verdicts mean anything fails.
   bool motionless = false;
+  // Told around every scheduler client's tick (Scheduler::Observer): a
+  // profiler's hook, which must not change the run.
+  Scheduler::Observer tick_observer;
 };
 
 struct EventRecord {

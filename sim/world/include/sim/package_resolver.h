@@ -1,9 +1,11 @@
 #pragma once
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "config/load_error.h"
+#include "sim/triangle_mesh.h"
 
 namespace sim {
 
@@ -32,8 +34,16 @@ class PackageResolver {
   // The folder of package NAME, or empty when none of the roots holds it.
   std::filesystem::path find_package(const std::string& name) const;
 
+  // Meshes the loaders resolve are read through `cache` when one is set
+  // (shared: the resolvers of one process may share one).
+  void set_mesh_cache(std::shared_ptr<MeshCache> cache) { meshes_ = std::move(cache); }
+  std::shared_ptr<const TriangleMesh> load_mesh(const std::filesystem::path& file, const config::SourceRef& where) const {
+    return meshes_ ? meshes_->load(file, where) : sim::load_mesh(file, where);
+  }
+
  private:
   std::vector<std::filesystem::path> roots_;
+  std::shared_ptr<MeshCache> meshes_;
 };
 
 }  // namespace sim

@@ -22,6 +22,11 @@ struct Tick {
 class Scheduler {
  public:
   using Callback = std::function<void(const Tick&)>;
+  // Told before (started) and after each callback, with the client's name:
+  // what a profiler outside the simulator times (the simulator reads no
+  // clock). Empty by default; it must not change the run.
+  using Observer = std::function<void(const std::string& client, bool started)>;
+  void set_observer(Observer observer) { observer_ = std::move(observer); }
 
   void add_periodic(std::string name, drivers::TimeNs period_ns, drivers::TimeNs phase_ns, Callback callback);
   void add_once(std::string name, drivers::TimeNs at_ns, Callback callback);
@@ -41,6 +46,7 @@ class Scheduler {
     drivers::TimeNs next_ns() const { return phase_ns + next_index * period_ns; }
   };
   std::deque<Client> clients_;  // a deque: clients added from a callback move none
+  Observer observer_;
   drivers::TimeNs now_ns_ = 0;
 };
 

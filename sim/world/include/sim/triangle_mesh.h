@@ -3,7 +3,9 @@
 #include <array>
 #include <cstdint>
 #include <filesystem>
+#include <map>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "config/load_error.h"
@@ -24,5 +26,25 @@ struct TriangleMesh {
 // file is missing, unreadable, not a mesh, empty, or has non-finite or absurd
 // coordinates; `where` names the referring file and field in that error.
 std::shared_ptr<const TriangleMesh> load_mesh(const std::filesystem::path& file, const config::SourceRef& where);
+
+// Meshes loaded once for every load that asks the same cache: a sweep's
+// process validates its scenarios first, and each run it forks finds the
+// robot's and the world's meshes loaded (assimp's parsing was a fifth to a
+// quarter of a short reactive run). An entry is used again only while the
+// file's size and modification time are those it was loaded with.
+class MeshCache {
+ public:
+  // As load_mesh, from the cache when the file is unchanged.
+  std::shared_ptr<const TriangleMesh> load(const std::filesystem::path& file, const config::SourceRef& where);
+  std::size_t size() const { return entries_.size(); }
+
+ private:
+  struct Entry {
+    std::uintmax_t bytes = 0;
+    std::filesystem::file_time_type modified;
+    std::shared_ptr<const TriangleMesh> mesh;
+  };
+  std::map<std::string, Entry> entries_;
+};
 
 }  // namespace sim
