@@ -50,7 +50,7 @@ RunRecord run_once(const sim::Scenario& scenario, std::optional<std::uint64_t> s
   if (scenario.stack) run_options.attach_stack = attach_stack(scenario, &stack);
   const sim::ScenarioRunner* runner_ptr = nullptr;
   run_options.make_snapshot_hooks = [&](const sim::World& world) {
-    return make_snapshot_hooks(dir, scenario, world, &runner_ptr->result().trajectory, &stack);
+    return make_snapshot_hooks(dir, scenario, world, &runner_ptr->result().trajectory, &stack, options.renderers);
   };
   sim::ScenarioRunner runner(scenario, run_options);
   runner_ptr = &runner;

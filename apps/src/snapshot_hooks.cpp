@@ -1,6 +1,5 @@
 #include "apps/snapshot_hooks.h"
 
-#include <map>
 #include <memory>
 
 #include "config/load_error.h"
@@ -21,16 +20,14 @@ constexpr int kHeight = 480;  // pixels
 
 sim::SnapshotHooks make_snapshot_hooks(const std::filesystem::path& out_dir, const sim::Scenario& scenario,
                                        const sim::World& world, const std::vector<sim::TrajectorySample>* trajectory,
-                                       const AttachedStack* stack) {
+                                       const AttachedStack* stack, std::shared_ptr<RendererPool> renderers) {
   // Shared by both hooks, one per image size, made when the first picture
-  // of that size is asked for: a run without pictures never loads OSMesa's
-  // context.
-  auto renderers = std::make_shared<std::map<std::pair<int, int>, std::unique_ptr<render::Renderer>>>();
+  // of that size is asked for: a run without pictures never makes an
+  // OSMesa context.
+  if (!renderers) renderers = std::make_shared<RendererPool>();
   const auto get = [renderers, &scenario](const std::string& camera_name) -> render::Renderer& {
     const auto size = camera_size(camera_name, scenario, kWidth, kHeight);
-    auto& r = (*renderers)[size];
-    if (!r) r = std::make_unique<render::Renderer>(size.first, size.second);
-    return *r;
+    return renderers->get(size.first, size.second);
   };
   const auto camera = [&scenario, &world](const std::string& name, const render::Bounds& focus) {
     try {

@@ -23,6 +23,7 @@
 #include "apps/exit_codes.h"
 #include "apps/output_files.h"
 #include "apps/package_roots.h"
+#include "apps/renderer_pool.h"
 #include "apps/sweep_plan.h"
 #include "apps/sweep_results.h"
 #include "sweep_progress.h"
@@ -112,6 +113,24 @@ void warm_meshes(const SweepPlan& plan, const SweepOptions& options, const std::
   }
 }
 
+// The renderers the runs will fork with, made and warmed up on the first
+// scenario's world; none when nothing is to run or the scenario does not
+// load (its runs will say why).
+std::shared_ptr<RendererPool> warm_renderers(const SweepPlan& plan, const SweepOptions& options,
+                                             const std::shared_ptr<sim::MeshCache>& meshes, bool nothing_to_run) {
+  if (nothing_to_run || plan.scenarios.empty()) return nullptr;
+  sim::PackageResolver resolver = make_resolver(options.package_path, plan.scenarios.front());
+  resolver.set_mesh_cache(meshes);
+  try {
+    const sim::Scenario scenario = sim::load_scenario(plan.scenarios.front(), resolver, {});
+    auto pool = std::make_shared<RendererPool>();
+    warm_up_for_forks(pool.get(), scenario);
+    return pool;
+  } catch (const config::LoadError&) {
+    return nullptr;
+  }
+}
+
 // A run in a forked child of the sweep, without exec: the sweep's process
 // has loaded every library already (OSMesa with LLVM, PCL, Embree), which
 // was about 0.2 s of a 0.5 s reactive run. Still a process of its own, so a
@@ -156,9 +175,10 @@ pid_t spawn(const RunOptions& run, const fs::path& log) {
 
 // What `nodsim run SCENARIO --out DIR --threads 1 --seed S --set PATH=VALUE...` would be given.
 RunOptions run_options(const SweepPlan& plan, const SweepRun& run, const fs::path& dir, const SweepOptions& options,
-                       std::shared_ptr<sim::MeshCache> meshes) {
+                       std::shared_ptr<sim::MeshCache> meshes, const std::shared_ptr<RendererPool>& renderers) {
   RunOptions r;
   r.meshes = std::move(meshes);
+  r.renderers = renderers;
   r.scenario = plan.scenarios[run.scenario].string();
   r.out_dir = dir.string();
   r.threads = 1;
@@ -177,6 +197,7 @@ struct Pool {
   std::vector<nlohmann::json>& records;  // by run index; null: not done
   Progress& progress;
   std::shared_ptr<sim::MeshCache> meshes;  // filled before the first fork: every run inherits it
+  std::shared_ptr<RendererPool> renderers;  // made and warmed up before the first fork, likewise
 
   fs::path dir(std::size_t i) const { return out / "runs" / runs[i].id; }
   bool worker = false;  // an array task's: the sweep that submitted it keeps the results
@@ -186,7 +207,7 @@ struct Pool {
   pid_t start(std::size_t i) const {
     fs::remove_all(dir(i));  // what a killed attempt left
     fs::create_directories(dir(i));
-    return spawn(run_options(plan, runs[i], dir(i), options, meshes), dir(i) / "run.log");
+    return spawn(run_options(plan, runs[i], dir(i), options, meshes, renderers), dir(i) / "run.log");
   }
   void run_all(std::vector<std::size_t> todo) {
     const std::size_t jobs = static_cast<std::size_t>(options.jobs > 0 ? options.jobs : std::max(1u, std::thread::hardware_concurrency()));
@@ -318,7 +339,7 @@ int sweep_command(const SweepOptions& options, const std::string& nodsim_executa
     if (slurm.chunk == 0) slurm.chunk = plan.slurm.chunk;
     run_on_slurm(plan, runs, slurm, out, nodsim_executable, todo, records, progress);
   } else {
-    Pool pool{plan, runs, options, out, records, progress, meshes, worker};
+    Pool pool{plan, runs, options, out, records, progress, meshes, warm_renderers(plan, options, meshes, todo.empty()), worker};
     pool.write_results();
     pool.run_all(todo);
   }

@@ -147,6 +147,11 @@ def same_results_any_jobs(nodsim, out):
     h = json.loads((direct / "summary.json").read_text())["state_hash"]
     expect(a[k]["state_hash"] == h, f"{k}: {a[k]['state_hash']} in the sweep, {h} from nodsim run")
     expect(a[k]["overrides"] == {"duration": "5", "task.velocity.linear": "0.4"}, str(a[k]["overrides"]))
+    # Its pictures too, byte for byte: the sweep's runs render with the
+    # renderer it made before forking them, a fresh process with its own.
+    for png in ("can_crossing.png", "snapshot_plan.png"):
+        mine, theirs = (one / "runs" / k / png).read_bytes(), (direct / png).read_bytes()
+        expect(mine == theirs, f"{k}/{png} differs between the sweep and nodsim run")
 
 
 def changed_sweep_refused(nodsim, out):

@@ -9,6 +9,8 @@
 
 namespace apps {
 
+class RendererPool;
+
 struct InspectOptions {
   std::string file;
   std::vector<std::string> package_path;
@@ -26,6 +28,7 @@ struct RunOptions {
   std::optional<std::uint64_t> seed;  // one run with this seed, in place of the scenario's seed and trials (--seed)
   bool profile = false;               // also write profile.json: where the wall time went (--profile)
   std::shared_ptr<sim::MeshCache> meshes;  // meshes loaded before (a sweep's); null: load them
+  std::shared_ptr<RendererPool> renderers; // renderers made before (a sweep's); null: the run's own
 };
 int run_command(const RunOptions& options);
 

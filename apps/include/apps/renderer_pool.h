@@ -1,0 +1,31 @@
+#pragma once
+// Off-screen renderers by image size, made on first use and kept: a run's
+// snapshots share them, and a sweep makes one before it forks its runs, so
+// that each run finds OSMesa's context made and its shaders compiled (about
+// 0.1 s of a run that takes a picture, as a fresh process).
+#include <map>
+#include <memory>
+#include <utility>
+
+#include "render/renderer.h"
+#include "sim/scenario.h"
+
+namespace apps {
+
+class RendererPool {
+ public:
+  render::Renderer& get(int width, int height);
+
+ private:
+  std::map<std::pair<int, int>, std::unique_ptr<render::Renderer>> renderers_;
+};
+
+// Prepares `pool` for the runs a process will fork: llvmpipe told to draw on
+// the calling thread and Mesa's shader disk cache off (threads do not
+// survive a fork, and a lock one held would never be released), then the default-size
+// renderer made and one frame of `scenario`'s world drawn with every kind of
+// overlay and the object-ID pass, which compiles the shaders runs use.
+// Call before any other OSMesa use in the process.
+void warm_up_for_forks(RendererPool* pool, const sim::Scenario& scenario);
+
+}  // namespace apps

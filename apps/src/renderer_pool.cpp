@@ -1,0 +1,45 @@
+#include "apps/renderer_pool.h"
+
+#include <cstdlib>
+
+#include "render/camera.h"
+#include "render/overlays.h"
+#include "sim/world.h"
+
+namespace apps {
+
+render::Renderer& RendererPool::get(int width, int height) {
+  auto& r = renderers_[{width, height}];
+  if (!r) r = std::make_unique<render::Renderer>(width, height);
+  return *r;
+}
+
+void warm_up_for_forks(RendererPool* pool, const sim::Scenario& scenario) {
+  // llvmpipe's rasterizer threads would not exist in a forked child, which
+  // would wait for them forever; on the calling thread it draws the same
+  // pixels (each tile is rasterized alike whichever thread takes it).
+  setenv("LP_NUM_THREADS", "0", 1);
+  // Likewise Mesa's shader disk cache, which writes from a thread of its own.
+  setenv("MESA_SHADER_CACHE_DISABLE", "true", 1);
+  render::Renderer& r = pool->get(640, 480);
+  const sim::World world(*scenario.world, scenario.robot.get(), sim::RobotPlacement{scenario.start, scenario.start_floor_z_m},
+                         sim::WorldOptions{scenario.step_ns});
+  render::Overlays o;
+  o.laser_points.push_back({Eigen::Vector3d(1, 0, 0), render::PointClass::kObstacle});
+  o.point_sets.push_back({{Eigen::Vector3d(1, 1, 0)}, {1, 0, 0, 1}, 4.0f});
+  render::Grid2D grid;
+  grid.width = grid.height = 2;
+  grid.cost = {0.0f, 0.5f, 1.0f, NAN};
+  o.grids.push_back(grid);
+  o.polylines.push_back({{Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1, 0, 0)}, {1, 1, 0, 1}, 2.0f});
+  o.boxes.push_back({Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1, 1, 1), {0, 1, 1, 1}});
+  o.goal = render::GoalPose{1.0, 1.0, 0.0};
+  for (const char* name : {"top", "world"}) {
+    const render::CameraSpec camera = render::resolve_camera(name, world);
+    o.always_on_top = camera.projection == render::Projection::kOrthographic;
+    (void)r.render(world, camera, o);
+    if (!world.bodies().empty()) (void)r.visible_pixels(world, camera, world.bodies().front().name);
+  }
+}
+
+}  // namespace apps
