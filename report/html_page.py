@@ -90,10 +90,12 @@ def legend_html(entries=OVERLAY_LEGEND):
 
 
 def table(headers, rows, sortable=False, sort_keys=None):
-    """rows: lists of cell HTML (already escaped); sort_keys: per row, per cell, an optional sort value."""
-    out = ['<table class="sortable">' if sortable else "<table>", "<thead><tr>"]
-    out += ["<th>%s</th>" % esc(h) for h in headers]
-    out.append("</tr></thead><tbody>")
+    """rows: lists of cell HTML (already escaped); sort_keys: per row, per cell, an optional sort value;
+    headers None: a table of facts, without a header row."""
+    out = ['<table class="sortable">' if sortable else "<table>"]
+    if headers:
+        out += ["<thead><tr>"] + ["<th>%s</th>" % esc(h) for h in headers] + ["</tr></thead>"]
+    out.append("<tbody>")
     for i, row in enumerate(rows):
         keys = sort_keys[i] if sort_keys else [None] * len(row)
         cells = []

@@ -46,7 +46,7 @@ def facts(summary, trials):
         ["real-time factor", "%.1f x" % summary.get("real_time_factor", 0.0)],
         ["state hash", "<code>%s</code>" % h.esc(summary.get("state_hash", ""))],
     ]
-    return h.table(["", ""], rows)
+    return h.table(None, rows)
 
 
 def assertion_table(trial):
@@ -115,7 +115,7 @@ def trial_section(trial, duration_s, open_it):
     verdict = "passed" if trial.passed else "failed"
     parts = ["<details%s><summary>%s: %s</summary>" % (" open" if open_it else "", h.esc(trial.label), h.outcome_span(verdict))]
     parts.append(assertion_table(trial))
-    parts += snapshot_figures(trial)
+    parts.append(h.row(snapshot_figures(trial)))
     if not trial.passed:  # the passed ones are in the overview above
         parts.append(plan_part([trial], "%s, %s" % (trial.data.get("scenario", ""), trial.label)))
         parts.append(time_part([trial]))
@@ -153,7 +153,7 @@ def build(folder):
     if len(trials) == 1:
         t = trials[0]
         parts += ["<h2>Assertions</h2>", assertion_table(t), "<h2>Snapshots</h2>"]
-        parts += snapshot_figures(t) or ['<p class="muted">No snapshots.</p>']
+        parts.append(h.row(snapshot_figures(t)) if snapshot_figures(t) else '<p class="muted">No snapshots.</p>')
         parts.append(h.legend_html())
         parts += ["<h2>Driven path</h2>", plan_part(trials, name), "<h2>Over time</h2>", time_part(trials),
                   "<h2>Events</h2>", timeline_part(t, duration)]
