@@ -20,6 +20,29 @@ void add_vector(const btVector3& v, StateHasher* h) {
   h->add(v.z());
 }
 
+// Bullet's world, but an asleep body's motion is not predicted each step.
+// Bullet predicts every non-static body's transform before collision
+// detection, asleep or not; an asleep body has zero velocity, and its
+// prediction (the interpolation transform) is read only by the continuous
+// AABB update and the motion states, both of which skip asleep bodies. A
+// body woken in a step is predicted from the next one on, before anything
+// reads it. With hundreds of resting bodies this loop was the largest cost
+// of a step (bench/resting_cans.py).
+class SleepAwareDynamicsWorld : public btDiscreteDynamicsWorld {
+ public:
+  using btDiscreteDynamicsWorld::btDiscreteDynamicsWorld;
+
+ protected:
+  void predictUnconstraintMotion(btScalar time_step) override {
+    for (int i = 0; i < m_nonStaticRigidBodies.size(); i++) {
+      btRigidBody* body = m_nonStaticRigidBodies[i];
+      if (body->isStaticOrKinematicObject() || !body->isActive()) continue;
+      body->applyDamping(time_step);
+      body->predictIntegratedTransform(time_step, body->getInterpolationWorldTransform());
+    }
+  }
+};
+
 }  // namespace
 
 World::World(const WorldModel& world, const RobotModel* robot, const RobotPlacement& start,
@@ -32,7 +55,7 @@ World::World(const WorldModel& world, const RobotModel* robot, const RobotPlacem
   s.dispatcher = std::make_unique<btCollisionDispatcher>(s.config.get());
   s.broadphase = std::make_unique<btDbvtBroadphase>();
   s.solver = std::make_unique<btSequentialImpulseConstraintSolver>();
-  s.dynamics = std::make_unique<btDiscreteDynamicsWorld>(s.dispatcher.get(), s.broadphase.get(), s.solver.get(), s.config.get());
+  s.dynamics = std::make_unique<SleepAwareDynamicsWorld>(s.dispatcher.get(), s.broadphase.get(), s.solver.get(), s.config.get());
   s.dynamics->setGravity(bt(world.gravity));
   // A sleeping body's bounds cannot change: Bullet need not recompute them
   // every step (by default it does, for every body).
