@@ -21,17 +21,9 @@ render::CameraSpec from_scenario(const sim::ScenarioCamera& c, const sim::World&
   const render::Bounds all = render::visual_bounds(world);
   const double extent = (all.max - all.min).norm() + 1.0;
   if (c.top_m) {
-    // Straight down from above everything, north (world +y) up, as `top`.
-    spec.projection = render::Projection::kOrthographic;
-    spec.pose.linear() << 1, 0, 0,  //
-        0, -1, 0,                   //
-        0, 0, -1;
-    const Eigen::Vector2d centre = c.top_m->center();
-    spec.pose.translation() = Eigen::Vector3d(centre.x(), centre.y(), all.max.z() + 1.0);
-    spec.ortho_half_width_m = 0.5 * c.top_m->sizes().x();
-    spec.ortho_half_height_m = 0.5 * c.top_m->sizes().y();
-    spec.near_m = 0.5;
-    spec.far_m = all.max.z() - all.min.z() + 2.0;
+    const Eigen::Vector2d lo = c.top_m->min(), hi = c.top_m->max();
+    spec = render::top_view({{lo.x(), lo.y(), all.min.z()}, {hi.x(), hi.y(), all.min.z()}}, all);
+    spec.name = c.name;
     return spec;
   }
   const Eigen::Vector3d target = c.look_at_m ? *c.look_at_m : world.body_bounds(c.look_at_body).center();

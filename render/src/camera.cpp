@@ -59,6 +59,23 @@ Eigen::Isometry3d look_at_pose(const Eigen::Vector3d& eye, const Eigen::Vector3d
   return pose;
 }
 
+CameraSpec top_view(const Bounds& region, const Bounds& world, double widen) {
+  CameraSpec c;
+  c.name = "top";
+  c.projection = Projection::kOrthographic;
+  c.pose.linear() << 1, 0, 0,  //
+      0, -1, 0,                //
+      0, 0, -1;
+  const Eigen::Vector3d centre = (region.min + region.max) / 2.0;
+  const Eigen::Vector3d size = region.max - region.min;
+  c.pose.translation() = Eigen::Vector3d(centre.x(), centre.y(), std::max(region.max.z(), world.max.z()) + 1.0);
+  c.ortho_half_width_m = std::max(0.5 * widen * size.x(), 0.05);
+  c.ortho_half_height_m = std::max(0.5 * widen * size.y(), 0.05);
+  c.near_m = 0.5;
+  c.far_m = c.pose.translation().z() - std::min(region.min.z(), world.min.z()) + 1.0;
+  return c;
+}
+
 Bounds visual_bounds(const sim::World& world) {
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
   Eigen::Vector3d hi = -lo;
@@ -120,16 +137,8 @@ CameraSpec resolve_camera(const std::string& name, const sim::World& world, cons
     c.hfov_deg = 65.0;
     c.far_m = 2.0 * size.norm() + 3.0;
   } else if (name == "top") {
-    c.projection = Projection::kOrthographic;
-    c.pose.linear() << 1, 0, 0,  //
-        0, -1, 0,                //
-        0, 0, -1;
-    // Above everything (a focus on the floor must not cut a table top off).
-    c.pose.translation() = Eigen::Vector3d(centre.x(), centre.y(), std::max(b.max.z(), all.max.z()) + 1.0);
-    c.ortho_half_width_m = std::max(0.51 * size.x(), 0.05);
-    c.ortho_half_height_m = std::max(0.51 * size.y(), 0.05);
-    c.near_m = 0.5;
-    c.far_m = c.pose.translation().z() - std::min(b.min.z(), all.min.z()) + 1.0;
+    // 2% wider than the region, so its edges are not on the image's.
+    c = top_view(b, all, 1.02);
   } else {
     const std::string& link = name == "stereo_left" ? stereo.left_link : stereo.right_link;
     c.pose = world.robot_state().pose * world.robot_link_in_base(link);

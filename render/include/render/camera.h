@@ -37,6 +37,11 @@ Bounds visual_bounds(const sim::World& world);
 // y toward the world's -z; straight down or up, image x along world +x.
 Eigen::Isometry3d look_at_pose(const Eigen::Vector3d& eye, const Eigen::Vector3d& target);
 
+// Orthographic, straight down, north (world +y) up, showing at least `region`
+// (x, y; m) widened by `widen` (1.02: 1% more on each side), from above
+// everything in `world` so no table top is cut off.
+CameraSpec top_view(const Bounds& region, const Bounds& world, double widen = 1.0);
+
 // The names resolve_camera knows, in a fixed order.
 const std::vector<std::string>& camera_names();
 
