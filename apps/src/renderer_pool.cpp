@@ -21,7 +21,7 @@ void warm_up_for_forks(RendererPool* pool, const sim::Scenario& scenario) {
   setenv("LP_NUM_THREADS", "0", 1);
   // Likewise Mesa's shader disk cache, which writes from a thread of its own.
   setenv("MESA_SHADER_CACHE_DISABLE", "true", 1);
-  render::Renderer& r = pool->get(640, 480);
+  render::Renderer& r = pool->get(kSnapshotWidthPx, kSnapshotHeightPx);
   const sim::World world(*scenario.world, scenario.robot.get(), sim::RobotPlacement{scenario.start, scenario.start_floor_z_m},
                          sim::WorldOptions{scenario.step_ns});
   render::Overlays o;

@@ -11,12 +11,6 @@
 #include "apps/stack_overlays.h"
 
 namespace apps {
-namespace {
-
-constexpr int kWidth = 640;   // pixels
-constexpr int kHeight = 480;  // pixels
-
-}  // namespace
 
 sim::SnapshotHooks make_snapshot_hooks(const std::filesystem::path& out_dir, const sim::Scenario& scenario,
                                        const sim::World& world, const std::vector<sim::TrajectorySample>* trajectory,
@@ -26,7 +20,7 @@ sim::SnapshotHooks make_snapshot_hooks(const std::filesystem::path& out_dir, con
   // OSMesa context.
   if (!renderers) renderers = std::make_shared<RendererPool>();
   const auto get = [renderers, &scenario](const std::string& camera_name) -> render::Renderer& {
-    const auto size = camera_size(camera_name, scenario, kWidth, kHeight);
+    const auto size = camera_size(camera_name, scenario, kSnapshotWidthPx, kSnapshotHeightPx);
     return renderers->get(size.first, size.second);
   };
   const auto camera = [&scenario, &world](const std::string& name, const render::Bounds& focus) {

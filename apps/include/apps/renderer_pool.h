@@ -12,6 +12,10 @@
 
 namespace apps {
 
+// The size of a snapshot from the renderer's cameras (a scenario's own have theirs).
+constexpr int kSnapshotWidthPx = 640;
+constexpr int kSnapshotHeightPx = 480;
+
 class RendererPool {
  public:
   render::Renderer& get(int width, int height);
