@@ -21,8 +21,6 @@ Eigen::Matrix3d optical_in_link() {
   return r;
 }
 
-Eigen::Isometry3d look_at(const Eigen::Vector3d& eye, const Eigen::Vector3d& target) { return look_at_pose(eye, target); }
-
 std::string valid_names() {
   std::string out;
   for (const auto& n : camera_names()) out += (out.empty() ? "" : ", ") + n;
@@ -112,12 +110,12 @@ CameraSpec resolve_camera(const std::string& name, const sim::World& world, cons
   const Eigen::Vector3d centre = (b.min + b.max) / 2.0;
   if (name == "world" && focus != nullptr) {
     c.hfov_deg = 60.0;
-    c.pose = look_at(focus_eye(world, b, c.hfov_deg), {centre.x(), centre.y(), std::max(b.min.z(), 0.0)});
+    c.pose = look_at_pose(focus_eye(world, b, c.hfov_deg), {centre.x(), centre.y(), std::max(b.min.z(), 0.0)});
     c.far_m = 2.0 * (all.max - all.min).norm() + 1.0;
   } else if (name == "world") {
     // Inside the room (walls would hide it from outside), high in a corner.
     const Eigen::Vector3d eye(b.min.x() + 0.1 * size.x(), b.min.y() + 0.1 * size.y(), std::clamp(0.8 * b.max.z(), 1.0, 3.0));
-    c.pose = look_at(eye, {centre.x(), centre.y(), std::max(b.min.z(), 0.0)});
+    c.pose = look_at_pose(eye, {centre.x(), centre.y(), std::max(b.min.z(), 0.0)});
     c.hfov_deg = 75.0;
     c.far_m = 2.0 * size.norm() + 1.0;
   } else if (name == "chase") {
@@ -133,7 +131,7 @@ CameraSpec resolve_camera(const std::string& name, const sim::World& world, cons
     const Eigen::Vector3d back = eye - pivot;
     const sim::BulletRayHit hit = world.bullet_ray_test(pivot, back.normalized(), back.norm());
     if (hit.hit) eye = pivot + back.normalized() * std::max(0.0, hit.range_m - 0.15);
-    c.pose = look_at(eye, p + 1.0 * ahead + Eigen::Vector3d(0, 0, 0.2));
+    c.pose = look_at_pose(eye, p + 1.0 * ahead + Eigen::Vector3d(0, 0, 0.2));
     c.hfov_deg = 65.0;
     c.far_m = 2.0 * size.norm() + 3.0;
   } else if (name == "top") {

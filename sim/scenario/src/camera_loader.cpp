@@ -5,11 +5,6 @@
 namespace sim {
 namespace {
 
-Eigen::Vector3d point3(const config::YamlNode& node) {
-  const auto v = node.numbers(3, -fields::kMaxCoord, fields::kMaxCoord, "m");
-  return {v[0], v[1], v[2]};
-}
-
 ScenarioCamera load_camera(const config::YamlNode& n, const std::vector<std::string>& bodies) {
   n.allow_only({"name", "position", "look_at", "look_at_body", "hfov_deg", "top", "size"});
   ScenarioCamera c;
@@ -18,10 +13,10 @@ ScenarioCamera load_camera(const config::YamlNode& n, const std::vector<std::str
   if (c.name.empty() || c.name.find_first_of("/\\ .") != std::string::npos) n["name"].fail("a name without '/', '\\', '.' or spaces");
   if (n.has("position") == n.has("top")) n.fail("exactly one of 'position' (a perspective camera) or 'top' (a view straight down)");
   if (n.has("position")) {
-    c.position_m = point3(n["position"]);
+    c.position_m = n["position"].vector3(-fields::kMaxCoord, fields::kMaxCoord, "m");
     if (n.has("look_at") == n.has("look_at_body")) n.fail("exactly one of 'look_at' ([x, y, z]) or 'look_at_body' (a body's name)");
     if (n.has("look_at")) {
-      c.look_at_m = point3(n["look_at"]);
+      c.look_at_m = n["look_at"].vector3(-fields::kMaxCoord, fields::kMaxCoord, "m");
       if ((*c.look_at_m - *c.position_m).norm() < 1e-3) n["look_at"].fail("a point at least 1 mm from 'position'");
     } else {
       c.look_at_body = fields::body_name(n["look_at_body"], bodies);
