@@ -1,12 +1,10 @@
 // nodsim: run, inspect, render, sweep and report scenarios. Exit codes in exit_codes.h.
 #include <CLI/CLI.hpp>
 #include <filesystem>
-#include <iostream>
 #include <pcl/console/print.h>
 
 #include "apps/commands.h"
 #include "apps/exit_codes.h"
-#include "config/load_error.h"
 
 int main(int argc, char** argv) {
   // PCL reports on stderr what the stack handles itself ("RANSAC found no
@@ -78,17 +76,11 @@ int main(int argc, char** argv) {
     const int code = app.exit(e);
     return code == 0 ? apps::kPassed : apps::kBadInput;
   }
-  try {
+  return apps::exit_code_of([&] {
     if (*inspect_cmd) return apps::inspect_command(inspect);
     if (*render_cmd) return apps::render_command(render);
     if (*report_cmd) return apps::report_command(report);
     if (*sweep_cmd) return apps::sweep_command(sweep, std::filesystem::read_symlink("/proc/self/exe").string());
     return apps::run_command(run);
-  } catch (const config::LoadError& e) {
-    std::cerr << "nodsim: error: " << e.what() << "\n";
-    return apps::kBadInput;
-  } catch (const std::exception& e) {
-    std::cerr << "nodsim: internal error: " << e.what() << "\n";
-    return apps::kInternalError;
-  }
+  });
 }

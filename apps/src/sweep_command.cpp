@@ -137,17 +137,9 @@ std::shared_ptr<RendererPool> warm_renderers(const SweepPlan& plan, const SweepO
 // run that crashes takes only itself down and nothing it changes reaches the
 // next; the sweep's process runs no threads, so the fork copies no lock
 // held. As `nodsim run` would: its stdout and stderr in run.log, its exit
-// code the same (main.cpp's handling of errors).
+// code the same (exit_code_of, as main() has it).
 [[noreturn]] void run_in_child(const RunOptions& run) {
-  int code = kInternalError;
-  try {
-    code = run_command(run);
-  } catch (const config::LoadError& e) {
-    std::cerr << "nodsim: error: " << e.what() << "\n";
-    code = kBadInput;
-  } catch (const std::exception& e) {
-    std::cerr << "nodsim: internal error: " << e.what() << "\n";
-  }
+  const int code = exit_code_of([&run] { return run_command(run); });
   std::cout.flush();
   std::cerr.flush();
   std::fflush(nullptr);

@@ -1,4 +1,5 @@
 #pragma once
+#include <functional>
 
 namespace apps {
 
@@ -9,5 +10,10 @@ enum ExitCode : int {
   kBadInput = 2,      // a file or flag could not be used (the message says where)
   kInternalError = 3  // a bug in nodsim
 };
+
+// Runs a command and returns its exit code; a config::LoadError is bad input
+// ("nodsim: error: ..." on stderr), any other exception an internal error.
+// main() and a sweep's forked runs exit alike through it.
+int exit_code_of(const std::function<int()>& command);
 
 }  // namespace apps

@@ -1,0 +1,22 @@
+#include "apps/exit_codes.h"
+
+#include <exception>
+#include <iostream>
+
+#include "config/load_error.h"
+
+namespace apps {
+
+int exit_code_of(const std::function<int()>& command) {
+  try {
+    return command();
+  } catch (const config::LoadError& e) {
+    std::cerr << "nodsim: error: " << e.what() << "\n";
+    return kBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "nodsim: internal error: " << e.what() << "\n";
+    return kInternalError;
+  }
+}
+
+}  // namespace apps
