@@ -6,8 +6,10 @@ namespace fs = std::filesystem;
 
 namespace apps {
 
-sim::PackageResolver make_resolver(const std::vector<std::string>& flag_roots, const fs::path& file) {
+sim::PackageResolver make_resolver(const std::vector<std::string>& flag_roots, const fs::path& file,
+                                   std::shared_ptr<sim::MeshCache> meshes) {
   sim::PackageResolver resolver;
+  resolver.set_mesh_cache(std::move(meshes));
   for (const auto& r : flag_roots) resolver.add_root(r);
   if (const char* env = std::getenv("ROS_PACKAGE_PATH")) {
     for (const auto& r : sim::PackageResolver::roots_from_env_value(env)) resolver.add_root(r);

@@ -131,9 +131,8 @@ int run_command(const RunOptions& options) {
   const fs::path out_dir(options.out_dir);
   create_out_dir(out_dir);
   const auto load_start = RunProfile::Clock::now();
-  sim::PackageResolver resolver = make_resolver(options.package_path, scenario_file);
-  if (options.meshes) resolver.set_mesh_cache(options.meshes);
-  sim::Scenario scenario = sim::load_scenario(scenario_file, resolver, overrides(options.set));
+  sim::Scenario scenario =
+      sim::load_scenario(scenario_file, make_resolver(options.package_path, scenario_file, options.meshes), overrides(options.set));
   check_cameras(scenario);
   // Loaded once for every trial: the first run's profile counts it.
   double load_s = seconds_since(load_start);

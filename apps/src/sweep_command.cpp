@@ -54,8 +54,7 @@ void validate_one(const SweepPlan& plan, const fs::path& scenario, const sim::Pa
 void validate_overrides(const SweepPlan& plan, const SweepOptions& options, const std::shared_ptr<sim::MeshCache>& meshes) {
   for (std::size_t s = 0; s < plan.scenarios.size(); ++s) {
     const fs::path& file = plan.scenarios[s];
-    sim::PackageResolver resolver = make_resolver(options.package_path, file);
-    resolver.set_mesh_cache(meshes);
+    const sim::PackageResolver resolver = make_resolver(options.package_path, file, meshes);
     try {
       (void)sim::load_scenario(file, resolver, {});
     } catch (const config::LoadError& e) {
@@ -104,8 +103,7 @@ struct Child {
 // loaded. A scenario that does not load is for its runs to report.
 void warm_meshes(const SweepPlan& plan, const SweepOptions& options, const std::shared_ptr<sim::MeshCache>& meshes) {
   for (const fs::path& file : plan.scenarios) {
-    sim::PackageResolver resolver = make_resolver(options.package_path, file);
-    resolver.set_mesh_cache(meshes);
+    const sim::PackageResolver resolver = make_resolver(options.package_path, file, meshes);
     try {
       (void)sim::load_scenario(file, resolver, {});
     } catch (const config::LoadError&) {
@@ -119,8 +117,7 @@ void warm_meshes(const SweepPlan& plan, const SweepOptions& options, const std::
 std::shared_ptr<RendererPool> warm_renderers(const SweepPlan& plan, const SweepOptions& options,
                                              const std::shared_ptr<sim::MeshCache>& meshes, bool nothing_to_run) {
   if (nothing_to_run || plan.scenarios.empty()) return nullptr;
-  sim::PackageResolver resolver = make_resolver(options.package_path, plan.scenarios.front());
-  resolver.set_mesh_cache(meshes);
+  const sim::PackageResolver resolver = make_resolver(options.package_path, plan.scenarios.front(), meshes);
   try {
     const sim::Scenario scenario = sim::load_scenario(plan.scenarios.front(), resolver, {});
     auto pool = std::make_shared<RendererPool>();
