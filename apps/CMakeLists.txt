@@ -11,7 +11,7 @@ add_library(nodsim_apps
   src/report_command.cpp src/scenario_cameras.cpp src/run_profile.cpp
   src/renderer_pool.cpp src/exit_codes.cpp)
 target_include_directories(nodsim_apps PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(nodsim_apps PUBLIC nodsim_sim nodsim_render nodsim_stack nlohmann_json::nlohmann_json PRIVATE PNG::PNG)
+target_link_libraries(nodsim_apps PUBLIC nodsim_sim nodsim_render nodsim_stack nodsim_rosio nlohmann_json::nlohmann_json PRIVATE PNG::PNG)
 target_compile_definitions(nodsim_apps PRIVATE NODSIM_VERSION="${PROJECT_VERSION}"
                                                NODSIM_REPORT_SCRIPT="${PROJECT_SOURCE_DIR}/report/nodsim_report.py")
 nodsim_target_settings(nodsim_apps)

@@ -52,3 +52,20 @@ target_compile_definitions(nodsim_pcl INTERFACE ${PCL_DEFINITIONS})
 add_library(nodsim_urdfdom INTERFACE)
 target_include_directories(nodsim_urdfdom SYSTEM INTERFACE ${urdfdom_INCLUDE_DIRS})
 target_link_libraries(nodsim_urdfdom INTERFACE ${urdfdom_LIBRARIES} tinyxml)
+
+# ROS 1 from Debian (ros-core-dev and the message packages; rosio/ only):
+# roscpp's pkg-config file, the message headers under /usr/include, and the
+# rosbag storage library, whose headers include pluginlib from Debian's ROS 2
+# packaging (pluginlib-dev, librcpputils-dev, libament-index-cpp-dev): its
+# pkg-config file names pluginlib.pc, which Debian does not ship, so the
+# folders and libraries are named here.
+pkg_check_modules(ROSCPP REQUIRED IMPORTED_TARGET roscpp)  # ros-core-dev
+find_library(ROSBAG_STORAGE_LIBRARY rosbag_storage REQUIRED)  # librosbag-storage-dev
+foreach(lib class_loader ament_index_cpp roslz4 console_bridge)
+  find_library(ROS_${lib}_LIBRARY ${lib} REQUIRED)
+endforeach()
+add_library(nodsim_ros INTERFACE)
+target_include_directories(nodsim_ros SYSTEM INTERFACE /usr/include/pluginlib /usr/include/class_loader /usr/include/rcpputils
+                                                       /usr/include/rcutils /usr/include/ament_index_cpp)
+target_link_libraries(nodsim_ros INTERFACE PkgConfig::ROSCPP ${ROSBAG_STORAGE_LIBRARY} ${ROS_class_loader_LIBRARY}
+                                           ${ROS_ament_index_cpp_LIBRARY} ${ROS_roslz4_LIBRARY} ${ROS_console_bridge_LIBRARY})

@@ -324,3 +324,39 @@ nodsim_gtest(closed_loop_test
   SOURCES closed_loop/reactive_test.cpp closed_loop/viewpoint_test.cpp closed_loop/scan_pose_test.cpp
   LIBS nodsim_sim nodsim_stack nodsim_testing
   LABELS "integration;closed_loop")
+
+# --- ROS 1 (issue 15, docs/ros.md) ------------------------------------------
+# Source level: only rosio/ includes ROS; the stack, the drivers' structs and
+# the simulator never do. Link level: the stack never links rosio, and the
+# stack program (nodsim-stack) never links the simulator.
+set(ros_includes "ros/|rosbag/|roscpp/|sensor_msgs/|nav_msgs/|geometry_msgs/|stereo_msgs/|std_msgs/|tf2|visualization_msgs/|rosio/")
+add_test(NAME layering.stack_never_includes_ros
+         COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} "-DFOLDERS=perception;nav;stack;drivers;config;sim"
+                 "-DPATTERN=${ros_includes}" "-DWHAT=the stack or the simulator includes ROS (only rosio/ may)"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/check_layering.cmake)
+add_test(NAME layering.ros_check_catches_a_violation
+         COMMAND ${CMAKE_COMMAND} -DROOT=${fixtures}/arch_violation -DFOLDERS=perception
+                 "-DPATTERN=${ros_includes}" "-DWHAT=the stack or the simulator includes ROS (only rosio/ may)"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/check_layering.cmake)
+set_tests_properties(layering.ros_check_catches_a_violation PROPERTIES PASS_REGULAR_EXPRESSION
+                     "includes ROS \\(only rosio/ may\\):.*#include <sensor_msgs/LaserScan.h>")
+set_tests_properties(layering.stack_never_includes_ros layering.ros_check_catches_a_violation PROPERTIES LABELS "layering;ros")
+nodsim_link_test(stack_never_links_ros nodsim_stack "nodsim_rosio;nodsim_ros" "the stack must not see ROS")
+nodsim_link_test(robot_program_never_links_sim nodsim-stack "${sim_targets};nodsim_render;nodsim_apps"
+                 "the stack program must not link the simulator")
+
+# End to end against a real master (rosmaster --core on a port of its own,
+# started and stopped by the fixture), with Debian's rostopic, rosbag and
+# python3-rosbag as the clients nobody here wrote.
+set(ros_master_dir ${CMAKE_BINARY_DIR}/test_out/ros_master)
+add_test(NAME ros.master_start COMMAND ${PROJECT_SOURCE_DIR}/scripts/rosmaster-local start ${ros_master_dir})
+add_test(NAME ros.master_stop COMMAND ${PROJECT_SOURCE_DIR}/scripts/rosmaster-local stop ${ros_master_dir})
+set_tests_properties(ros.master_start PROPERTIES FIXTURES_SETUP ros_master LABELS "ros")
+set_tests_properties(ros.master_stop PROPERTIES FIXTURES_CLEANUP ros_master LABELS "ros")
+foreach(case equivalence_reactive equivalence_viewpoint record_replay_tools live_tools stack_dies simulator_dies no_master)
+  add_test(NAME ros.${case}
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/ros/ros_test.py ${CMAKE_BINARY_DIR}/bin
+                   ${CMAKE_BINARY_DIR}/test_out/ros/${case} ${ros_master_dir} ${case})
+  # One at a time: they share the master's topic names.
+  set_tests_properties(ros.${case} PROPERTIES LABELS "ros" TIMEOUT 300 FIXTURES_REQUIRED ros_master RESOURCE_LOCK ros_master)
+endforeach()

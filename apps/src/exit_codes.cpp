@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "config/load_error.h"
+#include "rosio/ros_error.h"
 
 namespace apps {
 
@@ -13,6 +14,9 @@ int exit_code_of(const std::function<int()>& command) {
   } catch (const config::LoadError& e) {
     std::cerr << "nodsim: error: " << e.what() << "\n";
     return kBadInput;
+  } catch (const rosio::RosError& e) {
+    std::cerr << "nodsim: error: " << e.what() << "\n";
+    return kAborted;
   } catch (const std::exception& e) {
     std::cerr << "nodsim: internal error: " << e.what() << "\n";
     return kInternalError;

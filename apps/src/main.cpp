@@ -33,6 +33,10 @@ int main(int argc, char** argv) {
                     "gets it; a scenario that still passes asserts nothing about motion");
 
   run_cmd->add_option("--seed", run.seed, "One run with this seed, in place of the scenario's seed and its trials");
+  run_cmd->add_flag("--wire", run.wire, "Run the stack in-process through exactly the conversions its ROS messages impose (float32 scan fields, yaw as a quaternion): the run --ros gives, bit for bit");
+  run_cmd->add_flag("--ros", run.ros, "The stack runs in another process (nodsim-stack) over ROS topics, in lockstep (docs/ros.md); needs a master at ROS_MASTER_URI");
+  run_cmd->add_option("--ros-config", run.ros_config, "With --ros: YAML of topics, frames, lockstep and time-outs (docs/ros.md)");
+  run_cmd->add_option("--record", run.record, "With --ros: write every message sent and received to this ROS bag");
   run_cmd->add_flag("--profile", run.profile, "Also write profile.json: the wall time of loading, building, each scheduler client (physics, sensors, stack, ...) and the outputs");
 
   apps::SweepOptions sweep;

@@ -34,6 +34,21 @@ void create_out_dir(const fs::path& dir) {
   if (ec) throw config::LoadError(dir.string(), 0, "--out", "cannot create the output folder: " + ec.message());
 }
 
+// --wire, --ros, --ros-config and --record, checked together.
+StackLinkOptions link_options(const RunOptions& options) {
+  StackLinkOptions link;
+  if (options.wire && options.ros) throw config::LoadError("--wire", 0, "", "--wire and --ros exclude each other (--ros already applies the wire's conversions)");
+  if (!options.ros && (!options.record.empty() || !options.ros_config.empty())) {
+    throw config::LoadError(options.record.empty() ? "--ros-config" : "--record", 0, "", "needs --ros (the stack in another process over ROS)");
+  }
+  if (options.wire) link.mode = StackLinkOptions::Mode::kWire;
+  if (!options.ros) return link;
+  link.mode = StackLinkOptions::Mode::kRos;
+  link.record = options.record;
+  if (!options.ros_config.empty()) link.ros = rosio::load_ros_config(config::YamlNode::load_file(options.ros_config));
+  return link;
+}
+
 // One run into `dir`: trajectory, events, snapshots, step hashes.
 RunRecord run_once(const sim::Scenario& scenario, std::optional<std::uint64_t> seed, const fs::path& dir, const RunOptions& options,
                    double load_s) {
@@ -47,7 +62,7 @@ RunRecord run_once(const sim::Scenario& scenario, std::optional<std::uint64_t> s
   run_options.motionless = options.motionless;
   if (options.profile) run_options.tick_observer = profile.observer();
   AttachedStack stack;
-  if (scenario.stack) run_options.attach_stack = attach_stack(scenario, &stack);
+  if (scenario.stack) run_options.attach_stack = attach_stack(scenario, &stack, link_options(options));
   const sim::ScenarioRunner* runner_ptr = nullptr;
   run_options.make_snapshot_hooks = [&](const sim::World& world) {
     return make_snapshot_hooks(dir, scenario, world, &runner_ptr->result().trajectory, &stack, options.renderers);
@@ -117,10 +132,18 @@ std::vector<sim::ScenarioOverride> overrides(const std::vector<std::string>& set
 int report(const sim::Scenario& scenario, const std::vector<RunRecord>& runs, const RunOptions& options, const fs::path& out_dir) {
   nlohmann::json summary = summary_json(scenario, runs, options.threads);
   if (options.motionless) summary["motionless"] = true;
+  if (options.wire) summary["stack_link"] = "wire";
+  if (options.ros) summary["stack_link"] = "ros";
+  std::string aborted;
+  for (const auto& r : runs) {
+    if (aborted.empty()) aborted = r.result.aborted;
+  }
+  if (!aborted.empty()) summary["aborted"] = aborted;
   const bool passed = summary["passed"].get<bool>();
   write_file(out_dir / "summary.json", summary.dump(2) + "\n");
   write_file(out_dir / "junit.xml", junit_xml(scenario, runs, passed));
   print_summary(scenario, summary, out_dir);
+  if (!aborted.empty()) return kAborted;
   return passed ? kPassed : kFailed;
 }
 
@@ -142,6 +165,10 @@ int run_command(const RunOptions& options) {
     return r;
   };
 
+  if (options.ros && scenario.trials && !options.seed) {
+    throw config::LoadError(scenario_file.string(), 0, "--ros",
+                            "runs one run against one stack process; this scenario has trials: give --seed N for one of them");
+  }
   std::vector<RunRecord> runs;
   if (options.seed) {
     // One run of a trials scenario (a sweep's): its assertions, not its rate.

@@ -100,6 +100,8 @@ nlohmann::json run_json(const RunRecord& r, int threads) {
   j["state_hash"] = sim::hash_hex(result.final_hash);
   j["steps"] = result.steps;
   j["sensor_hash"] = sim::hash_hex(result.sensor_hash);
+  j["command_hash"] = sim::hash_hex(result.command_hash);
+  j["commands"] = result.commands;
   j["laser_scans"] = result.laser_scans;
   j["stereo_frames"] = result.stereo_frames;
   j["threads"] = threads;

@@ -40,6 +40,12 @@ double ReactiveStack::speed_limit_mps(double desired_mps) const {
   return std::min(desired_mps, nav::look_ahead_speed_cap(reactive_.config(), config_.aoi, desired_mps));
 }
 
+drivers::TimeNs ReactiveStack::next_deadline_ns() const {
+  drivers::TimeNs t = std::min(next_control_ns_, next_aoi_ns_);
+  if (!pending_.empty()) t = std::min(t, pending_.front().first);
+  return t;
+}
+
 void ReactiveStack::tick(drivers::TimeNs now) {
   drivers::LaserScan scan;
   // Each scan with the odometry pose at its centre beam, interpolated in the

@@ -244,6 +244,14 @@ drivers::VelocityCommand ViewpointStack::search(drivers::TimeNs now) {
   return cmd;
 }
 
+drivers::TimeNs ViewpointStack::next_deadline_ns() const {
+  // Before the first tick the servo command is still to be sent.
+  if (!servo_sent_) return 0;
+  drivers::TimeNs t = next_control_ns_;
+  if (!pending_.empty()) t = std::min(t, pending_.front().first);
+  return t;
+}
+
 void ViewpointStack::tick(drivers::TimeNs now) {
   if (!servo_sent_) {
     laser_->send(nav::horizontal_scanner());

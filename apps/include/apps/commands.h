@@ -27,6 +27,10 @@ struct RunOptions {
   bool motionless = false;       // negative control: every velocity command replaced by zero (sim::RunOptions::motionless)
   std::optional<std::uint64_t> seed;  // one run with this seed, in place of the scenario's seed and trials (--seed)
   bool profile = false;               // also write profile.json: where the wall time went (--profile)
+  bool wire = false;                  // the stack in-process through the ROS messages' conversions (--wire)
+  bool ros = false;                   // the stack in another process over ROS topics (--ros; docs/ros.md)
+  std::string ros_config;             // topics, lockstep, time-outs (--ros-config FILE; empty: the defaults)
+  std::string record;                 // with --ros: every message into this bag (--record FILE.bag)
   std::shared_ptr<sim::MeshCache> meshes;  // meshes loaded before (a sweep's); null: load them
   std::shared_ptr<RendererPool> renderers; // renderers made before (a sweep's); null: the run's own
 };

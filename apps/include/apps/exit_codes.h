@@ -8,7 +8,8 @@ enum ExitCode : int {
   kPassed = 0,        // ran, and every check held
   kFailed = 1,        // ran, and a check failed
   kBadInput = 2,      // a file or flag could not be used (the message says where)
-  kInternalError = 3  // a bug in nodsim
+  kInternalError = 3,  // a bug in nodsim
+  kAborted = 4         // cut short: the stack process stopped answering (--ros; outputs written, summary.json "aborted")
 };
 
 // Runs a command and returns its exit code; a config::LoadError is bad input

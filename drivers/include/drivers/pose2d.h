@@ -1,9 +1,12 @@
 #pragma once
 #include <Eigen/Geometry>
 #include <cmath>
-#include <numbers>
 
 namespace drivers {
+
+// kPi's value; spelled out because the driver headers are also
+// built as C++17 (rosio/: ROS 1's message headers predate C++20).
+inline constexpr double kPi = 3.141592653589793238462643383279502884;
 
 // A pose in the plane the robot drives on.
 struct Pose2D {
@@ -19,15 +22,15 @@ struct Pose2D {
 
 // An angle in [-pi, pi) (rad), by fmod (the planners' convention).
 inline double wrap_angle(double a_rad) {
-  a_rad = std::fmod(a_rad + std::numbers::pi, 2.0 * std::numbers::pi);
-  if (a_rad < 0.0) a_rad += 2.0 * std::numbers::pi;
-  return a_rad - std::numbers::pi;
+  a_rad = std::fmod(a_rad + kPi, 2.0 * kPi);
+  if (a_rad < 0.0) a_rad += 2.0 * kPi;
+  return a_rad - kPi;
 }
 
 // a - b as the nearest equivalent angle, in [-pi, pi] (rad), by
 // std::remainder (odometry, pose shifts, assertions). Differs from
 // wrap_angle(a - b) only in the last bits and at +pi.
-inline double angle_diff(double a_rad, double b_rad) { return std::remainder(a_rad - b_rad, 2.0 * std::numbers::pi); }
+inline double angle_diff(double a_rad, double b_rad) { return std::remainder(a_rad - b_rad, 2.0 * kPi); }
 
 // The heading of a rotation: its x axis projected on the plane (rad).
 inline double yaw_of(const Eigen::Matrix3d& r) { return std::atan2(r(1, 0), r(0, 0)); }

@@ -201,6 +201,13 @@ class RunSession {
     const bool end_on_goal = monitor_ && scenario_.end_on_goal;
     while (scheduler_.now_ns() < scenario_.duration_ns && result_.left_world.empty()) {
       if (end_on_goal && scheduler_.now_ns() % kGoalCheckNs == 0 && monitor_->goal_time_ns() >= 0) break;
+      if (stack_.lost) {
+        result_.aborted = stack_.lost();
+        if (!result_.aborted.empty()) {
+          result_.events.push_back({scheduler_.now_ns(), "aborted: " + result_.aborted});
+          break;
+        }
+      }
       scheduler_.run_until(std::min(scenario_.duration_ns, scheduler_.now_ns() + kBoundsPeriodNs));
     }
   }
@@ -213,6 +220,8 @@ class RunSession {
     result.final_hash = view_.state_hash();
     if (sensors_) {
       result.sensor_hash = sensors_->output_hash();
+      result.command_hash = sensors_->command_hash();
+      result.commands = sensors_->commands_received();
       result.laser_scans = sensors_->scans_produced();
       result.stereo_frames = sensors_->frames_produced();
     }
@@ -221,7 +230,12 @@ class RunSession {
       result.assertions = monitor_->results();
       result.goal_time_ns = monitor_->goal_time_ns();
     }
+    if (stack_.finish) stack_.finish(view_.time_ns());
     if (fell_out_) result.assertions.push_back(*fell_out_);
+    if (!result.aborted.empty()) {
+      result.passed = false;
+      result.failures.push_back("aborted at t=" + std::to_string(drivers::ns_to_seconds(view_.time_ns())) + " s: " + result.aborted);
+    }
     for (const auto& a : result.assertions) {
       if (a.passed) continue;
       result.passed = false;

@@ -68,7 +68,7 @@ class ViewpointAssertions : public ::testing::Test {
     if (probe != nullptr) {
       options.attach_stack = [probe](Scheduler*, SimSensors*, const World& world) {
         probe->world = &world;
-        return StackAttachment{{}, probe};
+        return StackAttachment{{}, probe, {}, {}};
       };
     }
     return run_scenario(s, options);

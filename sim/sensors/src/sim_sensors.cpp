@@ -50,7 +50,15 @@ class SimSensors::Stereo : public drivers::StereoDriver {
 class SimSensors::Base : public drivers::BaseDriver {
  public:
   explicit Base(SimSensors* owner) : owner_(owner) {}
-  void send(const drivers::VelocityCommand& command) override { owner_->world_->set_velocity_command(command); }
+  void send(const drivers::VelocityCommand& command) override {
+    owner_->world_->set_velocity_command(command);
+    // When it reached the base and what it asked, not its stamp: a command
+    // that came over ROS is stamped on arrival (geometry_msgs/Twist has no stamp).
+    owner_->command_hasher_.add(owner_->world_->time_ns());
+    owner_->command_hasher_.add(command.linear_mps);
+    owner_->command_hasher_.add(command.angular_radps);
+    ++owner_->commands_;
+  }
   drivers::Odometry odometry() const override { return owner_->published_; }
   const drivers::OdometryHistory& odometry_history() const override { return owner_->history_; }
 

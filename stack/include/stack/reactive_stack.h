@@ -34,6 +34,12 @@ class ReactiveStack {
 
   void set_desired(const drivers::VelocityCommand& desired) { desired_ = desired; }
   void tick(drivers::TimeNs now_ns);
+  // The earliest time at which tick() does something without new sensor
+  // data (a control step, an area-of-interest update, a delayed command's
+  // release): a driver that wakes the stack only when data arrives (over
+  // ROS, in lockstep) wakes it then too, and the run is the same as one
+  // ticked every millisecond.
+  drivers::TimeNs next_deadline_ns() const;
 
   // The behaviours' state as a word: driving, turning, backing_off or
   // blocked (a dead end: no direction free).

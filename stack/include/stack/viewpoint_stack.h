@@ -65,6 +65,9 @@ class ViewpointStack {
                  drivers::BaseDriver* base);
 
   void tick(drivers::TimeNs now_ns);
+  // As ReactiveStack::next_deadline_ns: the next control step or delayed
+  // command's release, when tick() acts without new data.
+  drivers::TimeNs next_deadline_ns() const;
 
   State state() const { return state_; }
   std::string_view status() const;  // searching, driving, reached, unreachable, nothing_found

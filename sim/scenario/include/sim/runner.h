@@ -28,6 +28,12 @@ using DesiredCommandSink = std::function<void(const drivers::VelocityCommand&)>;
 struct StackAttachment {
   DesiredCommandSink desired;
   const StackProbe* probe = nullptr;  // owned by the attacher; outlives the run
+  // Why the stack can no longer run (a stack process that stopped
+  // answering); empty while it runs. The run ends at the next 10 ms, marked
+  // aborted, and its outputs are written as at a normal end.
+  std::function<std::string()> lost;
+  // Called once when the run has ended (a stack process is told to exit).
+  std::function<void(drivers::TimeNs)> finish;
 };
 using AttachStack = std::function<StackAttachment(Scheduler*, SimSensors*, const World&)>;
 
@@ -75,7 +81,10 @@ struct RunResult {
   std::vector<EventRecord> events;
   std::vector<std::string> touched;      // bodies the robot touched at some step, in first-touch order
   std::string left_world;                // the body that fell out of the world and ended the run (empty: none)
+  std::string aborted;                   // why the run was cut short (the stack process was lost); empty: it ran to its end
   std::uint64_t sensor_hash = 0;         // over every sensor message produced
+  std::uint64_t command_hash = 0;        // over every velocity command the base received (SimSensors::command_hash)
+  std::int64_t commands = 0;             // velocity commands the base received from the stack
   std::int64_t laser_scans = 0;          // produced
   std::int64_t stereo_frames = 0;        // produced
 };

@@ -37,6 +37,11 @@ class SimSensors {
 
   // FNV-1a over every scan, frame and odometry reading produced so far.
   std::uint64_t output_hash() const { return hasher_.value(); }
+  // FNV-1a over every velocity command the base received: its arrival time,
+  // linear and angular speed, so that two runs' command sequences compare bit
+  // for bit (in-process against over ROS).
+  std::uint64_t command_hash() const { return command_hasher_.value(); }
+  std::int64_t commands_received() const { return commands_; }
   std::int64_t scans_produced() const { return scans_; }
   std::int64_t dropped() const { return dropped_; }  // unread messages the bounded queues let go
   std::int64_t frames_produced() const { return frames_; }
@@ -66,6 +71,8 @@ class SimSensors {
   std::unique_ptr<Stereo> stereo_driver_;
   std::unique_ptr<Base> base_driver_;
   StateHasher hasher_;
+  StateHasher command_hasher_;
+  std::int64_t commands_ = 0;
   std::int64_t scans_ = 0;
   std::int64_t frames_ = 0;
   std::int64_t dropped_ = 0;

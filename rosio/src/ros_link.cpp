@@ -1,0 +1,215 @@
+// The stack's drivers over ROS topics, in lockstep with `nodsim run --ros`
+// or free-running on /clock.
+#include <rosgraph_msgs/Clock.h>
+
+#include <chrono>
+#include <deque>
+
+#include "lockstep.h"
+#include "ros_runtime.h"
+#include "rosio/stack_link.h"
+#include "stack_inputs.h"
+
+namespace rosio {
+
+void StackLink::count_command(drivers::TimeNs t, const drivers::VelocityCommand& c) {
+  // FNV-1a over the bytes, as sim::StateHasher adds them.
+  const auto add = [this](const auto& v) {
+    unsigned char bytes[sizeof v];
+    std::memcpy(bytes, &v, sizeof v);
+    for (unsigned char b : bytes) {
+      command_hash_ ^= b;
+      command_hash_ *= 0x100000001b3ULL;
+    }
+  };
+  add(t);
+  add(c.linear_mps);
+  add(c.angular_radps);
+  ++commands_;
+}
+
+namespace {
+
+class RosLink : public StackLink {
+ public:
+  RosLink(const RosConfig& config, Needs needs)
+      : config_(config), needs_(needs), inputs_(config, {[this](const drivers::VelocityCommand& c) { send_velocity(c); },
+                                                         [this](const drivers::ServoCommand& c) { send_servo(c); }}) {
+    detail::init_ros("nodsim_stack");
+    nh_ = std::make_unique<ros::NodeHandle>();
+    nh_->setCallbackQueue(&queue_);
+    advertise();
+    subscribe();
+  }
+
+  drivers::LaserDriver& laser() override { return inputs_; }
+  drivers::StereoDriver& stereo() override { return inputs_; }
+  drivers::BaseDriver& base() override { return inputs_; }
+
+  std::optional<Instant> next() override {
+    if (!hello_sent_) say_hello();
+    return config_.lockstep ? next_lockstep() : next_clock();
+  }
+
+  void done(drivers::TimeNs now, drivers::TimeNs next_deadline, const drivers::StackReport& r) override {
+    std_msgs::String status;
+    status.data = r.status;
+    status_pub_.publish(status);
+    ++out_.status;
+    if (r.has_obstacles) {
+      obstacles_pub_.publish(points_msg(r.obstacles, now, config_.base_frame));
+      ++out_.obstacles;
+    }
+    if (r.has_objects) {
+      objects_pub_.publish(objects_msg(r, config_.odom_frame));
+      ++out_.objects;
+    }
+    if (config_.lockstep) {
+      ack_pub_.publish(counters_msg(detail::kAckLabels, {now, next_deadline, out_.cmd_vel, out_.servo, out_.status, out_.obstacles, out_.objects}));
+    }
+  }
+
+ private:
+  void advertise() {
+    const RosTopics& t = config_.topics;
+    cmd_pub_ = nh_->advertise<geometry_msgs::Twist>(t.cmd_vel, 1000);
+    servo_pub_ = nh_->advertise<std_msgs::Float64MultiArray>(t.servo, 1000);
+    ack_pub_ = nh_->advertise<std_msgs::Int64MultiArray>(t.ack, 1000);
+    status_pub_ = nh_->advertise<std_msgs::String>(t.status, 1000);
+    obstacles_pub_ = nh_->advertise<sensor_msgs::PointCloud2>(t.obstacles, 1000);
+    objects_pub_ = nh_->advertise<visualization_msgs::MarkerArray>(t.objects, 1000);
+  }
+
+  template <class M, class F>
+  void sub(const std::string& topic, F on) {
+    subs_.push_back(nh_->subscribe<M>(topic, 100000, [this, on](const typename M::ConstPtr& m) {
+      on(*m);
+      last_heard_ = std::chrono::steady_clock::now();
+    }, ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay()));
+  }
+
+  void subscribe() {
+    const RosTopics& t = config_.topics;
+    sub<sensor_msgs::LaserScan>(t.scan, [this](const sensor_msgs::LaserScan& m) { inputs_.on_scan(m); ++in_.scans; });
+    sub<sensor_msgs::JointState>(t.joint_states, [this](const sensor_msgs::JointState& m) { inputs_.on_joints(m); ++in_.joints; });
+    if (needs_.stereo) {
+      sub<stereo_msgs::DisparityImage>(t.disparity, [this](const stereo_msgs::DisparityImage& m) { inputs_.on_disparity(m); ++frame_parts_; });
+      sub<sensor_msgs::CameraInfo>(t.camera_info, [this](const sensor_msgs::CameraInfo& m) { inputs_.on_info(m); ++frame_parts_; });
+      sub<sensor_msgs::PointCloud2>(t.points, [this](const sensor_msgs::PointCloud2& m) { inputs_.on_cloud(m); ++frame_parts_; });
+    }
+    sub<nav_msgs::Odometry>(t.odom, [this](const nav_msgs::Odometry& m) { inputs_.on_odometry(m); ++in_.odometry; });
+    if (needs_.desired) {
+      sub<geometry_msgs::TwistStamped>(t.desired, [this](const geometry_msgs::TwistStamped& m) {
+        desired_.push_back(from_msg(m, config_.topics.desired));
+        ++in_.desired;
+      });
+    }
+    sub<geometry_msgs::PoseStamped>(t.goal, [this](const geometry_msgs::PoseStamped& m) {
+      goal_ = from_msg(m, config_.topics.goal);
+      ++in_.goal;
+    });
+    if (config_.lockstep) {
+      sub<std_msgs::Int64MultiArray>(t.lockstep, [this](const std_msgs::Int64MultiArray& m) {
+        lockstep_.push_back(counters_of(m, detail::kLockstepLabels, config_.topics.lockstep));
+      });
+    } else {
+      sub<rosgraph_msgs::Clock>(t.clock, [this](const rosgraph_msgs::Clock& m) { clocks_.push_back(from_ros_time(m.clock)); });
+    }
+  }
+
+  // Our publishers must reach the simulator's subscriptions before the
+  // first command (ROS drops what is published to nobody), and the simulator
+  // waits for this hello before its first instant.
+  void say_hello() {
+    hello_sent_ = true;
+    if (!config_.lockstep) return;
+    const std::vector<std::pair<const ros::Publisher*, std::string>> needed = {
+        {&ack_pub_, config_.topics.ack}, {&cmd_pub_, config_.topics.cmd_vel}, {&servo_pub_, config_.topics.servo},
+        {&status_pub_, config_.topics.status}};
+    for (const auto& [pub, topic] : needed) {
+      detail::spin_until(&queue_, [p = pub] { return p->getNumSubscribers() > 0; }, config_.connect_timeout_s,
+                         "the simulator subscribing to " + topic + " (is `nodsim run --ros` running, with the same topics?)");
+    }
+    ack_pub_.publish(counters_msg(detail::kAckLabels, {-1, 0, 0, 0, 0, 0, 0}));
+  }
+
+  std::optional<Instant> next_lockstep() {
+    wait_or_stop([this] { return !lockstep_.empty(); }, "the simulator's next instant on " + config_.topics.lockstep);
+    const std::vector<std::int64_t> l = lockstep_.front();
+    lockstep_.pop_front();
+    if (l[7] != 0) return std::nullopt;  // the run is over
+    const detail::InputCounts want{l[1], l[2], l[3], l[4], l[5], l[6]};
+    wait_or_stop([&] { return counts().covers(want); },
+                 "the sensor messages the simulator counted for t=" + std::to_string(drivers::ns_to_seconds(l[0])) + " s");
+    return take_instant(l[0]);
+  }
+
+  std::optional<Instant> next_clock() {
+    wait_or_stop([this] { return !clocks_.empty(); }, "/clock from the simulator");
+    const drivers::TimeNs t = clocks_.back();
+    clocks_.clear();
+    return take_instant(t);
+  }
+
+  Instant take_instant(drivers::TimeNs now) {
+    Instant i;
+    i.now_ns = now;
+    i.goal = goal_;
+    goal_.reset();
+    i.desired = std::move(desired_);
+    desired_.clear();
+    now_ = now;
+    return i;
+  }
+
+  detail::InputCounts counts() const {
+    detail::InputCounts c = in_;
+    c.frames = frame_parts_ / 3;
+    return c;
+  }
+
+  // A silent simulator (the driver's edge: wall time) stops the base, as a
+  // robot's driver does when its host goes quiet, and says why.
+  void wait_or_stop(const std::function<bool()>& ready, const std::string& what) {
+    try {
+      detail::spin_until(&queue_, ready, config_.timeout_s, what);
+    } catch (const RosError& e) {
+      cmd_pub_.publish(geometry_msgs::Twist());
+      throw RosError(std::string(e.what()) + "; the base was commanded to stop (zero velocity on " + config_.topics.cmd_vel + ")");
+    }
+  }
+
+  void send_velocity(const drivers::VelocityCommand& c) {
+    cmd_pub_.publish(to_twist(c));
+    ++out_.cmd_vel;
+    count_command(now_, c);
+  }
+  void send_servo(const drivers::ServoCommand& c) {
+    servo_pub_.publish(to_msg(c));
+    ++out_.servo;
+  }
+
+  RosConfig config_;
+  Needs needs_;
+  detail::StackInputs inputs_;
+  ros::CallbackQueue queue_;
+  std::unique_ptr<ros::NodeHandle> nh_;
+  ros::Publisher cmd_pub_, servo_pub_, ack_pub_, status_pub_, obstacles_pub_, objects_pub_;
+  std::vector<ros::Subscriber> subs_;
+  std::deque<std::vector<std::int64_t>> lockstep_;
+  std::vector<drivers::TimeNs> clocks_;
+  std::optional<drivers::Pose2D> goal_;
+  std::vector<drivers::VelocityCommand> desired_;
+  detail::InputCounts in_;
+  std::int64_t frame_parts_ = 0;
+  detail::AckCounts out_;
+  drivers::TimeNs now_ = 0;
+  std::chrono::steady_clock::time_point last_heard_;
+  bool hello_sent_ = false;
+};
+
+}  // namespace
+
+std::unique_ptr<StackLink> make_ros_link(const RosConfig& config, StackLink::Needs needs) { return std::make_unique<RosLink>(config, needs); }
+
+}  // namespace rosio
