@@ -18,3 +18,6 @@ drive:
   max_angular_speed: 5.24  # rad/s (300 deg/s)
   max_linear_accel: 1.0    # m/s^2
   max_angular_accel: 4.0   # rad/s^2
+  # The controller's watchdog (ARCOS's WatchDog setting, 2 s by default):
+  # with no command from the host for this long the base brakes to a stop.
+  command_timeout: 2.0     # s

@@ -19,7 +19,7 @@ std::string topic_name(const config::YamlNode& n) {
 }  // namespace
 
 RosConfig load_ros_config(const config::YamlNode& n) {
-  n.allow_only({"topics", "tilt_joint", "frames", "lockstep", "timeout_s", "connect_timeout_s"});
+  n.allow_only({"topics", "tilt_joint", "frames", "lockstep", "timeout_s", "connect_timeout_s", "pace"});
   RosConfig c;
   if (const auto t = n.optional("topics")) {
     RosTopics& o = c.topics;
@@ -44,6 +44,7 @@ RosConfig load_ros_config(const config::YamlNode& n) {
   if (const auto l = n.optional("lockstep")) c.lockstep = l->boolean();
   if (const auto t = n.optional("timeout_s")) c.timeout_s = t->number(0.1, 3600.0, "s");
   if (const auto t = n.optional("connect_timeout_s")) c.connect_timeout_s = t->number(0.1, 3600.0, "s");
+  if (const auto p = n.optional("pace")) c.pace = p->number(0.0, 1000.0, "x real time");
   return c;
 }
 

@@ -108,11 +108,11 @@ class RosLink : public StackLink {
       goal_ = from_msg(m, config_.topics.goal);
       ++in_.goal;
     });
-    if (config_.lockstep) {
-      sub<std_msgs::Int64MultiArray>(t.lockstep, [this](const std_msgs::Int64MultiArray& m) {
-        lockstep_.push_back(counters_of(m, detail::kLockstepLabels, config_.topics.lockstep));
-      });
-    } else {
+    // Without lockstep only the run's final message is read from it (end=1).
+    sub<std_msgs::Int64MultiArray>(t.lockstep, [this](const std_msgs::Int64MultiArray& m) {
+      lockstep_.push_back(counters_of(m, detail::kLockstepLabels, config_.topics.lockstep));
+    });
+    if (!config_.lockstep) {
       sub<rosgraph_msgs::Clock>(t.clock, [this](const rosgraph_msgs::Clock& m) { clocks_.push_back(from_ros_time(m.clock)); });
     }
   }
@@ -145,7 +145,12 @@ class RosLink : public StackLink {
   }
 
   std::optional<Instant> next_clock() {
-    wait_or_stop([this] { return !clocks_.empty(); }, "/clock from the simulator");
+    wait_or_stop([this] { return !clocks_.empty() || !lockstep_.empty(); }, "/clock from the simulator");
+    for (const auto& l : lockstep_) {
+      if (l[7] != 0) return std::nullopt;
+    }
+    lockstep_.clear();
+    if (clocks_.empty()) return next_clock();
     const drivers::TimeNs t = clocks_.back();
     clocks_.clear();
     return take_instant(t);

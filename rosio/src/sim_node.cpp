@@ -3,7 +3,9 @@
 #include <rosgraph_msgs/Clock.h>
 #include <tf2_msgs/TFMessage.h>
 
+#include <chrono>
 #include <deque>
+#include <thread>
 
 #include "bag_writer.h"
 #include "lockstep.h"
@@ -30,6 +32,7 @@ class SimNode::Impl {
     if (!started_) start(now);
     const bool sent = publish_inputs(now);
     if (!config_.lockstep) {
+      keep_pace(now);
       publish_clock(now);
       queue_.callAvailable();
       apply_commands(now);
@@ -40,7 +43,7 @@ class SimNode::Impl {
   }
 
   void finish(drivers::TimeNs now) {
-    if (started_ && config_.lockstep) {
+    if (started_) {
       // The stack is not waited for: it may be gone already (that is why we finish).
       const auto msg = counters_msg(detail::kLockstepLabels, lockstep_counts(now, true));
       lockstep_pub_.publish(msg);
@@ -69,7 +72,9 @@ class SimNode::Impl {
     odom_pub_ = advertise_one<nav_msgs::Odometry>(t.odom);
     tf_pub_ = advertise_one<tf2_msgs::TFMessage>(t.tf);
     truth_pub_ = advertise_one<nav_msgs::Odometry>(t.truth);
-    desired_pub_ = advertise_one<geometry_msgs::TwistStamped>(t.desired);
+    // Latched, as a teleoperation node's last word: a subscriber that comes
+    // late still gets the motion asked for.
+    desired_pub_ = advertise_one<geometry_msgs::TwistStamped>(t.desired, true);
     goal_pub_ = advertise_one<geometry_msgs::PoseStamped>(t.goal, true);
     lockstep_pub_ = advertise_one<std_msgs::Int64MultiArray>(t.lockstep);
   }
@@ -120,7 +125,6 @@ class SimNode::Impl {
       bag_.write(config_.topics.goal, now, msg);
       ++counts_out_.goal;
     }
-    if (!config_.lockstep) return;
     std::vector<std::pair<const ros::Publisher*, std::string>> needed = {
         {&lockstep_pub_, config_.topics.lockstep}, {&odom_pub_, config_.topics.odom}};
     if (drivers_.laser) {
@@ -137,6 +141,15 @@ class SimNode::Impl {
     for (const auto& [pub, topic] : needed) {
       detail::spin_until(&queue_, [p = pub] { return p->getNumSubscribers() > 0; }, config_.connect_timeout_s,
                          "a stack subscribing to " + topic + " (is `nodsim-stack` running, with the same topics?)");
+    }
+    wall_start_ = std::chrono::steady_clock::now();
+    if (!config_.lockstep) {
+      // A stack on use_sim_time: there once it publishes commands; then the
+      // simulator runs at its pace and takes commands as they come.
+      detail::spin_until(&queue_, [this] { return cmd_sub().getNumPublishers() > 0; }, config_.connect_timeout_s,
+                         "a stack publishing on " + config_.topics.cmd_vel);
+      wall_start_ = std::chrono::steady_clock::now();
+      return;
     }
     detail::spin_until(&queue_, [this] { return !acks_.empty(); }, config_.connect_timeout_s, "the stack's hello on " + config_.topics.ack);
     if (acks_.front()[0] != -1) throw RosError(config_.topics.ack + ": expected the stack's hello (stamp -1) first");
@@ -221,6 +234,16 @@ class SimNode::Impl {
     bag_.write(config_.topics.truth, now, m);
   }
 
+  const ros::Subscriber& cmd_sub() const { return subs_.front(); }  // subscribed first
+
+  // The wall clock at this edge only, to keep a free-running simulation
+  // near real time for a stack that cannot wait for it.
+  void keep_pace(drivers::TimeNs now) {
+    if (config_.pace <= 0) return;
+    const auto due = wall_start_ + std::chrono::duration<double>(drivers::ns_to_seconds(now) / config_.pace);
+    std::this_thread::sleep_until(due);
+  }
+
   void publish_clock(drivers::TimeNs now) {
     rosgraph_msgs::Clock c;
     c.clock = to_ros_time(now);
@@ -289,6 +312,7 @@ class SimNode::Impl {
   drivers::TimeNs last_now_ = 0;
   std::int64_t instants_ = 0;
   bool started_ = false;
+  std::chrono::steady_clock::time_point wall_start_;
 };
 
 SimNode::SimNode(const RosConfig& config, Drivers drivers, Needs needs, std::function<drivers::Pose2D()> truth, const std::string& bag)

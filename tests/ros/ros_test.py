@@ -265,6 +265,63 @@ def bad_bags(bag):
         print("%s: %s" % (os.path.basename(path), p.stderr.strip()))
 
 
+def free_running():
+    """Without the handshake: the simulator keeps to twice real time and
+    publishes /clock, the stack ticks on /clock (use_sim_time, as with a real
+    robot's drivers) and the task still passes. Not bit for bit: commands
+    arrive when they arrive."""
+    out = os.path.join(WORK, "free")
+    sim_cfg, stack_cfg = os.path.join(WORK, "free_sim.yaml"), os.path.join(WORK, "free_stack.yaml")
+    with open(sim_cfg, "w") as f:
+        f.write("lockstep: false\npace: 2\n")
+    with open(stack_cfg, "w") as f:
+        f.write("ros: {lockstep: false}\n")
+    stack = start_stack(REACTIVE, ["--drivers", stack_cfg])
+    t0 = time.monotonic()
+    run([NODSIM, "run", REACTIVE, "--out", out, "--ros", "--ros-config", sim_cfg, "--threads", "1"], [0])
+    wall = time.monotonic() - t0
+    text = stack_output(stack)
+    s = summary(out)
+    if stack.returncode != 0 or s["commands"] < 100:
+        fail("free-running: the stack exited %d, the base received %d commands:\n%s" % (stack.returncode, s["commands"], text))
+    if wall < 12.0 / 2 * 0.9:
+        fail("free-running at pace 2 took %.1f s for 12 s of sim time" % wall)
+    print("free-running at 2x real time (%.1f s): passed, %d commands, state_hash %s" % (wall, s["commands"], s["state_hash"]))
+
+
+def watchdog_stops_the_base():
+    """Free-running, the stack killed mid-run: nothing waits for it, so the
+    base's own watchdog (robot.yaml drive.command_timeout, 2 s of sim time)
+    brakes it to a stop, and events.log says when."""
+    out = os.path.join(WORK, "watchdog")
+    sim_cfg, stack_cfg = os.path.join(WORK, "free_sim.yaml"), os.path.join(WORK, "free_stack.yaml")
+    with open(sim_cfg, "w") as f:
+        f.write("lockstep: false\npace: 4\n")
+    with open(stack_cfg, "w") as f:
+        f.write("ros: {lockstep: false}\n")
+    stack = start_stack(VIEWPOINT, ["--drivers", stack_cfg])
+    sim = subprocess.Popen([NODSIM, "run", VIEWPOINT, "--seed", "1", "--out", out, "--ros", "--ros-config", sim_cfg, "--threads", "1"],
+                           env=ENV, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    time.sleep(3.0)
+    stack.send_signal(signal.SIGKILL)
+    text, _ = sim.communicate(timeout=120)
+    if sim.returncode not in (0, 1):
+        fail("the simulator exited %d:\n%s" % (sim.returncode, text))
+    with open(os.path.join(out, "events.log")) as f:
+        events = f.read()
+    m = re.search(r"^([0-9.]+)\s.*base: no velocity command", events, re.M)
+    if not m:
+        fail("events.log does not show the watchdog firing:\n" + events)
+    import csv
+    with open(os.path.join(out, "trajectory.csv")) as f:
+        rows = list(csv.DictReader(f))
+    moved = max(abs(float(r["vx_mps"])) for r in rows if float(r["t_s"]) < float(m.group(1)))
+    last = rows[-1]
+    if moved < 0.05 or abs(float(last["vx_mps"])) > 1e-3 or abs(float(last["wz_radps"])) > 1e-3:
+        fail("the base moved at up to %.2f m/s, and at the end %s m/s, %s rad/s" % (moved, last["vx_mps"], last["wz_radps"]))
+    print("stack killed while free-running: the watchdog fired at t=%s s of sim time, the base was at rest at the end" % m.group(1))
+
+
 def no_master():
     env = dict(ENV)
     env["ROS_MASTER_URI"] = "http://127.0.0.1:9"
@@ -295,6 +352,10 @@ def main():
         stack_dies()
     elif CASE == "simulator_dies":
         simulator_dies()
+    elif CASE == "free_running":
+        free_running()
+    elif CASE == "watchdog_stops_the_base":
+        watchdog_stops_the_base()
     elif CASE == "no_master":
         no_master()
     else:

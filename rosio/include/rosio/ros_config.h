@@ -37,10 +37,11 @@ struct RosConfig {
   bool lockstep = true;    // wait for the stack at every instant something reaches it (deterministic); false: free-running on /clock
   double timeout_s = 10.0; // wall time the other side may stay silent before the run fails (s)
   double connect_timeout_s = 30.0;  // wall time to wait for the other side to connect (s)
+  double pace = 1.0;       // without lockstep: the simulator keeps to this many times real time (0: as fast as it can)
 };
 
 // From a YAML mapping {topics: {...}, tilt_joint, frames: {odom, base,
-// world}, lockstep, timeout_s, connect_timeout_s}, every key optional.
+// world}, lockstep, timeout_s, connect_timeout_s, pace}, every key optional.
 RosConfig load_ros_config(const config::YamlNode& node);
 
 }  // namespace rosio

@@ -97,6 +97,11 @@ class RunSession {
         }
       }
       world_.step();
+      if (world_.has_robot() && world_.base_watchdog_stopped() != watchdog_) {
+        watchdog_ = !watchdog_;
+        result_.events.push_back({tick.now_ns, watchdog_ ? "base: no velocity command for the drive's command_timeout, braking to a stop"
+                                                         : "base: commands again"});
+      }
       if (options_.record_step_hashes) result_.step_hashes.push_back(world_.state_hash());
       std::vector<std::string> contacts = world_.robot_contacts();
       for (const auto& b : contacts) {
@@ -127,7 +132,20 @@ class RunSession {
     if (sensors_) sensors_->register_clients(&scheduler_, scenario_.step_ns);
     if (sensors_ && options_.attach_stack) stack_ = options_.attach_stack(&scheduler_, sensors_, view_);
     desired_ = stack_.desired;
-    if (!desired_) desired_ = [this](const drivers::VelocityCommand& c) { world_.set_velocity_command(c); };
+    if (!desired_) {
+      desired_ = [this](const drivers::VelocityCommand& c) {
+        task_command_ = c;
+        world_.set_velocity_command(c);
+      };
+      // Without a stack the task is the base's only client: it repeats its
+      // command, as a teleoperation node does, so a base with a watchdog
+      // (robot.yaml drive.command_timeout) keeps following it.
+      const drivers::TimeNs timeout = scenario_.robot ? scenario_.robot->drive.command_timeout_ns : 0;
+      if (timeout > 0 && world_.has_robot()) {
+        const drivers::TimeNs period = std::max<drivers::TimeNs>(scenario_.step_ns, timeout / 2);
+        scheduler_.add_periodic("task", period, period, [this](const Tick&) { world_.set_velocity_command(task_command_); });
+      }
+    }
     if (options_.make_snapshot_hooks) hooks_ = options_.make_snapshot_hooks(view_);
   }
 
@@ -262,6 +280,8 @@ class RunSession {
   std::vector<ActiveMove> moves_;
   StackAttachment stack_;
   DesiredCommandSink desired_;
+  drivers::VelocityCommand task_command_;  // the task's latest command, without a stack
+  bool watchdog_ = false;                  // the base's watchdog has stopped it
   SnapshotHooks hooks_;
   std::unique_ptr<AssertionMonitor> monitor_;
   std::unique_ptr<OutOfWorldWatch> bounds_;

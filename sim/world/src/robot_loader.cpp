@@ -1,3 +1,4 @@
+#include "drivers/sim_time.h"
 #include "config/load_error.h"
 #include "sim/robot_model.h"
 #include "sim/world_model.h"
@@ -17,7 +18,7 @@ RobotModel load_robot(const std::filesystem::path& file, const PackageResolver& 
 
   const auto d = root["drive"];
   d.allow_only({"left_wheel_joint", "right_wheel_joint", "wheel_radius", "wheel_separation", "max_linear_speed",
-                "max_angular_speed", "max_linear_accel", "max_angular_accel"});
+                "max_angular_speed", "max_linear_accel", "max_angular_accel", "command_timeout"});
   DriveModel& drive = robot.drive;
   drive.left_wheel_joint = d["left_wheel_joint"].string();
   drive.right_wheel_joint = d["right_wheel_joint"].string();
@@ -28,6 +29,7 @@ RobotModel load_robot(const std::filesystem::path& file, const PackageResolver& 
   drive.max_linear_accel_mps2 = d.number_or("max_linear_accel", drive.max_linear_accel_mps2, 0.01, 100.0, "m/s^2");
   drive.max_angular_accel_radps2 =
       d.number_or("max_angular_accel", drive.max_angular_accel_radps2, 0.01, 500.0, "rad/s^2");
+  if (const auto t = d.optional("command_timeout")) drive.command_timeout_ns = drivers::seconds_to_ns(t->number(0.0, 3600.0, "s"));
   const auto wheel = [&](const std::string& key, const std::string& name) {
     const int j = robot.articulation->joint_index(name);
     if (j < 0 || robot.articulation->joints[static_cast<std::size_t>(j)].type != JointType::kContinuous) {

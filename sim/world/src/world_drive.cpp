@@ -40,8 +40,9 @@ void World::Impl::drive(double dt) {
     const double max_change = accel * dt;
     return current + std::clamp(target - current, -max_change, max_change);
   };
-  linear_mps = ramp(linear_mps, command.linear_mps, d.max_linear_mps, d.max_linear_accel_mps2);
-  angular_radps = ramp(angular_radps, command.angular_radps, d.max_angular_radps, d.max_angular_accel_radps2);
+  const bool stale = command_stale();
+  linear_mps = ramp(linear_mps, stale ? 0.0 : command.linear_mps, d.max_linear_mps, d.max_linear_accel_mps2);
+  angular_radps = ramp(angular_radps, stale ? 0.0 : command.angular_radps, d.max_angular_radps, d.max_angular_accel_radps2);
   if (!supported()) return;  // wheels in the air push nothing
   btRigidBody& rb = *robot_body->rigid;
   const Eigen::Matrix3d r = robot_body->body_pose().linear();
@@ -72,7 +73,15 @@ void World::set_velocity_command(const drivers::VelocityCommand& command) {
     throw std::invalid_argument("velocity command must be finite");
   }
   impl_->command = command;
+  impl_->command_ns = impl_->time_ns;
 }
+
+bool World::Impl::command_stale() const {
+  const drivers::TimeNs timeout = robot->drive.command_timeout_ns;
+  return timeout > 0 && time_ns - command_ns > timeout;
+}
+
+bool World::base_watchdog_stopped() const { return has_robot() && impl_->command_stale(); }
 
 bool World::robot_supported() const { return has_robot() && impl_->supported(); }
 

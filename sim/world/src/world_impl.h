@@ -124,6 +124,7 @@ struct World::Impl {
   std::vector<int> wheel_children;  // compound child indices of the drive wheels' shapes
   RobotPlacement start;
   drivers::VelocityCommand command;
+  drivers::TimeNs command_ns = 0;    // when it came (sim time), for the drive's watchdog
   double linear_mps = 0.0;     // what the base currently tracks (m/s)
   double angular_radps = 0.0;  // (rad/s)
   std::vector<double> robot_joints;  // per URDF joint (rad or m)
@@ -144,6 +145,7 @@ struct World::Impl {
   // The drive (world_drive.cpp).
   bool supported() const;
   void drive(double dt);
+  bool command_stale() const;  // the drive's watchdog has fired
   void update_wheels(double dt);
 
   // Visuals (world_visuals.cpp).

@@ -17,10 +17,13 @@ struct Fixture {
   RobotModel robot;
 };
 
-Fixture fixture(const std::string& world_file) {
+// The robot without its watchdog: these tests command once and watch for
+// longer than its time-out; the watchdog has tests of its own.
+Fixture fixture(const std::string& world_file, bool watchdog = false) {
   const PackageResolver r = test::repo_resolver();
-  return {load_world(test::source_dir() / "worlds" / world_file, r),
-          load_robot(test::source_dir() / "robots/pioneer3dx/robot.yaml", r)};
+  Fixture f{load_world(test::source_dir() / "worlds" / world_file, r), load_robot(test::source_dir() / "robots/pioneer3dx/robot.yaml", r)};
+  if (!watchdog) f.robot.drive.command_timeout_ns = 0;
+  return f;
 }
 
 void run_for(World* world, double seconds) {
@@ -52,6 +55,35 @@ TEST(World, RobotRestsOnTheFloorAndTracksTheCommandWithinItsAccelerationLimit) {
   EXPECT_NEAR(world.odometry().linear_mps, 0.3, 0.003);
   EXPECT_GT(world.robot_state().pose.linear()(2, 2), std::cos(M_PI / 180.0));
   EXPECT_NEAR(world.odometry().pose.y_m, 0.0, 0.01);
+}
+
+TEST(World, TheBaseBrakesToAStopWhenCommandsStopComingForItsTimeout) {
+  const Fixture f = fixture("living_room.yaml", true);
+  ASSERT_EQ(f.robot.drive.command_timeout_ns, 2 * drivers::kNsPerSecond);  // robot.yaml: ARCOS's default
+  World world(f.world, &f.robot, {{-2.0, -1.2, 0.0}, 0.0});
+  world.set_velocity_command(forward(0.3));
+  run_for(&world, 1.9);
+  EXPECT_FALSE(world.base_watchdog_stopped());
+  EXPECT_NEAR(world.odometry().linear_mps, 0.3, 0.003);
+  run_for(&world, 0.2);  // 2.1 s since the command
+  EXPECT_TRUE(world.base_watchdog_stopped());
+  run_for(&world, 0.4);  // 1 m/s^2: stopped within 0.3 s
+  EXPECT_NEAR(world.odometry().linear_mps, 0.0, 1e-3);
+  world.set_velocity_command(forward(0.3));
+  EXPECT_FALSE(world.base_watchdog_stopped());
+  run_for(&world, 0.5);
+  EXPECT_NEAR(world.odometry().linear_mps, 0.3, 0.003);
+}
+
+TEST(World, CommandsRepeatedWithinTheTimeoutKeepTheBaseGoing) {
+  const Fixture f = fixture("living_room.yaml", true);
+  World world(f.world, &f.robot, {{-2.0, -1.2, 0.0}, 0.0});
+  for (int i = 0; i < 30; ++i) {
+    world.set_velocity_command(forward(0.3));
+    run_for(&world, 0.2);
+  }
+  EXPECT_FALSE(world.base_watchdog_stopped());
+  EXPECT_NEAR(world.odometry().linear_mps, 0.3, 0.003);
 }
 
 TEST(World, TurnsOnTheSpotAndOdometryFollowsTheTruePose) {

@@ -55,6 +55,14 @@ inline void add_cylinder(WorldModel* w, const std::string& name, const Eigen::Ve
   w->bodies.push_back(b);
 }
 
-inline RobotModel pioneer() { return load_robot(source_dir() / "robots/pioneer3dx/robot.yaml", repo_resolver()); }
+// The Pioneer without its command watchdog: sensor and closed-loop tests
+// often command the base once and watch for longer than the time-out (the
+// watchdog's own tests are in sim/world/test/world_test.cpp; scenarios run
+// the robot.yaml as it is).
+inline RobotModel pioneer() {
+  RobotModel robot = load_robot(source_dir() / "robots/pioneer3dx/robot.yaml", repo_resolver());
+  robot.drive.command_timeout_ns = 0;
+  return robot;
+}
 
 }  // namespace sim::test

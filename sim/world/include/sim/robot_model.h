@@ -1,4 +1,5 @@
 #pragma once
+#include <cstdint>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -20,6 +21,11 @@ struct DriveModel {
   double max_angular_radps = 5.24;     // (rad/s)
   double max_linear_accel_mps2 = 1.0;  // (m/s^2)
   double max_angular_accel_radps2 = 4.0;  // (rad/s^2)
+  // The base controller's watchdog: with no command for this long it
+  // brakes to a stop (within the acceleration limits) until the next one,
+  // as the Pioneer's does when its host goes quiet. 0: none, the last
+  // command holds (sim time, ns).
+  std::int64_t command_timeout_ns = 0;
 };
 
 // A robot: its URDF, materials for its parts and its drive. Immutable.

@@ -90,6 +90,9 @@ class World {
   std::int64_t steps() const;
 
   void set_velocity_command(const drivers::VelocityCommand& command);
+  // No command came for the drive's command_timeout: the base is braking
+  // to a stop (robot.yaml drive.command_timeout; false without one).
+  bool base_watchdog_stopped() const;
   // Drives a furniture joint toward `position` (rad or m) at its URDF speed
   // limit; clamped to the joint's limits. Throws std::invalid_argument for an
   // unknown model or joint.
