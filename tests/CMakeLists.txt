@@ -353,7 +353,7 @@ add_test(NAME ros.master_start COMMAND ${PROJECT_SOURCE_DIR}/scripts/rosmaster-l
 add_test(NAME ros.master_stop COMMAND ${PROJECT_SOURCE_DIR}/scripts/rosmaster-local stop ${ros_master_dir})
 set_tests_properties(ros.master_start PROPERTIES FIXTURES_SETUP ros_master LABELS "ros")
 set_tests_properties(ros.master_stop PROPERTIES FIXTURES_CLEANUP ros_master LABELS "ros")
-foreach(case equivalence_reactive equivalence_viewpoint record_replay_tools live_tools stack_dies simulator_dies free_running watchdog_stops_the_base no_master)
+foreach(case equivalence_reactive equivalence_viewpoint record_replay_tools live_tools stack_dies simulator_dies free_running watchdog_stops_the_base wrong_topic_types no_master)
   add_test(NAME ros.${case}
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/ros/ros_test.py ${CMAKE_BINARY_DIR}/bin
                    ${CMAKE_BINARY_DIR}/test_out/ros/${case} ${ros_master_dir} ${case})

@@ -88,6 +88,28 @@ void add_viewpoint(const stack::ViewpointStack& s, const sim::Scenario& scenario
   if (!plan.points.empty()) out->polylines.push_back(std::move(plan));
 }
 
+// A stack in another process: what it reports (rosio's SimNode keeps the
+// latest), the obstacle map from base_link, objects and the committed
+// target from odom. Its costmap and planned path are not on the wire.
+void add_report(const drivers::StackReport& r, const sim::Scenario& scenario, const sim::World& world, render::Overlays* out) {
+  const Eigen::Isometry3d base = world.robot_state().pose;
+  const Eigen::Isometry3d odom = drivers::to_isometry(scenario.start, scenario.start_floor_z_m);
+  render::PointSet obstacles;
+  obstacles.colour = {1.0f, 0.55f, 0.0f, 1.0f};
+  obstacles.size_px = 4.0f;
+  for (const auto& p : r.obstacles) obstacles.points.push_back(base * Eigen::Vector3d(p.x_m, p.y_m, p.z_m));
+  if (!obstacles.points.empty()) out->point_sets.push_back(std::move(obstacles));
+  render::PointSet objects;
+  objects.colour = {0.0f, 0.9f, 0.3f, 1.0f};
+  objects.size_px = 8.0f;
+  for (const auto& p : r.objects) objects.points.push_back(odom * Eigen::Vector3d(p.x_m, p.y_m, p.z_m));
+  if (!objects.points.empty()) out->point_sets.push_back(std::move(objects));
+  if (r.target) {
+    const Eigen::Vector3d c = odom * Eigen::Vector3d(r.target->x_m, r.target->y_m, r.target->z_m);
+    out->boxes.push_back({c - Eigen::Vector3d::Constant(0.05), c + Eigen::Vector3d::Constant(0.05)});
+  }
+}
+
 }  // namespace
 
 render::Overlays stack_overlays(const AttachedStack& stack, const sim::Scenario& scenario, const sim::World& world,
@@ -96,6 +118,7 @@ render::Overlays stack_overlays(const AttachedStack& stack, const sim::Scenario&
   out.polylines.push_back(render::driven_path(trajectory));
   if (stack.reactive) add_reactive(*stack.reactive, world, &out);
   if (stack.viewpoint) add_viewpoint(*stack.viewpoint, scenario, &out);
+  if (stack.node) add_report(stack.node->report(), scenario, world, &out);
   return out;
 }
 

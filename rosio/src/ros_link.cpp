@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <deque>
+#include <tuple>
 
 #include "lockstep.h"
 #include "ros_runtime.h"
@@ -120,8 +121,31 @@ class RosLink : public StackLink {
   // Our publishers must reach the simulator's subscriptions before the
   // first command (ROS drops what is published to nobody), and the simulator
   // waits for this hello before its first instant.
+  // What this side reads, with the types it expects.
+  std::vector<std::pair<std::string, std::string>> inputs() const {
+    const RosTopics& t = config_.topics;
+    std::vector<std::pair<std::string, std::string>> v = {
+        detail::typed<sensor_msgs::LaserScan>(t.scan), detail::typed<sensor_msgs::JointState>(t.joint_states),
+        detail::typed<nav_msgs::Odometry>(t.odom), detail::typed<geometry_msgs::PoseStamped>(t.goal),
+        detail::typed<std_msgs::Int64MultiArray>(t.lockstep)};
+    if (needs_.stereo) {
+      v.push_back(detail::typed<stereo_msgs::DisparityImage>(t.disparity));
+      v.push_back(detail::typed<sensor_msgs::CameraInfo>(t.camera_info));
+      v.push_back(detail::typed<sensor_msgs::PointCloud2>(t.points));
+    }
+    if (needs_.desired) v.push_back(detail::typed<geometry_msgs::TwistStamped>(t.desired));
+    if (!config_.lockstep) v.push_back(detail::typed<rosgraph_msgs::Clock>(t.clock));
+    return v;
+  }
+
+  void check_types() const {
+    const std::string bad = detail::type_mismatches(inputs());
+    if (!bad.empty()) throw MessageError(bad.substr(0, bad.find(' ')), bad.substr(bad.find(' ') + 1));
+  }
+
   void say_hello() {
     hello_sent_ = true;
+    check_types();
     if (!config_.lockstep) return;
     const std::vector<std::pair<const ros::Publisher*, std::string>> needed = {
         {&ack_pub_, config_.topics.ack}, {&cmd_pub_, config_.topics.cmd_vel}, {&servo_pub_, config_.topics.servo},
@@ -136,11 +160,11 @@ class RosLink : public StackLink {
   std::optional<Instant> next_lockstep() {
     wait_or_stop([this] { return !lockstep_.empty(); }, "the simulator's next instant on " + config_.topics.lockstep);
     const std::vector<std::int64_t> l = lockstep_.front();
-    lockstep_.pop_front();
     if (l[7] != 0) return std::nullopt;  // the run is over
     const detail::InputCounts want{l[1], l[2], l[3], l[4], l[5], l[6]};
     wait_or_stop([&] { return counts().covers(want); },
                  "the sensor messages the simulator counted for t=" + std::to_string(drivers::ns_to_seconds(l[0])) + " s");
+    lockstep_.pop_front();  // kept until here, for behind() to say what is missing
     return take_instant(l[0]);
   }
 
@@ -167,6 +191,22 @@ class RosLink : public StackLink {
     return i;
   }
 
+  // Which topics are behind the instant waited for, as " (SCAN: 10 of 11, ...)".
+  std::string behind() const {
+    if (lockstep_.empty()) return "";
+    const auto& l = lockstep_.front();
+    const detail::InputCounts c = counts();
+    const RosTopics& t = config_.topics;
+    const std::vector<std::tuple<std::string, std::int64_t, std::int64_t>> rows = {
+        {t.scan, c.scans, l[1]}, {t.joint_states, c.joints, l[2]}, {t.disparity, c.frames, l[3]}, {t.odom, c.odometry, l[4]},
+        {t.desired, c.desired, l[5]}, {t.goal, c.goal, l[6]}};
+    std::string out;
+    for (const auto& [topic, have, want] : rows) {
+      if (have < want) out += (out.empty() ? "" : ", ") + topic + ": " + std::to_string(have) + " of " + std::to_string(want);
+    }
+    return out.empty() ? "" : " (behind: " + out + ")";
+  }
+
   detail::InputCounts counts() const {
     detail::InputCounts c = in_;
     c.frames = frame_parts_ / 3;
@@ -180,7 +220,9 @@ class RosLink : public StackLink {
       detail::spin_until(&queue_, ready, config_.timeout_s, what);
     } catch (const RosError& e) {
       cmd_pub_.publish(geometry_msgs::Twist());
-      throw RosError(std::string(e.what()) + "; the base was commanded to stop (zero velocity on " + config_.topics.cmd_vel + ")");
+      const std::string types = detail::type_mismatches(inputs());
+      throw RosError(std::string(e.what()) + behind() + (types.empty() ? "" : " (" + types + ")") +
+                     "; the base was commanded to stop (zero velocity on " + config_.topics.cmd_vel + ")");
     }
   }
 

@@ -28,4 +28,18 @@ void spin_until(ros::CallbackQueue* queue, const std::function<bool()>& done, do
   }
 }
 
+std::string type_mismatches(const std::vector<std::pair<std::string, std::string>>& expected) {
+  ros::master::V_TopicInfo topics;
+  if (!ros::master::getTopics(topics)) return "";
+  std::string out;
+  for (const auto& [name, type] : expected) {
+    for (const auto& t : topics) {
+      if (t.name == name && t.datatype != type && t.datatype != "*") {
+        out += (out.empty() ? "" : "; ") + name + " is advertised as " + t.datatype + ", expected " + type;
+      }
+    }
+  }
+  return out;
+}
+
 }  // namespace rosio::detail

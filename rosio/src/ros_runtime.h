@@ -8,6 +8,8 @@
 #include <chrono>
 #include <functional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "rosio/ros_error.h"
 
@@ -20,5 +22,15 @@ void init_ros(const std::string& node_name);
 // Spins `queue` until `done()` holds; throws RosError naming `what` after
 // `timeout_s` of wall time.
 void spin_until(ros::CallbackQueue* queue, const std::function<bool()>& done, double timeout_s, const std::string& what);
+
+// The topics among `expected` (name, type) that the master knows with
+// another type, as "TOPIC is advertised as X, expected Y" (ROS would just
+// never connect them); empty when none.
+std::string type_mismatches(const std::vector<std::pair<std::string, std::string>>& expected);
+
+template <class M>
+std::pair<std::string, std::string> typed(const std::string& topic) {
+  return {topic, ros::message_traits::DataType<M>::value()};
+}
 
 }  // namespace rosio::detail

@@ -139,9 +139,16 @@ class SimNode::Impl {
     if (needs_.desired) needed.push_back({&desired_pub_, config_.topics.desired});
     if (goal_) needed.push_back({&goal_pub_, config_.topics.goal});
     for (const auto& [pub, topic] : needed) {
-      detail::spin_until(&queue_, [p = pub] { return p->getNumSubscribers() > 0; }, config_.connect_timeout_s,
-                         "a stack subscribing to " + topic + " (is `nodsim-stack` running, with the same topics?)");
+      try {
+        detail::spin_until(&queue_, [p = pub] { return p->getNumSubscribers() > 0; }, config_.connect_timeout_s,
+                           "a stack subscribing to " + topic + " (is `nodsim-stack` running, with the same topics?)");
+      } catch (const RosError& e) {
+        const std::string types = detail::type_mismatches(outputs_of_the_stack());
+        throw RosError(std::string(e.what()) + (types.empty() ? "" : " (" + types + ")"));
+      }
     }
+    const std::string types = detail::type_mismatches(outputs_of_the_stack());
+    if (!types.empty()) throw MessageError(types.substr(0, types.find(' ')), types.substr(types.find(' ') + 1));
     wall_start_ = std::chrono::steady_clock::now();
     if (!config_.lockstep) {
       // A stack on use_sim_time: there once it publishes commands; then the
@@ -154,6 +161,14 @@ class SimNode::Impl {
     detail::spin_until(&queue_, [this] { return !acks_.empty(); }, config_.connect_timeout_s, "the stack's hello on " + config_.topics.ack);
     if (acks_.front()[0] != -1) throw RosError(config_.topics.ack + ": expected the stack's hello (stamp -1) first");
     acks_.pop_front();
+  }
+
+  // What the simulator reads from the stack, with the types it expects.
+  std::vector<std::pair<std::string, std::string>> outputs_of_the_stack() const {
+    const RosTopics& t = config_.topics;
+    return {detail::typed<geometry_msgs::Twist>(t.cmd_vel), detail::typed<std_msgs::Float64MultiArray>(t.servo),
+            detail::typed<std_msgs::Int64MultiArray>(t.ack), detail::typed<std_msgs::String>(t.status),
+            detail::typed<sensor_msgs::PointCloud2>(t.obstacles), detail::typed<visualization_msgs::MarkerArray>(t.objects)};
   }
 
   bool publish_inputs(drivers::TimeNs now) {

@@ -322,6 +322,41 @@ def watchdog_stops_the_base():
     print("stack killed while free-running: the watchdog fired at t=%s s of sim time, the base was at rest at the end" % m.group(1))
 
 
+def wrong_topic_types():
+    """A topic of another type (ROS would silently never connect it): both
+    sides name it and the type they expected. Topics of this test's own, so
+    that no other node's registration of the same name interferes."""
+    pubs = [subprocess.Popen(["rostopic", "pub", topic, "std_msgs/String", "data: wrong"], env=ENV, stdout=subprocess.DEVNULL,
+                             stderr=subprocess.DEVNULL) for topic in ("/wrong/scan", "/wrong/cmd_vel")]
+    try:
+        deadline = time.monotonic() + 15
+        while True:
+            listed = subprocess.run(["rostopic", "list"], capture_output=True, text=True, env=ENV).stdout
+            if "/wrong/scan" in listed and "/wrong/cmd_vel" in listed:
+                break
+            if time.monotonic() > deadline:
+                fail("rostopic pub did not advertise")
+            time.sleep(0.2)
+        drivers = os.path.join(WORK, "wrong_scan.yaml")
+        with open(drivers, "w") as f:
+            f.write("ros: {topics: {scan: /wrong/scan}}\n")
+        p = run([STACK, "--stack", REACTIVE, "--drivers", drivers], [4], timeout=60)
+        if "/wrong/scan: is advertised as std_msgs/String, expected sensor_msgs/LaserScan" not in p.stderr:
+            fail("nodsim-stack with a wrongly typed scan topic:\n" + p.stderr)
+        cfg = os.path.join(WORK, "wrong_cmd_vel.yaml")
+        with open(cfg, "w") as f:
+            f.write("connect_timeout_s: 1\ntopics: {cmd_vel: /wrong/cmd_vel}\n")
+        q = run([NODSIM, "run", REACTIVE, "--out", os.path.join(WORK, "sim"), "--ros", "--ros-config", cfg], [4], timeout=60)
+        said = q.stdout + q.stderr
+        if "/wrong/cmd_vel is advertised as std_msgs/String, expected geometry_msgs/Twist" not in said or "aborted" not in summary(os.path.join(WORK, "sim")):
+            fail("nodsim run --ros with a wrongly typed cmd_vel topic:\n" + said)
+        print("wrong types: %s | %s" % (p.stderr.strip(), said.splitlines()[1].strip()))
+    finally:
+        for x in pubs:
+            x.kill()
+            x.wait()
+
+
 def no_master():
     env = dict(ENV)
     env["ROS_MASTER_URI"] = "http://127.0.0.1:9"
@@ -356,6 +391,8 @@ def main():
         free_running()
     elif CASE == "watchdog_stops_the_base":
         watchdog_stops_the_base()
+    elif CASE == "wrong_topic_types":
+        wrong_topic_types()
     elif CASE == "no_master":
         no_master()
     else:
