@@ -31,6 +31,20 @@ void StackLink::count_command(drivers::TimeNs t, const drivers::VelocityCommand&
 
 namespace {
 
+bool same(const drivers::Point3& a, const drivers::Point3& b) { return a.x_m == b.x_m && a.y_m == b.y_m && a.z_m == b.z_m; }
+bool same(const drivers::Pose2D& a, const drivers::Pose2D& b) { return a.x_m == b.x_m && a.y_m == b.y_m && a.yaw_rad == b.yaw_rad; }
+template <class T>
+bool same(const std::optional<T>& a, const std::optional<T>& b) {
+  return a.has_value() == b.has_value() && (!a || same(*a, *b));
+}
+bool same(const std::vector<drivers::Point3>& a, const std::vector<drivers::Point3>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (!same(a[i], b[i])) return false;
+  }
+  return true;
+}
+
 class RosLink : public StackLink {
  public:
   RosLink(const RosConfig& config, Needs needs)
@@ -52,19 +66,26 @@ class RosLink : public StackLink {
     return config_.lockstep ? next_lockstep() : next_clock();
   }
 
+  // Each report only when it changed: most instants change nothing the
+  // simulator reads of the stack, and a report is a message per instant.
   void done(drivers::TimeNs now, drivers::TimeNs next_deadline, const drivers::StackReport& r) override {
-    std_msgs::String status;
-    status.data = r.status;
-    status_pub_.publish(status);
-    ++out_.status;
-    if (r.has_obstacles) {
+    if (!reported_ || r.status != last_.status) {
+      std_msgs::String status;
+      status.data = r.status;
+      status_pub_.publish(status);
+      ++out_.status;
+    }
+    if (r.has_obstacles && (!reported_ || !same(r.obstacles, last_.obstacles))) {
       obstacles_pub_.publish(points_msg(r.obstacles, now, config_.base_frame));
       ++out_.obstacles;
     }
-    if (r.has_objects) {
+    if (r.has_objects && (!reported_ || !same(r.objects, last_.objects) || !same(r.target, last_.target) ||
+                          !same(r.target_selected_at, last_.target_selected_at))) {
       objects_pub_.publish(objects_msg(r, config_.odom_frame));
       ++out_.objects;
     }
+    last_ = r;
+    reported_ = true;
     if (config_.lockstep) {
       ack_pub_.publish(counters_msg(detail::kAckLabels, {now, next_deadline, out_.cmd_vel, out_.servo, out_.status, out_.obstacles, out_.objects}));
     }
@@ -253,6 +274,8 @@ class RosLink : public StackLink {
   drivers::TimeNs now_ = 0;
   std::chrono::steady_clock::time_point last_heard_;
   bool hello_sent_ = false;
+  drivers::StackReport last_;  // the last one published
+  bool reported_ = false;
 };
 
 }  // namespace

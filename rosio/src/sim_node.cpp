@@ -198,22 +198,23 @@ class SimNode::Impl {
       ++counts_out_.frames;
       sent = true;
     }
-    sent = publish_odometry(now) || sent;
+    // Odometry and desired velocities are only stored by the stack until
+    // its next control step (a deadline) or scan: they make no instant of
+    // their own, and the counts of the next instant bring them along.
+    publish_odometry(now);
     for (const auto& d : desired_) {
       const auto m = to_msg(d);
       desired_pub_.publish(m);
       bag_.write(config_.topics.desired, now, m);
       ++counts_out_.desired;
-      sent = true;
     }
     desired_.clear();
     return sent;
   }
 
   // Every reading the base published since the last tick, once.
-  bool publish_odometry(drivers::TimeNs now) {
+  void publish_odometry(drivers::TimeNs now) {
     const drivers::OdometryHistory& h = drivers_.base->odometry_history();
-    bool sent = false;
     for (std::size_t i = 0; i < h.size(); ++i) {
       if (h[i].stamp_ns <= last_odom_ns_) continue;
       const auto m = to_msg(h[i]);
@@ -221,10 +222,8 @@ class SimNode::Impl {
       bag_.write(config_.topics.odom, now, m);
       last_odom_ns_ = h[i].stamp_ns;
       ++counts_out_.odometry;
-      sent = true;
       publish_tf_and_truth(m, now);
     }
-    return sent;
   }
 
   void publish_tf_and_truth(const nav_msgs::Odometry& odom, drivers::TimeNs now) {

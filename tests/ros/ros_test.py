@@ -98,19 +98,28 @@ def equivalence(scenario, name, extra=()):
         "same" if d["state_hash"] == r["state_hash"] else "differs by the wire's roundings"))
 
 
-def record_and_replay():
-    out = os.path.join(WORK, "record")
+def record_and_replay_one(name, scenario, extra=()):
+    """A recorded run replayed into the stack: the same commands, bit for bit."""
+    out = os.path.join(WORK, name)
     bag = os.path.join(out, "run.bag")
     os.makedirs(out, exist_ok=True)
-    sim, stack_log = ros_run(REACTIVE, out, ["--record", bag])
-    live = summary(out)["command_hash"]
-    drivers = os.path.join(WORK, "replay.yaml")
+    ros_run(scenario, out, ["--record", bag] + list(extra))
+    live = summary(out)
+    drivers = os.path.join(WORK, name + "_replay.yaml")
+    replayed = os.path.join(WORK, name + "_replayed.bag")
     with open(drivers, "w") as f:
-        f.write("replay: {bag: %s, record: %s}\n" % (bag, os.path.join(WORK, "replayed.bag")))
-    p = run([STACK, "--stack", REACTIVE, "--drivers", drivers], [0])
-    if printed_hash(p.stdout) != live:
-        fail("replay gave commands hashing %s, the live run %s\n%s" % (printed_hash(p.stdout), live, p.stdout))
-    print("replay = live: command_hash " + live)
+        f.write("replay: {bag: %s, record: %s}\n" % (bag, replayed))
+    p = run([STACK, "--stack", scenario, "--drivers", drivers], [0])
+    if printed_hash(p.stdout) != live["command_hash"] or "%d velocity commands" % live["commands"] not in p.stdout:
+        fail("%s: replay gave %s, the live run %d commands hashing %s" % (name, p.stdout.strip(), live["commands"], live["command_hash"]))
+    print("%s: replay = live: %d commands, command_hash %s" % (name, live["commands"], live["command_hash"]))
+    return bag
+
+
+def record_and_replay():
+    bag = record_and_replay_one("reactive", REACTIVE)
+    # The viewpoint stack for 4 s: the stereo frames make 1.5 MB each.
+    record_and_replay_one("viewpoint", VIEWPOINT, ["--seed", "1", "--set", "duration=4", "--set", "assertions=[{progress: {min_distance: 0.1}}]"])
     return bag
 
 

@@ -16,15 +16,16 @@ namespace rosio {
 // simulated drivers' messages go out on standard topics, the stack's
 // commands and reports come back (docs/ros.md).
 //
-// Lockstep: at each instant something reaches the stack (a scan, a stereo
-// frame, an odometry reading, a desired velocity or goal) or the stack's own
-// next deadline (a control step, which it announces in each acknowledgement)
-// has come, tick() publishes /clock and a lockstep message with the count of
+// Lockstep: at each instant a scan or a stereo frame reaches the stack
+// (what it acts on as it arrives) or the stack's own next deadline (a control
+// step, which it announces in each acknowledgement) has come, tick() publishes /clock and a lockstep message with the count of
 // messages sent on each topic, then waits for the stack's acknowledgement of
 // that instant and every command and report it counts, and hands the
-// commands to the simulated drivers before the simulation steps on. Since the
-// stack acts only on data and deadlines, that is the run of a stack ticked
-// every millisecond in-process, bit for bit. Without lockstep it publishes
+// commands to the simulated drivers before the simulation steps on.
+// Odometry and desired velocities go out as they come and are counted in
+// the next instant: the stack only stores them until a scan or a deadline.
+// Since the stack acts only on sensor data and deadlines, that is the run of
+// a stack ticked every millisecond in-process, bit for bit. Without lockstep it publishes
 // /clock every tick and takes commands whenever they arrive (a stack on
 // use_sim_time, or a real robot's drivers).
 class SimNode {
