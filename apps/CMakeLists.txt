@@ -9,9 +9,9 @@ add_library(nodsim_apps
   src/snapshot_hooks.cpp src/trial_stats.cpp src/run_summary.cpp src/run_files.cpp
   src/sweep_plan.cpp src/sweep_results.cpp src/sweep_command.cpp src/sweep_slurm.cpp src/framing.cpp
   src/report_command.cpp src/scenario_cameras.cpp src/run_profile.cpp
-  src/renderer_pool.cpp src/exit_codes.cpp)
+  src/renderer_pool.cpp src/exit_codes.cpp src/stack_command.cpp)
 target_include_directories(nodsim_apps PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(nodsim_apps PUBLIC nodsim_sim nodsim_render nodsim_stack nodsim_rosio nlohmann_json::nlohmann_json PRIVATE PNG::PNG)
+target_link_libraries(nodsim_apps PUBLIC nodsim_sim nodsim_render nodsim_stack nodsim_rosio nodsim_robot nlohmann_json::nlohmann_json PRIVATE PNG::PNG)
 target_compile_definitions(nodsim_apps PRIVATE NODSIM_VERSION="${PROJECT_VERSION}"
                                                NODSIM_REPORT_SCRIPT="${PROJECT_SOURCE_DIR}/report/nodsim_report.py")
 nodsim_target_settings(nodsim_apps)

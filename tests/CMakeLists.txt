@@ -344,6 +344,8 @@ set_tests_properties(layering.stack_never_includes_ros layering.ros_check_catche
 nodsim_link_test(stack_never_links_ros nodsim_stack "nodsim_rosio;nodsim_ros" "the stack must not see ROS")
 nodsim_link_test(robot_program_never_links_sim nodsim-stack "${sim_targets};nodsim_render;nodsim_apps"
                  "the stack program must not link the simulator")
+nodsim_link_test(robot_library_never_links_sim nodsim_robot "${sim_targets};nodsim_render;nodsim_apps"
+                 "the stack program must not link the simulator")
 
 # End to end against a real master (rosmaster --core on a port of its own,
 # started and stopped by the fixture), with Debian's rostopic, rosbag and
@@ -360,3 +362,8 @@ foreach(case equivalence_reactive equivalence_viewpoint record_replay_tools live
   # One at a time: they share the master's topic names.
   set_tests_properties(ros.${case} PROPERTIES LABELS "ros" TIMEOUT 300 FIXTURES_REQUIRED ros_master RESOURCE_LOCK ros_master)
 endforeach()
+# nodsim stack: the stack file on the drivers a file names; bad drivers exit 2.
+nodsim_cli_test(stack_sim_drivers 0 "cans_avoided_in_3d: passed"
+                ARGS stack --stack ${fixtures}/ros/reactive_stack.yaml --drivers ${fixtures}/ros/sim_drivers.yaml)
+nodsim_cli_test(stack_unknown_drivers 2 "bad_drivers.yaml:3: field 'simulator': unknown field \\(expected one of: sim, ros, replay\\)"
+                ARGS stack --stack ${fixtures}/ros/reactive_stack.yaml --drivers ${fixtures}/ros/bad_drivers.yaml)

@@ -58,6 +58,11 @@ int main(int argc, char** argv) {
   sweep_cmd->add_option("--only-runs", sweep.only_runs, "Internal: an array task's runs (indices), run here")->group("");
 
   apps::ReportOptions report;
+  apps::StackCommandOptions stack;
+  auto* stack_cmd = app.add_subcommand("stack", "Run the stack on drivers chosen by a file: sim (in-process), ros (topics) or replay (a bag) (docs/ros.md)");
+  stack_cmd->add_option("--stack", stack.stack, "Stack YAML ({reactive: {...}} or {viewpoint: {...}}), or a scenario: its stack: section")->required();
+  stack_cmd->add_option("--drivers", stack.drivers, "Drivers YAML: {sim: {scenario, out, seed}}, {ros: {...}} or {replay: {bag, record}} (default: ROS topics)");
+  stack_cmd->add_option("--set", stack.set, "PATH=VALUE in place of the stack file's value (repeatable)");
   auto* report_cmd = app.add_subcommand("report", "Write one self-contained HTML report of a run, a trials run or a sweep (docs/reports.md)");
   report_cmd->add_option("DIR", report.dir, "The --out folder of nodsim run or nodsim sweep")->required();
   report_cmd->add_option("--out", report.out, "HTML file to write")->required();
@@ -84,6 +89,7 @@ int main(int argc, char** argv) {
     if (*inspect_cmd) return apps::inspect_command(inspect);
     if (*render_cmd) return apps::render_command(render);
     if (*report_cmd) return apps::report_command(report);
+    if (*stack_cmd) return apps::stack_command(stack);
     if (*sweep_cmd) return apps::sweep_command(sweep, std::filesystem::read_symlink("/proc/self/exe").string());
     return apps::run_command(run);
   });

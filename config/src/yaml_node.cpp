@@ -319,4 +319,10 @@ bool field_within(const std::string& field, const std::string& path) {
   return field == path || starts(path + ".") || starts(path + "[");
 }
 
+std::string YamlNode::flow_text() const {
+  YAML::Emitter out;
+  out << YAML::Flow << node();
+  return out.c_str();
+}
+
 }  // namespace config

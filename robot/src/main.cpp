@@ -2,7 +2,7 @@
 // configuration (docs/ros.md). Parses the command line only.
 #include <CLI/CLI.hpp>
 
-#include "stack_program.h"
+#include "robot/stack_program.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"nodsim-stack: the reactive or viewpoint stack on ROS drivers or a recorded bag"};

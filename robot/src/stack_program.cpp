@@ -1,4 +1,4 @@
-#include "stack_program.h"
+#include "robot/stack_program.h"
 
 #include <cstdio>
 #include <iostream>

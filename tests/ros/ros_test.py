@@ -77,7 +77,7 @@ def ros_run(scenario, out, extra=(), stack_extra=()):
     return sim, stack_output(stack)
 
 
-def equivalence(scenario, name, extra=()):
+def equivalence(scenario, name, extra=(), stack_file=None):
     """Over ROS in lockstep = in-process through the wire's conversions, bit
     for bit: the state hash, and the command sequence as the base received
     it and as the stack sent it."""
@@ -93,6 +93,15 @@ def equivalence(scenario, name, extra=()):
         fail("%s: the stack sent commands hashing %s, the base received %s" % (name, printed_hash(stack_log), r["command_hash"]))
     if r["commands"] < 100:
         fail("%s: only %d commands: the stack did not drive" % (name, r["commands"]))
+    if stack_file:
+        # The same stack file on the simulator's in-process drivers (nodsim stack --drivers {sim: ...}): nodsim run's run.
+        sim_out = os.path.join(WORK, name + "_sim_drivers")
+        drivers = os.path.join(WORK, name + "_sim_drivers.yaml")
+        with open(drivers, "w") as f:
+            f.write("sim: {scenario: %s, out: %s, threads: 2}\n" % (scenario, sim_out))
+        run([NODSIM, "stack", "--stack", stack_file, "--drivers", drivers], [0, 1])
+        if summary(sim_out)["state_hash"] != d["state_hash"]:
+            fail("%s: nodsim stack on sim drivers gave %s, nodsim run %s" % (name, summary(sim_out)["state_hash"], d["state_hash"]))
     print("%s: wire = ros: state_hash %s, %d commands %s; default in-process state_hash %s (%s)" % (
         name, r["state_hash"], r["commands"], r["command_hash"], d["state_hash"],
         "same" if d["state_hash"] == r["state_hash"] else "differs by the wire's roundings"))
@@ -383,7 +392,7 @@ def main():
     shutil.rmtree(WORK, ignore_errors=True)
     os.makedirs(WORK)
     if CASE == "equivalence_reactive":
-        equivalence(REACTIVE, "reactive")
+        equivalence(REACTIVE, "reactive", stack_file=os.path.join(ROOT, "tests", "fixtures", "ros", "reactive_stack.yaml"))
     elif CASE == "equivalence_viewpoint":
         equivalence(VIEWPOINT, "viewpoint", ["--seed", "1"])
     elif CASE == "record_replay_tools":

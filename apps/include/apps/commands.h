@@ -76,4 +76,14 @@ int report_command(const ReportOptions& options);
 
 int sweep_command(const SweepOptions& options, const std::string& nodsim_executable);
 
+// nodsim stack --stack FILE --drivers FILE (docs/ros.md): the stack on the
+// drivers the file names: {sim: {scenario, out, seed, threads}} runs it in
+// the simulator, in-process; {ros: {...}} and {replay: {...}} as nodsim-stack.
+struct StackCommandOptions {
+  std::string stack;             // a stack file, or a scenario whose stack: is used
+  std::string drivers;           // empty: ROS topics with the defaults
+  std::vector<std::string> set;  // PATH=VALUE overrides of the stack file
+};
+int stack_command(const StackCommandOptions& options);
+
 }  // namespace apps

@@ -72,6 +72,10 @@ class YamlNode {
 
   [[noreturn]] void fail(const std::string& expected) const;
 
+  // The value as one line of YAML flow text ({a: 1, b: [2, 3]}), as an
+  // override passes a whole section on (`--set stack=...`).
+  std::string flow_text() const;
+
   const std::string& path() const { return path_; }
   const std::string& file() const { return *file_; }
   int line() const;  // 1-based

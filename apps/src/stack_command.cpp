@@ -1,0 +1,50 @@
+// `nodsim stack`: the stack on drivers chosen by configuration. ROS topics
+// and a bag are nodsim-stack's (robot/); the simulator's in-process drivers
+// are added here, where the simulator is: the stack file becomes the
+// scenario's stack: section and the scenario runs as `nodsim run` runs it.
+#include "apps/commands.h"
+#include "config/load_error.h"
+#include "config/yaml_node.h"
+#include "robot/stack_program.h"
+
+namespace apps {
+namespace {
+
+// The stack file's stack (a scenario's stack: section, or the file itself),
+// with the --set overrides applied, as one line of flow YAML.
+std::string stack_text(const StackCommandOptions& o) {
+  const config::YamlNode root = config::YamlNode::load_file(o.stack);
+  for (const auto& s : o.set) {
+    const std::size_t eq = s.find('=');
+    if (eq == std::string::npos || eq == 0) throw config::LoadError("--set " + s, 0, "", "expected PATH=VALUE");
+    const std::string path = s.substr(0, eq);
+    root.set_path(path, config::YamlNode::from_text(s.substr(eq + 1), "--set " + s, path), "--set " + s);
+  }
+  const config::YamlNode node = root.has("stack") ? root["stack"] : root;
+  return node.flow_text();
+}
+
+}  // namespace
+
+int stack_command(const StackCommandOptions& o) {
+  if (o.drivers.empty()) return robot::run_stack_program({o.stack, o.drivers, o.set});
+  const config::YamlNode d = config::YamlNode::load_file(o.drivers);
+  d.allow_only({"sim", "ros", "replay"});
+  if (!d.has("sim")) return robot::run_stack_program({o.stack, o.drivers, o.set});
+  if (d.keys().size() != 1) d.fail("exactly one kind of drivers: sim, ros or replay");
+  const config::YamlNode sim = d["sim"];
+  sim.allow_only({"scenario", "out", "seed", "threads"});
+  const auto relative = [&](const std::string& key) {
+    const std::filesystem::path p = sim[key].string();
+    return (p.is_absolute() ? p : sim.directory() / p).string();
+  };
+  RunOptions run;
+  run.scenario = relative("scenario");
+  run.out_dir = sim["out"].string();
+  if (const auto s = sim.optional("seed")) run.seed = static_cast<std::uint64_t>(s->integer(0, std::int64_t{1} << 62));
+  if (const auto t = sim.optional("threads")) run.threads = static_cast<int>(t->integer(1, 64));
+  run.set.push_back("stack=" + stack_text(o));
+  return run_command(run);
+}
+
+}  // namespace apps
