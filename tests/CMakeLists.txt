@@ -367,3 +367,8 @@ nodsim_cli_test(stack_sim_drivers 0 "cans_avoided_in_3d: passed"
                 ARGS stack --stack ${fixtures}/ros/reactive_stack.yaml --drivers ${fixtures}/ros/sim_drivers.yaml)
 nodsim_cli_test(stack_unknown_drivers 2 "bad_drivers.yaml:3: field 'simulator': unknown field \\(expected one of: sim, ros, replay\\)"
                 ARGS stack --stack ${fixtures}/ros/reactive_stack.yaml --drivers ${fixtures}/ros/bad_drivers.yaml)
+# A world or robot file that is not there is the scenario's error: its file, line and field.
+nodsim_cli_test(missing_world_file 2 "missing_world.yaml:5: field 'world': expected an existing world file, got 'no_such_world.yaml'"
+                ARGS run ${fixtures}/missing_world.yaml --out ${CMAKE_BINARY_DIR}/cli_out/missing_world)
+nodsim_cli_test(missing_robot_file 2 "missing_robot.yaml:6: field 'robot': expected an existing robot file, got 'package://pioneer3dx/no_such_robot.yaml'"
+                ARGS run ${fixtures}/missing_robot.yaml --out ${CMAKE_BINARY_DIR}/cli_out/missing_robot)

@@ -151,9 +151,16 @@ PackageResolver resolver_for(const config::YamlNode& root, const PackageResolver
 // The world and robot files the scenario names.
 void load_models(const config::YamlNode& root, const fs::path& file, const PackageResolver& resolver,
                  const std::vector<WorldOverride>& world, Scenario* s) {
+  // A file that is not there is the scenario's error (its line and field),
+  // not the missing file's own.
   const auto ref = [&](const char* key) {
     const auto node = root[key];
-    return resolver.resolve(node.string(), {file.string(), node.line(), node.path()});
+    const fs::path path = resolver.resolve(node.string(), {file.string(), node.line(), node.path()});
+    std::error_code ec;
+    if (!fs::is_regular_file(path, ec)) {
+      node.fail(std::string("an existing ") + key + " file, got '" + node.string() + "' (" + path.string() + " does not exist)");
+    }
+    return path;
   };
   s->world = std::make_shared<const WorldModel>(load_world(ref("world"), resolver, world));
   if (root.has("robot")) s->robot = std::make_shared<const RobotModel>(load_robot(ref("robot"), resolver));
