@@ -136,6 +136,10 @@ nodsim_cli_test(broken_corridor 1
 # One per family: a deliberately broken stack parameter that the family's
 # scenarios catch (the fixture is a family scenario, or one in its geometry,
 # with the parameter named in its stack: comment).
+# The crossing can is timed so that a robot that does not see it hits it.
+nodsim_cli_test(broken_crossing 1
+                "FAILED.*no_contact \\(cans_crossing_blind_2d.yaml:[0-9]+\\): the robot touched 'can_1'.*obstacle_at \\(cans_crossing_blind_2d.yaml:[0-9]+\\): the obstacle map held no point within 0.200 m of 'can_1'"
+                ARGS run ${fixtures}/broken_stack/cans_crossing_blind_2d.yaml --out ${CMAKE_BINARY_DIR}/cli_out/broken_crossing)
 nodsim_cli_test(broken_tables_corridor 1
                 "FAILED.*no_contact \\(tables_corridor_below_table_top.yaml:20\\): the robot touched 'couch_table'.*never_enters \\(tables_corridor_below_table_top.yaml:21\\): the robot entered"
                 ARGS run ${fixtures}/broken_stack/tables_corridor_below_table_top.yaml --out ${CMAKE_BINARY_DIR}/cli_out/broken_tables)

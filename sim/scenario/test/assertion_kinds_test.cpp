@@ -87,6 +87,17 @@ TEST_F(AssertionKinds, TheUnknownKindMessageListsExactlyTheTablesKinds) {
   EXPECT_THAT(error("  - {no_contact: {}, never_falls: {}}\n"), HasSubstr("one assertion: a mapping with one key (" + assertion_kind_names() + ")"));
 }
 
+TEST_F(AssertionKinds, ObstacleAtTakesAPlaceOrABodyAndAWindow) {
+  EXPECT_THAT(error("  - obstacle_at: {x: 1, y: 0, body: box}\n"), HasSubstr("either x and y (a place) or body (a body wherever it is)"));
+  EXPECT_THAT(error("  - obstacle_at: {tolerance: 0.2}\n"), HasSubstr("either x and y (a place) or body"));
+  EXPECT_THAT(error("  - obstacle_at: {body: no_such_body}\n"), HasSubstr("no_such_body"));
+  EXPECT_THAT(error("  - obstacle_at: {body: box, after: 0.2, by: 0.1}\n"), HasSubstr("'assertions[0].obstacle_at.after': expected a time before 'by'"));
+  const Scenario s = load_scenario(write("  - obstacle_at: {body: box, after: 0.1, by: 0.2}\n"), test::repo_resolver());
+  const auto& o = std::any_cast<const ObstacleAt&>(s.assertions.at(0).check);
+  EXPECT_EQ(o.body, "box");
+  EXPECT_EQ(o.after_ns, 100'000'000);
+}
+
 // Each kind alone, loaded and run: its judge decides by the end (nothing is left undecided).
 TEST_F(AssertionKinds, EveryKindLoadsAndIsJudged) {
   for (const auto& k : assertion_kinds()) {

@@ -62,7 +62,9 @@ struct Detects {
 // The stack's obstacle map holds a point within `tolerance_m` of `point` by `by_ns`.
 struct ObstacleAt {
   Eigen::Vector2d point = Eigen::Vector2d::Zero();  // world (m)
+  std::string body;                                  // instead of the point: this body's centre where it is at each poll (a moving can)
   double tolerance_m = 0.1;                          // (m)
+  drivers::TimeNs after_ns = 0;                      // only polls from this time count (ns)
   drivers::TimeNs by_ns = 0;                         // (ns)
 };
 // At `at_ns` the camera sees at least `min_pixels` of the body (visible), or none of it (not visible).
