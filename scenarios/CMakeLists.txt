@@ -103,6 +103,38 @@ function(nodsim_scenario_tests file labels)
   endif()
 endfunction()
 
+# Per-step state hashes, two ray-casting threads against one, with the stack
+# in the loop: one scenario per family (issue 16). The whole suite's reruns
+# compare the final hash only. In a scenario without the stereo pair the
+# thread count changes no code path (the laser casts each beam at its own
+# time, one ray at a time: 13 rays per 1 ms step are too few to share), so
+# there the rerun checks that a second process gives the same run (nothing
+# depends on addresses or uninitialized memory); with the stereo pair (the
+# viewpoint family, the demo's stereo_left picture) the camera's rays are
+# cast on both threads.
+function(nodsim_step_hash_test file)
+  get_filename_component(name ${file} NAME_WE)
+  file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/${file} family_line REGEX "^family: *[a-z]+")
+  string(REGEX REPLACE "^family: *([a-z]+).*" "\\1" family "${family_line}")
+  add_test(NAME determinism.step_hashes.${name}
+           COMMAND ${CMAKE_COMMAND} -DNODSIM=$<TARGET_FILE:nodsim> -DSCENARIO=${CMAKE_CURRENT_SOURCE_DIR}/${file} "-DEXTRA=${ARGN}"
+                   -DOUT=${CMAKE_BINARY_DIR}/step_hashes/${name} -P ${PROJECT_SOURCE_DIR}/scenarios/step_hashes_same.cmake)
+  set_tests_properties(determinism.step_hashes.${name} PROPERTIES LABELS "determinism;${family}" TIMEOUT 300)
+endfunction()
+nodsim_step_hash_test(tables_low_couch_table_avoided.yaml)
+nodsim_step_hash_test(drawers_opened_suddenly.yaml)
+nodsim_step_hash_test(cans_pushed_in_2d.yaml)
+nodsim_step_hash_test(stairs_descending_head_on.yaml)
+nodsim_step_hash_test(paper_figure8_3d.yaml)
+nodsim_step_hash_test(demo.yaml)
+nodsim_step_hash_test(families/viewpoint_small_box_1m2.yaml --seed 1)
+# The check bites: another seed for the second run differs at some step.
+add_test(NAME determinism.step_hashes_check_catches_a_difference
+         COMMAND ${CMAKE_COMMAND} -DNODSIM=$<TARGET_FILE:nodsim> -DSCENARIO=${CMAKE_CURRENT_SOURCE_DIR}/cans_pushed_in_2d.yaml
+                 "-DSECOND_EXTRA=--seed;2" -DOUT=${CMAKE_BINARY_DIR}/step_hashes/negative -P ${PROJECT_SOURCE_DIR}/scenarios/step_hashes_same.cmake)
+set_tests_properties(determinism.step_hashes_check_catches_a_difference PROPERTIES LABELS "determinism;negative" TIMEOUT 300
+                     PASS_REGULAR_EXPRESSION "the state hashes differ from step [0-9]+ on")
+
 set(known_failures)  # none since issue 12's fixes
 file(GLOB scenario_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.yaml)
 foreach(file IN LISTS scenario_files)
