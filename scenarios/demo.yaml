@@ -24,3 +24,6 @@ assertions:
   - visible: {body: high_table, camera: chase, min_pixels: 2000, at: 3.0}
   - visible: {body: can_2, camera: stereo_left, min_pixels: 100, at: 3.0}
   - not_visible: {body: can_2, camera: chase, at: 3.0}   # hidden from above and behind by the high table's top
+  # What the report's top view shows at the end (path, obstacle map, scale
+  # bar) held still; regenerate on purpose: NODSIM_UPDATE_GOLDENS=1 nodsim run ...
+  - matches_golden: {camera: top, golden: goldens/demo_top.png, at: 12.0}

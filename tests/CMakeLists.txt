@@ -376,3 +376,10 @@ nodsim_cli_test(missing_world_file 2 "missing_world.yaml:5: field 'world': expec
                 ARGS run ${fixtures}/missing_world.yaml --out ${CMAKE_BINARY_DIR}/cli_out/missing_world)
 nodsim_cli_test(missing_robot_file 2 "missing_robot.yaml:6: field 'robot': expected an existing robot file, got 'package://pioneer3dx/no_such_robot.yaml'"
                 ARGS run ${fixtures}/missing_robot.yaml --out ${CMAKE_BINARY_DIR}/cli_out/missing_robot)
+# matches_golden fails on a picture that is not the golden and writes the difference image.
+nodsim_cli_test(golden_mismatch 1 "matches_golden \\(golden_mismatch.yaml:29\\): [0-9]+ of 307200 pixels .* differ from .*demo_top.png by more than 8.*difference image: .*golden_top_line29_diff.png; if the change is intended, regenerate goldens with NODSIM_UPDATE_GOLDENS=1"
+                ARGS run ${fixtures}/golden_mismatch.yaml --out ${CMAKE_BINARY_DIR}/cli_out/golden_mismatch
+                FILE ${CMAKE_BINARY_DIR}/cli_out/golden_mismatch/golden_top_line29_diff.png)
+nodsim_cli_test(golden_not_a_png 2 "field 'assertions\\[0\\].matches_golden.golden': expected a .png file, got 'demo_top.jpg'"
+                ARGS run ${fixtures}/golden_mismatch.yaml --out ${CMAKE_BINARY_DIR}/cli_out/golden_bad
+                --set "assertions[0]={matches_golden: {camera: top, golden: demo_top.jpg}}")

@@ -78,6 +78,7 @@ void check_cameras(const sim::Scenario& scenario) {
   for (std::size_t i = 0; i < scenario.assertions.size(); ++i) {
     const sim::Assertion& a = scenario.assertions[i];
     if (const auto* v = std::any_cast<sim::Visible>(&a.check)) check(v->camera, a.line, "assertions[" + std::to_string(i) + "]." + a.kind + ".camera");
+    if (const auto* g = std::any_cast<sim::MatchesGolden>(&a.check)) check(g->camera, a.line, "assertions[" + std::to_string(i) + "]." + a.kind + ".camera");
   }
 }
 

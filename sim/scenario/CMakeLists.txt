@@ -18,6 +18,7 @@ add_library(nodsim_sim_scenario
   src/nearest_body.cpp
   src/camera_loader.cpp
   src/judges/no_contact.cpp
+  src/judges/matches_golden.cpp
   src/judges/touches.cpp
   src/judges/min_clearance.cpp
   src/judges/never_falls.cpp

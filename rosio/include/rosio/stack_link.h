@@ -58,7 +58,7 @@ class StackLink {
 // otherwise an instant at each /clock message). Throws RosError without a master.
 std::unique_ptr<StackLink> make_ros_link(const RosConfig& config, StackLink::Needs needs);
 
-// From a bag recorded by `nodsim run --ros --record` (or `--wire --record`):
+// From a bag recorded by `nodsim run --ros --record`:
 // the inputs at the recorded instants; commands are counted, and written to
 // `record` when not empty. Throws MessageError naming the topic when the bag
 // holds another type or ends before the run did.

@@ -26,6 +26,7 @@ AssertionKind reaches_kind();
 AssertionKind ends_at_kind();
 AssertionKind ends_at_viewpoint_kind();
 AssertionKind targets_kind();
+AssertionKind matches_golden_kind();
 
 const std::vector<AssertionKind>& assertion_kinds() {
   static const std::vector<AssertionKind> kinds = {
@@ -33,7 +34,7 @@ const std::vector<AssertionKind>& assertion_kinds() {
       passes_under_kind(), reaches_goal_kind(), detects_kind(),      obstacle_at_kind(), visible_kind(),
       not_visible_kind(),  final_pose_in_kind(), never_enters_kind(), moved_kind(),        progress_kind(),
       never_crosses_kind(), stack_status_kind(), reaches_kind(),        ends_at_kind(),      ends_at_viewpoint_kind(),
-      targets_kind(),
+      targets_kind(),      matches_golden_kind(),
   };
   return kinds;
 }

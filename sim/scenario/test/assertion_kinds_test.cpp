@@ -43,6 +43,7 @@ const std::map<std::string, std::string>& samples() {
       {"ends_at", "{x: 0, y: 0, yaw: 0}"},
       {"ends_at_viewpoint", "{body: box}"},
       {"targets", "{body: box, by: 0.3}"},
+      {"matches_golden", "{camera: top, golden: g.png, at: 0.2}"},
   };
   return s;
 }
@@ -73,7 +74,7 @@ TEST_F(AssertionKinds, TheTableListsEachKindOnceInTheMessagesOrder) {
   EXPECT_EQ(assertion_kind_names(),
             "no_contact, touches, min_clearance, never_falls, stops_before_edge, passes_under, reaches_goal, detects, "
             "obstacle_at, visible, not_visible, final_pose_in, never_enters, moved, progress, never_crosses, stack_status, reaches, "
-            "ends_at, ends_at_viewpoint, targets");
+            "ends_at, ends_at_viewpoint, targets, matches_golden");
   for (const auto& k : assertion_kinds()) {
     EXPECT_EQ(find_assertion_kind(k.name), &k);
     EXPECT_NE(k.load, nullptr);

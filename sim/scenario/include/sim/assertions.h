@@ -75,6 +75,18 @@ struct Visible {
   drivers::TimeNs at_ns = 0;  // (ns)
   bool visible = true;
 };
+// At `at_ns` the camera's picture (as a snapshot draws it, overlays and
+// all) matches a stored golden PNG: at most `max_fraction` of the pixels
+// have a channel off by more than `tolerance` (render/golden.h). What a
+// report shows, held still; goldens are rewritten only on request
+// (NODSIM_UPDATE_GOLDENS=1).
+struct MatchesGolden {
+  std::string camera;
+  std::string golden;          // PNG file, absolute (given relative to the scenario)
+  int tolerance = 8;           // per channel, 0..255
+  double max_fraction = 0.002; // of the pixels that may differ
+  drivers::TimeNs at_ns = 0;   // (ns)
+};
 // At the end, base_link is inside the box (world, m).
 struct FinalPoseIn {
   Eigen::Vector2d min = Eigen::Vector2d::Zero();
