@@ -3,28 +3,10 @@
 // are added here, where the simulator is: the stack file becomes the
 // scenario's stack: section and the scenario runs as `nodsim run` runs it.
 #include "apps/commands.h"
-#include "config/load_error.h"
 #include "config/yaml_node.h"
 #include "robot/stack_program.h"
 
 namespace apps {
-namespace {
-
-// The stack file's stack (a scenario's stack: section, or the file itself),
-// with the --set overrides applied, as one line of flow YAML.
-std::string stack_text(const StackCommandOptions& o) {
-  const config::YamlNode root = config::YamlNode::load_file(o.stack);
-  for (const auto& s : o.set) {
-    const std::size_t eq = s.find('=');
-    if (eq == std::string::npos || eq == 0) throw config::LoadError("--set " + s, 0, "", "expected PATH=VALUE");
-    const std::string path = s.substr(0, eq);
-    root.set_path(path, config::YamlNode::from_text(s.substr(eq + 1), "--set " + s, path), "--set " + s);
-  }
-  const config::YamlNode node = root.has("stack") ? root["stack"] : root;
-  return node.flow_text();
-}
-
-}  // namespace
 
 int stack_command(const StackCommandOptions& o) {
   if (o.drivers.empty()) return robot::run_stack_program({o.stack, o.drivers, o.set});
@@ -43,7 +25,8 @@ int stack_command(const StackCommandOptions& o) {
   run.out_dir = sim["out"].string();
   if (const auto s = sim.optional("seed")) run.seed = static_cast<std::uint64_t>(s->integer(0, std::int64_t{1} << 62));
   if (const auto t = sim.optional("threads")) run.threads = static_cast<int>(t->integer(1, 64));
-  run.set.push_back("stack=" + stack_text(o));
+  // The stack file's stack, with its overrides, as the scenario's stack: section.
+  run.set.push_back("stack=" + robot::load_stack_section(o.stack, o.set).flow_text());
   return run_command(run);
 }
 

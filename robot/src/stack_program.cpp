@@ -56,17 +56,7 @@ struct StackChoice {
 };
 
 StackChoice load_stack(const StackProgramOptions& o) {
-  config::YamlNode root = config::YamlNode::load_file(o.stack);
-  for (const auto& s : o.set) {
-    const std::size_t eq = s.find('=');
-    if (eq == std::string::npos || eq == 0) throw config::LoadError("--set " + s, 0, "", "expected PATH=VALUE");
-    const std::string path = s.substr(0, eq);
-    root.set_path(path, config::YamlNode::from_text(s.substr(eq + 1), "--set " + s, path), "--set " + s);
-  }
-  // A scenario carries its stack in `stack:`; the rest of it is the simulator's.
-  const config::YamlNode node = root.has("stack") ? root["stack"] : root;
-  node.allow_only({"reactive", "viewpoint"});
-  if (node.keys().size() != 1) node.fail("exactly one stack: reactive or viewpoint");
+  const config::YamlNode node = load_stack_section(o.stack, o.set);
   StackChoice c;
   if (const auto r = node.optional("reactive")) c.reactive = stack::load_reactive_stack_config(*r);
   else c.viewpoint = stack::load_viewpoint_stack_config(node["viewpoint"]);
@@ -118,6 +108,21 @@ int run(const StackProgramOptions& o) {
 }
 
 }  // namespace
+
+config::YamlNode load_stack_section(const std::string& file, const std::vector<std::string>& set) {
+  const config::YamlNode root = config::YamlNode::load_file(file);
+  for (const auto& s : set) {
+    const std::size_t eq = s.find('=');
+    if (eq == std::string::npos || eq == 0) throw config::LoadError("--set " + s, 0, "", "expected PATH=VALUE");
+    const std::string path = s.substr(0, eq);
+    root.set_path(path, config::YamlNode::from_text(s.substr(eq + 1), "--set " + s, path), "--set " + s);
+  }
+  // A scenario carries its stack in `stack:`; the rest of it is the simulator's.
+  const config::YamlNode node = root.has("stack") ? root["stack"] : root;
+  node.allow_only({"reactive", "viewpoint"});
+  if (node.keys().size() != 1) node.fail("exactly one stack: reactive or viewpoint");
+  return node;
+}
 
 int run_stack_program(const StackProgramOptions& options) {
   try {

@@ -2,6 +2,8 @@
 #include <string>
 #include <vector>
 
+#include "config/yaml_node.h"
+
 namespace robot {
 
 struct StackProgramOptions {
@@ -9,6 +11,11 @@ struct StackProgramOptions {
   std::string drivers;  // {ros: {...}} or {replay: {bag, record}}; empty: ROS with the defaults
   std::vector<std::string> set;  // PATH=VALUE overrides of the stack file's fields
 };
+
+// The stack section of a stack file ({reactive: ...} or {viewpoint: ...}),
+// or of a scenario's stack:, after the PATH=VALUE overrides of the file's
+// fields; checked to name exactly one stack. Throws config::LoadError.
+config::YamlNode load_stack_section(const std::string& file, const std::vector<std::string>& set);
 
 // Runs the stack on its drivers until the other side ends the run. Exit
 // codes: 0 the run ended, 2 bad input (file:line), 4 the drivers went
