@@ -2,7 +2,6 @@
 // or free-running on /clock.
 #include <rosgraph_msgs/Clock.h>
 
-#include <chrono>
 #include <deque>
 #include <tuple>
 
@@ -106,7 +105,6 @@ class RosLink : public StackLink {
   void sub(const std::string& topic, F on) {
     subs_.push_back(nh_->subscribe<M>(topic, 100000, [this, on](const typename M::ConstPtr& m) {
       on(*m);
-      last_heard_ = std::chrono::steady_clock::now();
     }, ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay()));
   }
 
@@ -272,7 +270,6 @@ class RosLink : public StackLink {
   std::int64_t frame_parts_ = 0;
   detail::AckCounts out_;
   drivers::TimeNs now_ = 0;
-  std::chrono::steady_clock::time_point last_heard_;
   bool hello_sent_ = false;
   drivers::StackReport last_;  // the last one published
   bool reported_ = false;

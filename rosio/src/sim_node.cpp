@@ -39,7 +39,7 @@ class SimNode::Impl {
       return;
     }
     if (!sent && now < next_deadline_ns_ && instants_ > 0) return;
-    exchange(now, false);
+    exchange(now);
   }
 
   void finish(drivers::TimeNs now) {
@@ -53,7 +53,6 @@ class SimNode::Impl {
   }
 
   const drivers::StackReport& report() const { return report_; }
-  std::int64_t instants() const { return instants_; }
 
  private:
   template <class M>
@@ -82,10 +81,10 @@ class SimNode::Impl {
   void subscribe() {
     const RosTopics& t = config_.topics;
     const auto hints = ros::TransportHints().tcpNoDelay();
-    subs_.push_back(nh_->subscribe<geometry_msgs::Twist>(t.cmd_vel, 10000, [this](const geometry_msgs::Twist::ConstPtr& m) {
+    cmd_sub_ = nh_->subscribe<geometry_msgs::Twist>(t.cmd_vel, 10000, [this](const geometry_msgs::Twist::ConstPtr& m) {
       cmd_in_.push_back(*m);
       ++counts_in_.cmd_vel;
-    }, ros::VoidConstPtr(), hints));
+    }, ros::VoidConstPtr(), hints);
     subs_.push_back(nh_->subscribe<std_msgs::Float64MultiArray>(t.servo, 10000, [this](const std_msgs::Float64MultiArray::ConstPtr& m) {
       servo_in_.push_back(*m);
       ++counts_in_.servo;
@@ -153,7 +152,7 @@ class SimNode::Impl {
     if (!config_.lockstep) {
       // A stack on use_sim_time: there once it publishes commands; then the
       // simulator runs at its pace and takes commands as they come.
-      detail::spin_until(&queue_, [this] { return cmd_sub().getNumPublishers() > 0; }, config_.connect_timeout_s,
+      detail::spin_until(&queue_, [this] { return cmd_sub_.getNumPublishers() > 0; }, config_.connect_timeout_s,
                          "a stack publishing on " + config_.topics.cmd_vel);
       wall_start_ = std::chrono::steady_clock::now();
       return;
@@ -248,8 +247,6 @@ class SimNode::Impl {
     bag_.write(config_.topics.truth, now, m);
   }
 
-  const ros::Subscriber& cmd_sub() const { return subs_.front(); }  // subscribed first
-
   // The wall clock at this edge only, to keep a free-running simulation
   // near real time for a stack that cannot wait for it.
   void keep_pace(drivers::TimeNs now) {
@@ -271,9 +268,9 @@ class SimNode::Impl {
 
   // One lockstep instant: announce it, wait for the acknowledgement and
   // everything it counts, apply the commands.
-  void exchange(drivers::TimeNs now, bool end) {
+  void exchange(drivers::TimeNs now) {
     publish_clock(now);
-    const auto msg = counters_msg(detail::kLockstepLabels, lockstep_counts(now, end));
+    const auto msg = counters_msg(detail::kLockstepLabels, lockstep_counts(now, false));
     lockstep_pub_.publish(msg);
     bag_.write(config_.topics.lockstep, now, msg);
     ++instants_;
@@ -312,6 +309,7 @@ class SimNode::Impl {
   std::unique_ptr<ros::NodeHandle> nh_;
   ros::Publisher clock_pub_, scan_pub_, joint_pub_, disparity_pub_, info_pub_, points_pub_, odom_pub_, tf_pub_, truth_pub_,
       desired_pub_, goal_pub_, lockstep_pub_;
+  ros::Subscriber cmd_sub_;  // the stack's commands: free-running waits for its publisher
   std::vector<ros::Subscriber> subs_;
   std::optional<drivers::Pose2D> goal_;
   std::vector<drivers::VelocityCommand> desired_;
@@ -337,6 +335,5 @@ void SimNode::set_desired(const drivers::VelocityCommand& desired) { impl_->set_
 void SimNode::tick(drivers::TimeNs now_ns) { impl_->tick(now_ns); }
 void SimNode::finish(drivers::TimeNs now_ns) { impl_->finish(now_ns); }
 const drivers::StackReport& SimNode::report() const { return impl_->report(); }
-std::int64_t SimNode::instants() const { return impl_->instants(); }
 
 }  // namespace rosio

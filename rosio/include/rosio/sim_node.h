@@ -56,7 +56,6 @@ class SimNode {
   void finish(drivers::TimeNs now_ns);
 
   const drivers::StackReport& report() const;  // the stack's latest reports
-  std::int64_t instants() const;               // lockstep instants so far
 
  private:
   class Impl;
