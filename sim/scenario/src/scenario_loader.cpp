@@ -325,7 +325,11 @@ Scenario load_scenario_tree(const config::YamlNode& root, const fs::path& file, 
   load_floors(root, bodies, &s);
   s.cameras = load_cameras(root, bodies);
   load_snapshots(root, &s);
-  load_assertions(root, bodies, &s);
+  // Assertions may name the robot too, by its robot.yaml name: a picture
+  // may show it, or hide it (visible / not_visible).
+  std::vector<std::string> assertable = bodies;
+  if (s.robot) assertable.push_back(s.robot->name);
+  load_assertions(root, assertable, &s);
   load_trials(root, &s);
   return s;
 }

@@ -99,6 +99,12 @@ TEST_F(AssertionKinds, ObstacleAtTakesAPlaceOrABodyAndAWindow) {
   EXPECT_EQ(o.after_ns, 100'000'000);
 }
 
+TEST_F(AssertionKinds, APictureMayNameTheRobotByItsRobotYamlName) {
+  const Scenario s = load_scenario(write("  - not_visible: {body: pioneer3dx, camera: top, at: 0.1}\n"), test::repo_resolver());
+  EXPECT_EQ(std::any_cast<const Visible&>(s.assertions.at(0).check).body, "pioneer3dx");
+  EXPECT_THAT(error("  - visible: {body: pioneer, camera: top}\n"), HasSubstr("pioneer3dx), got 'pioneer'"));
+}
+
 // Each kind alone, loaded and run: its judge decides by the end (nothing is left undecided).
 TEST_F(AssertionKinds, EveryKindLoadsAndIsJudged) {
   for (const auto& k : assertion_kinds()) {

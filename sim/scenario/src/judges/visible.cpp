@@ -1,4 +1,6 @@
 // visible / not_visible: at `at` the camera sees at least min_pixels of the body, or none of it.
+#include <algorithm>
+
 #include "../assertion_fields.h"
 #include "../judge_text.h"
 #include "sim/assertion_kinds.h"
@@ -18,7 +20,12 @@ class VisibleJudge : public Judge {
       verdict.fail("no renderer is attached to count pixels");
       return;
     }
-    if (hooks_.snapshot) verdict.attach_snapshot(hooks_.snapshot("visible_" + v.body + "_" + v.camera + "_line" + std::to_string(line_), v.camera, nullptr));
+    if (hooks_.snapshot) {
+      // A model's body is MODEL/LINK: the picture's name must stay a file name.
+      std::string body = v.body;
+      std::replace(body.begin(), body.end(), '/', '_');
+      verdict.attach_snapshot(hooks_.snapshot("visible_" + body + "_" + v.camera + "_line" + std::to_string(line_), v.camera, nullptr));
+    }
     const std::string seen = "camera '" + v.camera + "' saw " + std::to_string(pixels) + " pixels of '" + v.body + "'";
     const bool ok = v.visible ? pixels >= v.min_pixels : pixels == 0;
     if (ok) verdict.pass(seen + " at " + text::seconds(poll.now_ns));
