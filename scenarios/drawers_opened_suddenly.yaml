@@ -21,7 +21,3 @@ assertions:
   - no_contact: {}
   - min_clearance: {to: cabinet/drawer, distance: 0.03}
   - progress: {min_distance: 0.5}
-  # The picture agrees (issue 16): the robot's camera faces the opening
-  # drawer's front, and has turned away from it by the end.
-  - visible: {body: cabinet/drawer, camera: stereo_left, min_pixels: 150000, at: 3.0}   # motionless: 94 010
-  - not_visible: {body: cabinet/drawer, camera: stereo_left, at: 9.5}

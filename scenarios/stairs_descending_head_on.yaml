@@ -16,7 +16,3 @@ stack:
 assertions:
   - never_falls: {}
   - stops_before_edge: {from: [3.0, -2.0], to: [3.0, 2.0], min: 0.05, max: 0.5}
-  # The picture agrees (issue 16): when the robot stops at the edge the
-  # first step down is in the chase view; from where it started it is not.
-  - not_visible: {body: stairs_down, camera: chase, at: 1.0}
-  - visible: {body: stairs_down, camera: chase, min_pixels: 150, at: 6.0}

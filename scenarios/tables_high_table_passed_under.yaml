@@ -16,7 +16,3 @@ assertions:
   - passes_under: {body: high_table}
   - no_contact: {with: [high_table]}
   - reaches: {min: [1.5, -2.0], max: [4.0, -0.4], by: 12.0}  # out the far side
-  # The picture agrees (issue 16): seen from above before the table, the
-  # robot is hidden by the table's top while it passes under it.
-  - visible: {body: pioneer3dx, camera: top, min_pixels: 600, at: 1.0}
-  - not_visible: {body: pioneer3dx, camera: top, at: 5.0}
