@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "drivers/message_queue.h"
+
 namespace rosio::detail {
 namespace {
 
@@ -12,14 +14,6 @@ namespace {
 // joint_states at their own rate.
 constexpr drivers::TimeNs kSameReadingNs = drivers::kNsPerMillisecond;
 constexpr drivers::TimeNs kKeepPitchNs = drivers::kNsPerSecond;
-
-template <class T>
-bool pop(std::deque<T>* q, T* out) {
-  if (q->empty()) return false;
-  *out = std::move(q->front());
-  q->pop_front();
-  return true;
-}
 
 }  // namespace
 
@@ -66,7 +60,7 @@ void StackInputs::pair_scans() {
   }
 }
 
-bool StackInputs::next_scan(drivers::LaserScan* out) { return pop(&scans_, out); }
+bool StackInputs::next_scan(drivers::LaserScan* out) { return drivers::pop_oldest(&scans_, out); }
 
 void StackInputs::on_disparity(const stereo_msgs::DisparityImage& m) {
   const drivers::TimeNs t = from_ros_time(m.header.stamp);
@@ -98,7 +92,7 @@ void StackInputs::assemble(drivers::TimeNs stamp) {
   have_.erase(have_.begin(), have_.upper_bound(stamp));
 }
 
-bool StackInputs::next_frame(drivers::StereoFrame* out) { return pop(&frames_, out); }
+bool StackInputs::next_frame(drivers::StereoFrame* out) { return drivers::pop_oldest(&frames_, out); }
 
 void StackInputs::on_odometry(const nav_msgs::Odometry& m) { history_.push(from_msg(m)); }
 

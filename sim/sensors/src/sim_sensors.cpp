@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "drivers/message_queue.h"
+
 namespace sim {
 namespace {
 
@@ -17,21 +19,12 @@ void push_bounded(std::deque<T>* queue, T item, std::size_t capacity, std::int64
   queue->push_back(std::move(item));
 }
 
-// Hands the stack the oldest message waiting; false when none is.
-template <class T>
-bool pop_oldest(std::deque<T>* queue, T* out) {
-  if (queue->empty()) return false;
-  *out = std::move(queue->front());
-  queue->pop_front();
-  return true;
-}
-
 }  // namespace
 
 class SimSensors::Laser : public drivers::LaserDriver {
  public:
   explicit Laser(SimSensors* owner) : owner_(owner) {}
-  bool next_scan(drivers::LaserScan* out) override { return pop_oldest(&owner_->scans_out_, out); }
+  bool next_scan(drivers::LaserScan* out) override { return drivers::pop_oldest(&owner_->scans_out_, out); }
   void send(const drivers::ServoCommand& command) override { owner_->lms_->command(command); }
 
  private:
@@ -41,7 +34,7 @@ class SimSensors::Laser : public drivers::LaserDriver {
 class SimSensors::Stereo : public drivers::StereoDriver {
  public:
   explicit Stereo(SimSensors* owner) : owner_(owner) {}
-  bool next_frame(drivers::StereoFrame* out) override { return pop_oldest(&owner_->frames_out_, out); }
+  bool next_frame(drivers::StereoFrame* out) override { return drivers::pop_oldest(&owner_->frames_out_, out); }
 
  private:
   SimSensors* owner_;
