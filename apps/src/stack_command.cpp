@@ -16,12 +16,8 @@ int stack_command(const StackCommandOptions& o) {
   if (d.keys().size() != 1) d.fail("exactly one kind of drivers: sim, ros or replay");
   const config::YamlNode sim = d["sim"];
   sim.allow_only({"scenario", "out", "seed", "threads"});
-  const auto relative = [&](const std::string& key) {
-    const std::filesystem::path p = sim[key].string();
-    return (p.is_absolute() ? p : sim.directory() / p).string();
-  };
   RunOptions run;
-  run.scenario = relative("scenario");
+  run.scenario = sim["scenario"].file_path().string();
   run.out_dir = sim["out"].string();
   if (const auto s = sim.optional("seed")) run.seed = static_cast<std::uint64_t>(s->integer(0, std::int64_t{1} << 62));
   if (const auto t = sim.optional("threads")) run.threads = static_cast<int>(t->integer(1, 64));

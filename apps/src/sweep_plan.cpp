@@ -154,8 +154,7 @@ SweepPlan load_sweep(const fs::path& file, std::size_t max_runs) {
   if (!scenarios.is_sequence() || scenarios.size() == 0) scenarios.fail("a non-empty list of scenario files");
   for (std::size_t i = 0; i < scenarios.size(); ++i) {
     const config::YamlNode s = scenarios.at(i);
-    fs::path p = s.string();
-    if (p.is_relative()) p = root.directory() / p;
+    const fs::path p = s.file_path();
     if (!fs::is_regular_file(p)) s.fail("a scenario file (relative to the sweep file's folder); " + p.string() + " does not exist");
     for (const fs::path& other : plan.scenarios) {
       if (other.stem() == p.stem()) s.fail("scenarios with distinct names: the runs' folders are named after them, and " + other.string() + " has this one's");

@@ -174,6 +174,11 @@ std::filesystem::path YamlNode::directory() const {
   return std::filesystem::path(*file_).parent_path();
 }
 
+std::filesystem::path YamlNode::file_path() const {
+  const std::filesystem::path p = string();
+  return p.is_absolute() ? p : directory() / p;
+}
+
 void YamlNode::fail(const std::string& expected) const {
   throw LoadError(*file_, line(), path_, "expected " + expected);
 }

@@ -73,11 +73,7 @@ std::unique_ptr<rosio::StackLink> make_link(const StackProgramOptions& o, const 
   const config::YamlNode r = d["replay"];
   r.allow_only({"bag", "record", "ros"});
   const rosio::RosConfig ros = r.has("ros") ? rosio::load_ros_config(r["ros"]) : rosio::RosConfig{};
-  const auto relative = [&](const std::string& key) {
-    const std::filesystem::path p = r[key].string();
-    return (p.is_absolute() ? p : r.directory() / p).string();
-  };
-  return rosio::make_replay_link(relative("bag"), ros, r.has("record") ? relative("record") : "");
+  return rosio::make_replay_link(r["bag"].file_path().string(), ros, r.has("record") ? r["record"].file_path().string() : "");
 }
 
 int run(const StackProgramOptions& o) {

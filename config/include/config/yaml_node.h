@@ -80,6 +80,10 @@ class YamlNode {
   const std::string& file() const { return *file_; }
   int line() const;  // 1-based
   std::filesystem::path directory() const;
+  // The value as a file or folder path: an absolute one as it is, a
+  // relative one taken from this file's folder (as every file a YAML file
+  // names: scenarios, package roots, bags, goldens).
+  std::filesystem::path file_path() const;
 
  private:
   const YAML::Node& node() const { return *node_; }  // read-only: yaml-cpp's const reads add no keys

@@ -139,7 +139,7 @@ PackageResolver resolver_for(const config::YamlNode& root, const PackageResolver
   if (const auto roots = root.optional("package_path")) {
     for (std::size_t i = 0; i < roots->size(); ++i) {
       const auto entry = roots->at(i);
-      const fs::path dir = fs::path(entry.string()).is_absolute() ? fs::path(entry.string()) : root.directory() / entry.string();
+      const fs::path dir = entry.file_path();
       std::error_code ec;
       if (!fs::is_directory(dir, ec)) entry.fail("an existing folder, got '" + dir.string() + "'");
       resolver.add_root(dir);

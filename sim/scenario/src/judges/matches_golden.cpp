@@ -36,7 +36,7 @@ AssertionCheck load_matches_golden(const AssertionInput& in) {
   c.camera = n["camera"].string();
   const std::filesystem::path golden = n["golden"].string();
   if (golden.extension() != ".png") n["golden"].fail("a .png file, got '" + golden.string() + "'");
-  c.golden = (golden.is_absolute() ? golden : n.directory() / golden).lexically_normal().string();
+  c.golden = n["golden"].file_path().lexically_normal().string();
   if (const auto t = n.optional("tolerance")) c.tolerance = static_cast<int>(t->integer(0, 255));
   c.max_fraction = n.number_or("max_fraction", c.max_fraction, 0.0, 1.0, "");
   c.at_ns = n.has("at") ? fields::time_of(n["at"], in.duration_ns) : in.duration_ns;
