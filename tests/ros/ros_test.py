@@ -388,33 +388,33 @@ def no_master():
     print("no master: both sides exit 4 and say where they looked")
 
 
+def record_replay_tools():
+    bag = record_and_replay()
+    rosbag_info(bag)
+    bad_bags(bag)
+
+
+CASES = {
+    "equivalence_reactive": lambda: equivalence(REACTIVE, "reactive",
+                                                stack_file=os.path.join(ROOT, "tests", "fixtures", "ros", "reactive_stack.yaml")),
+    "equivalence_viewpoint": lambda: equivalence(VIEWPOINT, "viewpoint", ["--seed", "1"]),
+    "record_replay_tools": record_replay_tools,
+    "live_tools": live_tools,
+    "stack_dies": stack_dies,
+    "simulator_dies": simulator_dies,
+    "free_running": free_running,
+    "watchdog_stops_the_base": watchdog_stops_the_base,
+    "wrong_topic_types": wrong_topic_types,
+    "no_master": no_master,
+}
+
+
 def main():
+    if CASE not in CASES:
+        fail("unknown case %s (one of %s)" % (CASE, ", ".join(CASES)))
     shutil.rmtree(WORK, ignore_errors=True)
     os.makedirs(WORK)
-    if CASE == "equivalence_reactive":
-        equivalence(REACTIVE, "reactive", stack_file=os.path.join(ROOT, "tests", "fixtures", "ros", "reactive_stack.yaml"))
-    elif CASE == "equivalence_viewpoint":
-        equivalence(VIEWPOINT, "viewpoint", ["--seed", "1"])
-    elif CASE == "record_replay_tools":
-        bag = record_and_replay()
-        rosbag_info(bag)
-        bad_bags(bag)
-    elif CASE == "live_tools":
-        live_tools()
-    elif CASE == "stack_dies":
-        stack_dies()
-    elif CASE == "simulator_dies":
-        simulator_dies()
-    elif CASE == "free_running":
-        free_running()
-    elif CASE == "watchdog_stops_the_base":
-        watchdog_stops_the_base()
-    elif CASE == "wrong_topic_types":
-        wrong_topic_types()
-    elif CASE == "no_master":
-        no_master()
-    else:
-        fail("unknown case " + CASE)
+    CASES[CASE]()
 
 
 if __name__ == "__main__":
