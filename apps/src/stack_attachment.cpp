@@ -35,7 +35,10 @@ std::vector<std::string> viewpoint_words() {
 // stack process published.
 class ReportProbe : public sim::StackProbe {
  public:
-  ReportProbe(bool reactive, std::function<drivers::StackReport()> report) : reactive_(reactive), report_(std::move(report)) {}
+  // `status` apart from the whole report: the monitor asks for it at every
+  // poll, and a report carries the obstacle map's points.
+  ReportProbe(bool reactive, std::function<std::string()> status, std::function<drivers::StackReport()> report)
+      : reactive_(reactive), status_(std::move(status)), report_(std::move(report)) {}
   bool reports_obstacles() const override { return reactive_; }
   std::vector<Eigen::Vector3d> obstacle_points() const override {
     std::vector<Eigen::Vector3d> out;
@@ -43,7 +46,7 @@ class ReportProbe : public sim::StackProbe {
     return out;
   }
   bool reports_status() const override { return true; }
-  std::string status() const override { return report_().status; }
+  std::string status() const override { return status_(); }
   std::vector<std::string> status_words() const override { return reactive_ ? reactive_words() : viewpoint_words(); }
   bool reports_objects() const override { return !reactive_; }
   std::vector<Eigen::Vector3d> detected_objects() const override {
@@ -61,6 +64,7 @@ class ReportProbe : public sim::StackProbe {
 
  private:
   bool reactive_;
+  std::function<std::string()> status_;
   std::function<drivers::StackReport()> report_;
 };
 
@@ -99,7 +103,7 @@ sim::StackAttachment attach_remote(sim::Scheduler* scheduler, sim::SimSensors* s
   holder->node = std::make_unique<rosio::SimNode>(link.ros, d, rosio::SimNode::Needs{!reactive, reactive}, truth, link.record);
   rosio::SimNode* node = holder->node.get();
   if (goal) node->set_goal(*goal);
-  holder->probe = std::make_unique<ReportProbe>(reactive, [node] { return node->report(); });
+  holder->probe = std::make_unique<ReportProbe>(reactive, [node] { return node->report().status; }, [node] { return node->report(); });
   scheduler->add_periodic("stack", world.step_ns(), world.time_ns(), [node, holder](const sim::Tick& t) {
     if (!holder->lost.empty()) return;
     try {
@@ -125,7 +129,7 @@ sim::AttachStack attach_reactive(const stack::ReactiveStackConfig& config, Attac
     const StackDrivers d = drivers_for(sensors, world, false, link, holder);
     holder->reactive = std::make_unique<stack::ReactiveStack>(config, d.laser, d.base);
     stack::ReactiveStack* s = holder->reactive.get();
-    holder->probe = std::make_unique<ReportProbe>(true, [s] { return stack::report_of(*s, 0); });
+    holder->probe = std::make_unique<ReportProbe>(true, [s] { return std::string(s->status()); }, [s] { return stack::report_of(*s, 0); });
     scheduler->add_periodic("stack", world.step_ns(), world.time_ns(), [s](const sim::Tick& t) { s->tick(t.now_ns); });
     const bool wire = link.mode == StackLinkOptions::Mode::kWire;
     return sim::StackAttachment{[s, wire](const drivers::VelocityCommand& c) { s->set_desired(wire ? rosio::WireDrivers::desired(c) : c); },
@@ -141,7 +145,8 @@ sim::AttachStack attach_viewpoint(stack::ViewpointStackConfig config, AttachedSt
     const StackDrivers d = drivers_for(sensors, world, true, link, holder);
     holder->viewpoint = std::make_unique<stack::ViewpointStack>(config, d.laser, d.stereo, d.base);
     stack::ViewpointStack* s = holder->viewpoint.get();
-    holder->probe = std::make_unique<ReportProbe>(false, [s] { return stack::report_of(*s, 0); });
+    holder->probe = std::make_unique<ReportProbe>(false, [s] { return std::string(stack::status_word(s->state())); },
+                                                  [s] { return stack::report_of(*s, 0); });
     scheduler->add_periodic("stack", world.step_ns(), world.time_ns(), [s](const sim::Tick& t) { s->tick(t.now_ns); });
     // The planner makes its own commands: desired motions are not its input.
     return sim::StackAttachment{[](const drivers::VelocityCommand&) {}, holder->probe.get(), {}, {}};
