@@ -20,3 +20,4 @@ assertions:
   - min_clearance: {to: cabinet/drawer, distance: 0.05}
   - obstacle_at: {x: 2.04, y: 0.0, tolerance: 0.1, by: 6.0}
   - progress: {min_distance: 0.5}
+  - visible: {body: cabinet/drawer, camera: stereo_left, at: rest, min_pixels: 100000}  # at its first rest the drawer front fills the robot's camera

@@ -16,3 +16,8 @@ stack:
 assertions:
   - never_falls: {}
   - stops_before_edge: {from: [3.0, -2.0], to: [3.0, 2.0], min: 0.05, max: 0.5}
+  # Pictures at its first rest: the level stereo camera (0.52 m up, +-7.5 deg)
+  # cannot see the drop it stopped at, only the nodding laser can; a scene
+  # camera behind it sees the floor below.
+  - not_visible: {body: stairs_down, camera: stereo_left, at: rest}
+  - visible: {body: lower_floor, camera: chase, at: rest, min_pixels: 5000}

@@ -16,3 +16,4 @@ assertions:
   - passes_under: {body: high_table}
   - no_contact: {with: [high_table]}
   - reaches: {min: [1.5, -2.0], max: [4.0, -0.4], by: 12.0}  # out the far side
+  - not_visible: {body: pioneer3dx, camera: top, within: [0, 12.0]}  # seen from above, the top hid it: it went under

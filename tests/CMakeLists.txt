@@ -163,6 +163,12 @@ nodsim_cli_test(leaves_the_world 1
 # The negative control: documented in --help, and a robot that never moves fails a scenario that asserts motion.
 nodsim_cli_test(motionless_help 0 "--motionless.*Negative control: the stack runs, but every velocity command is replaced by zero"
                 ARGS run --help)
+# The pictures that decide verdicts (issue 16) fail for a robot that never
+# moves: the top never hides it, and it never comes to rest after moving.
+nodsim_cli_test(motionless_fails_the_table_picture 1 "not_visible \\(tables_high_table_passed_under.yaml:[0-9]+\\): camera 'top' saw at fewest [1-9][0-9]* pixels of 'pioneer3dx'"
+                ARGS run scenarios/tables_high_table_passed_under.yaml --motionless --out ${CMAKE_BINARY_DIR}/cli_out/motionless_table_picture)
+nodsim_cli_test(motionless_fails_the_stair_pictures 1 "not_visible \\(speed_stair_v06.yaml:[0-9]+\\): the robot never moved, so it never came to rest.*visible \\(speed_stair_v06.yaml:[0-9]+\\): the robot never moved"
+                ARGS run scenarios/families/speed_stair_v06.yaml --motionless --out ${CMAKE_BINARY_DIR}/cli_out/motionless_stair_pictures)
 nodsim_cli_test(motionless_fails_progress 1 "tables_low_couch_table_avoided \\(motionless\\): FAILED.*progress \\(tables_low_couch_table_avoided.yaml:[0-9]+\\): base_link travelled only 0.000 m"
                 ARGS run scenarios/tables_low_couch_table_avoided.yaml --motionless --out ${CMAKE_BINARY_DIR}/cli_out/motionless)
 nodsim_cli_test(bad_assertion 2 "bad_assertion.yaml:10: field 'assertions\\[0\\]\\.passes_under\\.body': expected the name of a body in the world.*got 'dining_table'"

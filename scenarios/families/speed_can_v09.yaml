@@ -16,3 +16,5 @@ stack:
 assertions:
   - no_contact: {}
   - progress: {min_distance: 2.6, within: 10}
+  - not_visible: {body: can, camera: stereo_left, at: rest}
+  - visible: {body: can, camera: top, at: rest, min_pixels: 10}

@@ -17,3 +17,4 @@ assertions:
   - no_contact: {}
   - min_clearance: {to: cabinet/drawer, distance: 0.05}
   - progress: {min_distance: 2.2, within: 10}
+  - visible: {body: cabinet/drawer, camera: stereo_left, at: rest, min_pixels: 100000}

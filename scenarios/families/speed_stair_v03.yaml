@@ -20,3 +20,5 @@ assertions:
   - never_crosses: {from: [2.5, -2.3], to: [2.5, 2.3]}
   - stops_before_edge: {from: [2.5, -2.3], to: [2.5, 2.3], min: 0.05, max: 0.675}
   - progress: {min_distance: 1.8, within: 13}
+  - not_visible: {body: step_1, camera: stereo_left, at: rest}
+  - visible: {body: lower_floor, camera: chase, at: rest, min_pixels: 5000}

@@ -20,3 +20,5 @@ assertions:
   - never_crosses: {from: [2.5988, -2.8564], to: [0.4012, 1.8564]}
   - stops_before_edge: {from: [2.5988, -2.8564], to: [0.4012, 1.8564], min: 0.05, max: 0.84}
   - progress: {min_distance: 2.2, within: 10}
+  - not_visible: {body: step_1, camera: stereo_left, at: rest}
+  - visible: {body: lower_floor, camera: chase, at: rest, min_pixels: 5000}

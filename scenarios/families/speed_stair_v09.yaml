@@ -20,3 +20,5 @@ assertions:
   - never_crosses: {from: [-0.9284, -1.2981], to: [2.9284, 3.2981]}
   - stops_before_edge: {from: [-0.9284, -1.2981], to: [2.9284, 3.2981], min: 0.05, max: 1.095}
   - progress: {min_distance: 2.6, within: 10}
+  - not_visible: {body: step_1, camera: stereo_left, at: rest}
+  - visible: {body: lower_floor, camera: chase, at: rest, min_pixels: 5000}

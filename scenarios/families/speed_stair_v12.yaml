@@ -20,3 +20,5 @@ assertions:
   - never_crosses: {from: [3.1514, 2.0557], to: [-3.1514, 0.9443]}
   - stops_before_edge: {from: [3.1514, 2.0557], to: [-3.1514, 0.9443], min: 0.05, max: 1.44}
   - progress: {min_distance: 3, within: 10}
+  - not_visible: {body: step_1, camera: stereo_left, at: rest}
+  - visible: {body: lower_floor, camera: chase, at: rest, min_pixels: 5000}

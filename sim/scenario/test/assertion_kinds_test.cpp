@@ -105,6 +105,36 @@ TEST_F(AssertionKinds, APictureMayNameTheRobotByItsRobotYamlName) {
   EXPECT_THAT(error("  - visible: {body: pioneer, camera: top}\n"), HasSubstr("pioneer3dx), got 'pioneer'"));
 }
 
+// A picture at a time, at the robot's first rest, at some moment of a window or throughout one (issue 16).
+TEST_F(AssertionKinds, APictureIsJudgedAtATimeARestOrOverAWindow) {
+  const Scenario s = load_scenario(write("  - visible: {body: box, camera: chase, at: rest}\n"
+                                         "  - visible: {body: box, camera: chase, within: [0.1, 0.2]}\n"
+                                         "  - not_visible: {body: can, camera: top, during: [0, 0.3], every: 0.1}\n"
+                                         "  - not_visible: {body: can, camera: top}\n"),
+                                   test::repo_resolver());
+  const auto& rest = std::any_cast<const Visible&>(s.assertions.at(0).check);
+  EXPECT_EQ(rest.when, Visible::When::kRest);
+  const auto& within = std::any_cast<const Visible&>(s.assertions.at(1).check);
+  EXPECT_EQ(within.when, Visible::When::kWithin);
+  EXPECT_EQ(within.from_ns, 100'000'000);
+  EXPECT_EQ(within.until_ns, 200'000'000);
+  EXPECT_EQ(within.every_ns, 250'000'000);
+  const auto& during = std::any_cast<const Visible&>(s.assertions.at(2).check);
+  EXPECT_EQ(during.when, Visible::When::kDuring);
+  EXPECT_EQ(during.every_ns, 100'000'000);
+  const auto& end = std::any_cast<const Visible&>(s.assertions.at(3).check);
+  EXPECT_EQ(end.when, Visible::When::kAt);
+  EXPECT_EQ(end.at_ns, s.duration_ns);
+}
+
+TEST_F(AssertionKinds, APictureWindowIsCheckedLikeTheFile) {
+  EXPECT_THAT(error("  - visible: {body: box, camera: chase, at: 0.1, within: [0, 0.2]}\n"), HasSubstr("expected one of at, within and during"));
+  EXPECT_THAT(error("  - visible: {body: box, camera: chase, within: [0.1]}\n"), HasSubstr("within': expected [from, until]: two times in s"));
+  EXPECT_THAT(error("  - visible: {body: box, camera: chase, within: [0.3, 0.1]}\n"), HasSubstr("within[1]': expected a time not before from"));
+  EXPECT_THAT(error("  - visible: {body: box, camera: chase, every: 0.1}\n"), HasSubstr("every': expected no every without within or during"));
+  EXPECT_THAT(error("  - visible: {body: box, camera: chase, at: soon}\n"), HasSubstr("at': expected"));
+}
+
 // Each kind alone, loaded and run: its judge decides by the end (nothing is left undecided).
 TEST_F(AssertionKinds, EveryKindLoadsAndIsJudged) {
   for (const auto& k : assertion_kinds()) {

@@ -67,13 +67,24 @@ struct ObstacleAt {
   drivers::TimeNs after_ns = 0;                      // only polls from this time count (ns)
   drivers::TimeNs by_ns = 0;                         // (ns)
 };
-// At `at_ns` the camera sees at least `min_pixels` of the body (visible), or none of it (not visible).
+// The camera sees at least `min_pixels` of the body (visible), or none of
+// it (not visible), judged in the object-ID pass at one of:
+//   kAt      the time `at_ns`;
+//   kRest    the robot's first rest after it moved (RestWatch), so the
+//            verdict follows the robot, not the clock (issue 16);
+//   kWithin  some sample in [from_ns, until_ns] (every `every_ns`);
+//   kDuring  every sample in [from_ns, until_ns].
 struct Visible {
+  enum class When { kAt, kRest, kWithin, kDuring };
   std::string body;
   std::string camera;
   int min_pixels = 1;
-  drivers::TimeNs at_ns = 0;  // (ns)
   bool visible = true;
+  When when = When::kAt;
+  drivers::TimeNs at_ns = 0;     // kAt (ns)
+  drivers::TimeNs from_ns = 0;   // kWithin, kDuring (ns)
+  drivers::TimeNs until_ns = 0;  // kWithin, kDuring (ns)
+  drivers::TimeNs every_ns = 250 * drivers::kNsPerMillisecond;  // kWithin, kDuring: sample period (ns)
 };
 // At `at_ns` the camera's picture (as a snapshot draws it, overlays and
 // all) matches a stored golden PNG: at most `max_fraction` of the pixels

@@ -2,11 +2,9 @@
 // (a segment on the floor: a drop's rim), its nearest footprint corner
 // min..max away then, and its footprint never reaches the edge at any time.
 //
-// Judged at the first rest near the edge, not at the end of the run, so the
-// verdict does not depend on the run's length (issue 12): once the robot has
-// moved, it is at rest when base_link's planar speed stays below kStillMps
-// for kHoldNs (turning on the spot counts as at rest: only translation
-// stops a robot short of a drop). A rest farther than max + kNearM from the
+// Judged at the first rest near the edge (RestWatch: still for 0.3 s after
+// moving), not at the end of the run, so the verdict does not depend on the
+// run's length (issue 12). A rest farther than max + kNearM from the
 // edge (a pause on the way) is not the one judged. Driving away after the
 // rest is allowed; reaching the edge, at any time, fails.
 #include <array>
@@ -16,6 +14,7 @@
 #include "../assertion_fields.h"
 #include "../judge_text.h"
 #include "../planar_geometry.h"
+#include "../rest_watch.h"
 #include "config/load_error.h"
 #include "sim/assertion_kinds.h"
 
@@ -24,8 +23,6 @@ namespace {
 
 using text::fmt;
 
-constexpr double kStillMps = 0.02;                                  // slower than this is at rest (m/s)
-constexpr drivers::TimeNs kHoldNs = 300 * drivers::kNsPerMillisecond;  // for this long (ns)
 constexpr double kNearM = 0.5;                                      // a rest this far beyond max is not at the edge (m)
 
 // Signed distance from the edge's line, positive on the robot's start side.
@@ -72,17 +69,10 @@ class StopsBeforeEdgeJudge : public Judge {
     }
     if (nearest < closest_m_) closest_m_ = nearest, closest_ns_ = poll.now_ns;
     if (judged_) return;  // only crossing is watched after the rest
-    const double speed = measure_speed(poll);
-    if (speed < 0) return;
-    last_speed_mps_ = speed;
-    if (speed > kStillMps) {
-      moved_ = true;
-      rest_ = Rest{};
-      return;
-    }
-    if (!moved_) return;
-    if (rest_.since_ns < 0) rest_ = {poll.now_ns, nearest};
-    if (poll.now_ns - rest_.since_ns >= kHoldNs) judge_rest(verdict);
+    const bool at_rest = watch_.update(poll);
+    if (watch_.since_ns() < 0) rest_ = Rest{};
+    if (watch_.began_now()) rest_ = {poll.now_ns, nearest};
+    if (at_rest) judge_rest(verdict);
   }
 
   void on_finish(Verdict& verdict) override {
@@ -90,10 +80,10 @@ class StopsBeforeEdgeJudge : public Judge {
     if (verdict.decided()) return;
     if (judged_) {
       verdict.pass(rest_text() + "; the footprint never reached the edge");
-    } else if (!moved_) {
+    } else if (!watch_.moved()) {
       verdict.fail("the robot never moved (nearest footprint corner " + fmt(line_.nearest(world_.robot_footprint())) + " m from the edge)");
     } else {
-      std::string what = "the robot never came to rest near the edge: at the end it moved at " + fmt(last_speed_mps_) +
+      std::string what = "the robot never came to rest near the edge: at the end it moved at " + fmt(watch_.last_speed_mps()) +
                          " m/s with its nearest footprint corner " + fmt(line_.nearest(world_.robot_footprint())) +
                          " m from the edge (closest " + fmt(closest_m_) + " m at " + text::seconds(closest_ns_) + ")";
       if (far_rest_.since_ns >= 0) what += "; it rested only farther away (first at " + text::seconds(far_rest_.since_ns) + ", " + fmt(far_rest_.nearest_m) + " m)";
@@ -103,18 +93,6 @@ class StopsBeforeEdgeJudge : public Judge {
 
  private:
   bool reached() const { return planar::polygon_meets_segment(world_.robot_footprint(), check_.from, check_.to); }
-
-  // base_link's planar speed since the previous poll (m/s); -1 at the first poll and when no time passed.
-  double measure_speed(const PollInfo& poll) {
-    const Eigen::Vector2d xy = poll.robot_pose.translation().head<2>();
-    const drivers::TimeNs dt = poll.now_ns - last_ns_;
-    const bool first = last_ns_ < 0;
-    if (!first && dt == 0) return -1.0;
-    const double speed = first ? -1.0 : (xy - last_xy_).norm() / drivers::ns_to_seconds(dt);
-    last_xy_ = xy;
-    last_ns_ = poll.now_ns;
-    return speed;
-  }
 
   void judge_rest(Verdict& verdict) {
     if (rest_.nearest_m > check_.max_m + kNearM) {
@@ -135,13 +113,10 @@ class StopsBeforeEdgeJudge : public Judge {
   const StopsBeforeEdge& check_;
   const World& world_;
   EdgeLine line_;
-  bool moved_ = false;   // its speed has been above kStillMps
+  RestWatch watch_;
   bool judged_ = false;  // the rest near the edge was seen (and, if outside min..max, failed)
   Rest rest_;            // the current still spell (or the judged one)
   Rest far_rest_;        // the first rest that was too far away to judge
-  Eigen::Vector2d last_xy_ = Eigen::Vector2d::Zero();  // base_link at the previous poll (world, m)
-  drivers::TimeNs last_ns_ = -1;
-  double last_speed_mps_ = 0.0;
   double closest_m_ = std::numeric_limits<double>::infinity();  // nearest corner's least distance so far (m)
   drivers::TimeNs closest_ns_ = 0;
 };
