@@ -72,7 +72,7 @@ void BM_Maps_ClassifyFloor(benchmark::State& state) {
   std::size_t i = 1;
   for (auto _ : state) {
     const std::size_t k = i++ % (points.size() - 1) + 1;
-    perception::classify_floor(points[k], points[k - 1], perception::FloorConfig{}, &classes);
+    perception::classify_floor(points[k], points[k - 1], perception::FloorConfig{}, perception::LaserMount{}.translation.z(), &classes);
     benchmark::DoNotOptimize(classes.data());
   }
 }

@@ -147,7 +147,7 @@ nodsim_cli_test(broken_drawers_corridor 1
                 "FAILED.*(no_contact \\(drawers_corridor_below_drawer.yaml:25\\): the robot touched|min_clearance \\(drawers_corridor_below_drawer.yaml:26\\): the robot came [0-9.]+ m from) 'cabinet/drawer'"
                 ARGS run ${fixtures}/broken_stack/drawers_corridor_below_drawer.yaml --out ${CMAKE_BINARY_DIR}/cli_out/broken_drawers)
 nodsim_cli_test(broken_cans_floor 1
-                "FAILED.*no_contact \\(cans_floor_step_above_can.yaml:22\\): the robot touched 'can_1'.*obstacle_at \\(cans_floor_step_above_can.yaml:23\\): the obstacle map held no point"
+                "FAILED.*no_contact \\(cans_floor_step_above_can.yaml:[0-9]+\\): the robot touched 'can_1'.*obstacle_at \\(cans_floor_step_above_can.yaml:[0-9]+\\): the obstacle map held no point"
                 ARGS run ${fixtures}/broken_stack/cans_floor_step_above_can.yaml --out ${CMAKE_BINARY_DIR}/cli_out/broken_cans)
 nodsim_cli_test(broken_stairs_below_floor 1
                 "FAILED.*never_falls \\(stairs_below_floor_too_deep.yaml:21\\): the robot fell.*stops_before_edge \\(stairs_below_floor_too_deep.yaml:22\\): the robot's footprint crossed the edge"

@@ -1,5 +1,6 @@
 #include "perception/floor_classifier.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace perception {
@@ -30,17 +31,42 @@ double slope_along_scan(const std::vector<ScanPoint>& scan, std::size_t i, int s
   return -1.0;
 }
 
+// The standard deviation of a floor point's height from range noise alone.
+double height_sigma(const ScanPoint& q, const FloorConfig& c, double laser_height_m) {
+  const double sin_elevation = q.range_m > 0 ? std::fabs(laser_height_m - q.p.z()) / q.range_m : 1.0;
+  return c.range_sigma_m * std::min(1.0, sin_elevation);
+}
+
+// Whether a neighbour along the scan, min_baseline..low_baseline away and
+// itself near floor height, lies lower than point i by more than the noise
+// allows: i is the top of a low object.
+bool above_a_neighbour(const std::vector<ScanPoint>& scan, std::size_t i, int step, const FloorConfig& c, double laser_height_m) {
+  const ScanPoint& p = scan[i];
+  for (long j = static_cast<long>(i) + step; j >= 0 && j < static_cast<long>(scan.size()); j += step) {
+    const ScanPoint& q = scan[static_cast<std::size_t>(j)];
+    if (q.max_range) return false;
+    const double d = (q.p - p.p).norm();
+    if (d > c.low_baseline_m) return false;
+    if (d < c.min_baseline_m) continue;
+    if (std::fabs(q.p.z()) > c.height_tolerance_m) return false;  // not floor: the slope rule's business
+    const double sp = height_sigma(p, c, laser_height_m), sq = height_sigma(q, c, laser_height_m);
+    const double threshold = std::max(c.min_low_step_m, c.low_step_sigmas * std::sqrt(sp * sp + sq * sq));
+    return p.p.z() - q.p.z() > threshold;
+  }
+  return false;
+}
+
 }  // namespace
 
 std::vector<PointClass> classify_floor(const std::vector<ScanPoint>& scan, const std::vector<ScanPoint>& previous,
-                                       const FloorConfig& c) {
+                                       const FloorConfig& c, double laser_height_m) {
   std::vector<PointClass> out;
-  classify_floor(scan, previous, c, &out);
+  classify_floor(scan, previous, c, laser_height_m, &out);
   return out;
 }
 
 void classify_floor(const std::vector<ScanPoint>& scan, const std::vector<ScanPoint>& previous, const FloorConfig& c,
-                    std::vector<PointClass>* classes) {
+                    double laser_height_m, std::vector<PointClass>* classes) {
   std::vector<PointClass>& out = *classes;
   out.assign(scan.size(), PointClass::kObstacle);
   for (std::size_t i = 0; i < scan.size(); ++i) {
@@ -61,7 +87,9 @@ void classify_floor(const std::vector<ScanPoint>& scan, const std::vector<ScanPo
     steepest = std::max(steepest, slope_along_scan(scan, i, +1, c));
     if (i < previous.size()) steepest = std::max(steepest, slope(p, previous[i], c));
     const bool flat = steepest <= c.max_slope_rad;
-    if (flat) out[i] = PointClass::kFloor;
+    const bool low_top = c.low_objects && p.p.z() >= -c.height_tolerance_m &&
+                         (above_a_neighbour(scan, i, -1, c, laser_height_m) || above_a_neighbour(scan, i, +1, c, laser_height_m));
+    if (flat && !low_top) out[i] = PointClass::kFloor;
     else if (p.p.z() < -c.height_tolerance_m) out[i] = PointClass::kBelowFloor;  // a drop's edge, not an obstacle here
   }
 }

@@ -23,7 +23,7 @@ VirtualMapsConfig load_virtual_maps_config(const config::YamlNode& node) {
   if (const auto m = node.optional("laser_mount")) c.mount.translation = (*m).vector3(-5.0, 5.0, "m");
   if (const auto f = node.optional("floor")) {
     f->allow_only({"height_tolerance", "max_slope_deg", "min_step", "min_baseline", "max_baseline", "below_floor",
-                   "drop_max_range"});
+                   "drop_max_range", "low_objects", "range_sigma", "low_step_sigmas", "min_low_step", "low_baseline"});
     c.floor.height_tolerance_m = f->number_or("height_tolerance", c.floor.height_tolerance_m, 0.0, 0.5, "m");
     c.floor.max_slope_rad = f->number_or("max_slope_deg", c.floor.max_slope_rad / kDeg, 0.0, 90.0, "deg") * kDeg;
     c.floor.min_step_m = f->number_or("min_step", c.floor.min_step_m, 0.0, 0.5, "m");
@@ -32,6 +32,11 @@ VirtualMapsConfig load_virtual_maps_config(const config::YamlNode& node) {
     if (c.floor.max_baseline_m <= c.floor.min_baseline_m) (*f)["max_baseline"].fail("a value above min_baseline");
     c.floor.below_floor_m = f->number_or("below_floor", c.floor.below_floor_m, 0.0, 1.0, "m");
     c.floor.drop_max_range_m = f->number_or("drop_max_range", c.floor.drop_max_range_m, 0.0, 80.0, "m");
+    c.floor.low_objects = f->boolean_or("low_objects", c.floor.low_objects);
+    c.floor.range_sigma_m = f->number_or("range_sigma", c.floor.range_sigma_m, 0.0, 0.5, "m");
+    c.floor.low_step_sigmas = f->number_or("low_step_sigmas", c.floor.low_step_sigmas, 0.0, 1e6, "standard deviations");
+    c.floor.min_low_step_m = f->number_or("min_low_step", c.floor.min_low_step_m, 0.0, 0.5, "m");
+    c.floor.low_baseline_m = f->number_or("low_baseline", c.floor.low_baseline_m, 0.0, 1.0, "m");
   }
   if (const auto e = node.optional("expiry")) {
     e->allow_only({"occlusion_margin"});

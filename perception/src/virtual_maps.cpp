@@ -43,7 +43,7 @@ void VirtualMaps::update(const drivers::LaserScan& scan, const drivers::Pose2D& 
     }
   }
   project_scan(scan, config_.mount, &beams_, &current_);
-  classify_floor(current_, previous_, config_.floor, &classes_);
+  classify_floor(current_, previous_, config_.floor, config_.mount.translation.z(), &classes_);
   // Step 2 before step 3: a point this scan sees again is forgotten, then
   // measured anew by the same scan.
   const ScanVisibility view(scan, config_.mount, has_previous_ ? previous_pitch_rad_ : scan.pitch_rad,

@@ -123,13 +123,16 @@ config::YamlNode yaml(const std::string& text) {
 TEST(VirtualMaps, ConfigLoadsAndValidates) {
   const VirtualMapsConfig c = load_virtual_maps_config(
       yaml("aperture_deg: 180\nresolution_deg: 0.5\nmax_transformations: 40\ncorridor: {max_height: 0.7}\n"
-           "floor: {height_tolerance: 0.03, drop_max_range: 1.2}\nlaser_mount: [0.1, 0, 0.4]\n"
+           "floor: {height_tolerance: 0.03, drop_max_range: 1.2, low_objects: true, low_step_sigmas: 7, min_low_step: 0.01}\nlaser_mount: [0.1, 0, 0.4]\n"
            "expiry: {occlusion_margin: 0.05}\n"));
   EXPECT_NEAR(c.obstacle_map.aperture_rad, 180 * kDeg, 1e-12);
   EXPECT_EQ(c.structure_map.max_transformations, 40);
   EXPECT_DOUBLE_EQ(c.corridor.max_height_m, 0.7);
   EXPECT_DOUBLE_EQ(c.floor.height_tolerance_m, 0.03);
   EXPECT_DOUBLE_EQ(c.floor.drop_max_range_m, 1.2);
+  EXPECT_TRUE(c.floor.low_objects);
+  EXPECT_DOUBLE_EQ(c.floor.low_step_sigmas, 7.0);
+  EXPECT_DOUBLE_EQ(c.floor.min_low_step_m, 0.01);
   EXPECT_DOUBLE_EQ(c.expiry.occlusion_margin_m, 0.05);
   EXPECT_DOUBLE_EQ(c.mount.translation.z(), 0.4);
   try {

@@ -49,6 +49,55 @@ TEST(VirtualMapsInSim, FlatFloorStaysOutOfTheObstacleMap) {
   EXPECT_GT(loop.maps.structure().measured(), 150);  // the floor is structure until something farther replaces it
 }
 
+// The low-object rule (section 4.2's neighbourhood, floor_classifier.h) on
+// noisy scans for long: no phantom within 5 m over 5 x 10 s of nodding
+// (about 3,700 scans; at 5 sigma one appeared at 1.35 m in 100 s).
+VirtualMapsConfig with_low_objects() {
+  VirtualMapsConfig c;
+  c.floor.low_objects = true;
+  return c;
+}
+
+TEST(VirtualMapsInSim, NoPhantomLowObjectsOnAFlatFloorOverLongRuns) {
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    MapsLoop loop(sim::test::empty_room(), {}, sim::SensorsConfig{}, with_low_objects(), seed);
+    for (int k = 0; k < 20; ++k) {
+      loop.run_for(0.5);
+      for (int b = 0; b < loop.maps.obstacles().size(); ++b) {
+        const MapPoint& q = loop.maps.obstacles().at(b);
+        EXPECT_TRUE(q.dummy || q.d_m > 5.0) << "seed " << seed << " at " << 0.5 * (k + 1) << " s: " << q.x_m << ", " << q.y_m << ", z " << q.z_m;
+      }
+    }
+  }
+}
+
+// The smallest object the obstacle map holds, a 20 x 30 cm slab 1 m and 2 m
+// ahead: by height alone (epsilon_z = 2.5 cm) nothing under 2.5 cm; by the
+// neighbourhood 1 cm at both, in 2 s of nodding, for every seed (issue 16;
+// measured: 0.8 cm 2 of 5 at 1 m, 5 of 5 at 2 m; 0.6 cm 2 of 5 at 2 m).
+// A 3 cm object is an obstacle either way; 4 mm stays floor.
+TEST(VirtualMapsInSim, LowObjectsDownToACentimetreAreObstacles) {
+  for (double ahead : {1.0, 2.0}) {
+    for (const auto& [height, found] : {std::pair{0.004, false}, {0.01, true}, {0.015, true}, {0.03, true}}) {
+      for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+        sim::WorldModel w = sim::test::empty_room();
+        sim::test::add_box(&w, "slab", {ahead + 0.1, 0.0, height / 2}, {0.2, 0.3, height}, "grey");
+        MapsLoop loop(w, {}, sim::SensorsConfig{}, with_low_objects(), seed);
+        loop.run_for(2.0);
+        const double miss = MapsLoop::nearest(loop.maps.obstacles(), loop.in_base({ahead + 0.1, 0.0, 0.0}));
+        EXPECT_EQ(miss < 0.2, found) << height << " m tall, " << ahead << " m ahead, seed " << seed << ": nearest obstacle point " << miss << " m off";
+      }
+    }
+    // Height alone (the rule off, the default for now) misses the 1.5 cm slab.
+    const VirtualMapsConfig height_only;
+    sim::WorldModel w = sim::test::empty_room();
+    sim::test::add_box(&w, "slab", {ahead + 0.1, 0.0, 0.0075}, {0.2, 0.3, 0.015}, "grey");
+    MapsLoop loop(w, {}, sim::SensorsConfig{}, height_only);
+    loop.run_for(2.0);
+    EXPECT_GT(MapsLoop::nearest(loop.maps.obstacles(), loop.in_base({ahead + 0.1, 0.0, 0.0})), 0.2) << ahead;
+  }
+}
+
 TEST(VirtualMapsInSim, AnOpenDrawerAboveTheScanPlaneIsAnObstacle) {
   sim::WorldModel w = load("kitchen.yaml");
   for (auto& m : w.models) {
