@@ -325,7 +325,7 @@ set_tests_properties(cli.demo_twice_same_hash PROPERTIES LABELS "cli;determinism
 # The only place perception and sim meet: the tests that feed simulated
 # sensors to the real stack through the driver interfaces.
 nodsim_gtest(perception_in_sim_test
-  SOURCES perception_in_sim/maps_test.cpp perception_in_sim/objects_test.cpp
+  SOURCES perception_in_sim/maps_test.cpp perception_in_sim/objects_test.cpp perception_in_sim/stereo_range_test.cpp
   LIBS nodsim_sim nodsim_perception nodsim_testing
   LABELS integration)
 
