@@ -45,6 +45,23 @@ def run(cmd, expect, timeout=300):
     return p
 
 
+def wait_for_topic_ends(topic, publisher=None, subscriber=None, timeout=20.0):
+    """Until the master lists a node whose name contains `publisher` (and one
+    containing `subscriber`) on `topic`: ROS drops what is sent before a
+    subscriber is connected, and a loaded machine takes seconds to start a
+    Python client."""
+    import rosgraph
+    master = rosgraph.Master("/nodsim_test", master_uri=ENV["ROS_MASTER_URI"])
+    end = time.monotonic() + timeout
+    while time.monotonic() < end:
+        pubs, subs, _ = master.getSystemState()
+        have = lambda table, who: who is None or any(t == topic and any(who in n for n in nodes) for t, nodes in table)
+        if have(pubs, publisher) and have(subs, subscriber):
+            return
+        time.sleep(0.1)
+    fail("no %s on %s after %.0f s" % (" and ".join(w for w in (publisher, subscriber) if w), topic, timeout))
+
+
 def start_stack(stack_file, extra=()):
     log = open(os.path.join(WORK, "stack_%d.log" % time.monotonic_ns()), "w+")
     p = subprocess.Popen([STACK, "--stack", stack_file] + list(extra), stdout=log, stderr=subprocess.STDOUT, text=True, env=ENV)
@@ -229,8 +246,10 @@ def simulator_dies():
     with open(drivers, "w") as f:
         f.write("ros: {timeout_s: 2}\n")
     echo = subprocess.Popen(["rostopic", "echo", "-p", "/cmd_vel"], env=ENV, stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True)
-    time.sleep(1.0)
+    wait_for_topic_ends("/cmd_vel", subscriber="rostopic")
     stack = start_stack(VIEWPOINT, ["--drivers", drivers])
+    wait_for_topic_ends("/cmd_vel", publisher="nodsim_stack", subscriber="rostopic")
+    time.sleep(0.5)  # the subscriber's connection to the new publisher
     sim = subprocess.Popen([NODSIM, "run", VIEWPOINT, "--seed", "1", "--out", out, "--ros", "--threads", "1"], env=ENV,
                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     time.sleep(2.5)
