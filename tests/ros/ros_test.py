@@ -59,7 +59,7 @@ def wait_for_topic_ends(topic, publisher=None, subscriber=None, timeout=20.0):
         if have(pubs, publisher) and have(subs, subscriber):
             return
         time.sleep(0.1)
-    fail("no %s on %s after %.0f s" % (" and ".join(w for w in (publisher, subscriber) if w), topic, timeout))
+    fail("no %s on %s after %.0f s (the master lists publishers %s, subscribers %s)" % (" and ".join(w for w in (publisher, subscriber) if w), topic, timeout, [n for t, n in pubs if t == topic], [n for t, n in subs if t == topic]))
 
 
 def start_stack(stack_file, extra=()):
@@ -245,11 +245,19 @@ def simulator_dies():
     drivers = os.path.join(WORK, "stack_short_timeout.yaml")
     with open(drivers, "w") as f:
         f.write("ros: {timeout_s: 2}\n")
-    echo = subprocess.Popen(["rostopic", "echo", "-p", "/cmd_vel"], env=ENV, stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True)
-    wait_for_topic_ends("/cmd_vel", subscriber="rostopic")
+    # A subscriber in this process, registered before the stack starts:
+    # rostopic echo waits for the topic in sim time (/use_sim_time is set)
+    # and, on a loaded machine, subscribed after the stack had stopped.
+    import rospy
+    from geometry_msgs.msg import Twist
+    os.environ["ROS_MASTER_URI"] = ENV["ROS_MASTER_URI"]
+    os.environ["ROS_IP"] = ENV.get("ROS_IP", "127.0.0.1")
+    rospy.init_node("nodsim_test_listener", anonymous=True, disable_signals=True)
+    seen = []
+    rospy.Subscriber("/cmd_vel", Twist, lambda m: seen.append((m.linear.x, m.angular.z)), queue_size=1000)
     stack = start_stack(VIEWPOINT, ["--drivers", drivers])
-    wait_for_topic_ends("/cmd_vel", publisher="nodsim_stack", subscriber="rostopic")
-    time.sleep(0.5)  # the subscriber's connection to the new publisher
+    wait_for_topic_ends("/cmd_vel", publisher="nodsim_stack", subscriber="nodsim_test_listener")
+    time.sleep(0.5)  # the subscriber's connection to the publisher
     sim = subprocess.Popen([NODSIM, "run", VIEWPOINT, "--seed", "1", "--out", out, "--ros", "--threads", "1"], env=ENV,
                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     time.sleep(2.5)
@@ -259,19 +267,16 @@ def simulator_dies():
     text = stack_output(stack, timeout=30)
     took = time.monotonic() - killed
     time.sleep(0.5)
-    echo.send_signal(signal.SIGINT)
-    commands, _ = echo.communicate(timeout=10)
+    rows = list(seen)
     if stack.returncode != 4 or "commanded to stop" not in text:
         fail("nodsim-stack exited %d after the simulator died, expected 4 and why:\n%s" % (stack.returncode, text))
     if took > 6:
         fail("the stack took %.1f s to notice (time-out 2 s)" % took)
-    rows = [r for r in commands.splitlines() if r and not r.startswith("%")]
     if len(rows) < 5:
-        fail("rostopic echo saw %d commands on /cmd_vel" % len(rows))
-    last = rows[-1].split(",")
-    if float(last[1]) != 0.0 or float(last[6]) != 0.0:
-        fail("the last command on /cmd_vel is not zero: " + rows[-1])
-    moving = sum(1 for r in rows if float(r.split(",")[1]) != 0.0)
+        fail("a subscriber saw %d commands on /cmd_vel" % len(rows))
+    if rows[-1] != (0.0, 0.0):
+        fail("the last command on /cmd_vel is not zero: linear %g, angular %g" % rows[-1])
+    moving = sum(1 for v, _ in rows if v != 0.0)
     print("simulator killed: the stack stopped the base after %.1f s (%d commands seen, %d moving, the last zero): %s" % (
         took, len(rows), moving, text.strip().splitlines()[-1]))
 
