@@ -2,9 +2,12 @@
 # a viewpoint behind it and get there by the free side, never touching the
 # protruding bar only the stereo pair sees. Ten trials over seeds; the
 # summary has the success rate and the execution time (mean, stddev), as
-# Table 3 row (b) (the load off the robot: commands without delay). The
-# robot must still be at the viewpoint when the run ends (no end_on_goal,
-# issue 13), and the box be the stack's committed target.
+# Table 3 row (b): the point cloud processing on a workstation (the compute
+# model, stack/compute_model.h: each frame's results 0.91 s late), the
+# simplified pipeline of sec. 3.2 (no SOR; the matcher's speckle filter,
+# stereo_image_proc's default, in its place), wheel slip growing with
+# acceleration. The robot must still be at the viewpoint when the run ends
+# (no end_on_goal, issue 13), and the box be the stack's committed target.
 name: paper_figure5_viewpoint
 family: paper
 world: package://nodsim_worlds/figure5_box.yaml
@@ -14,8 +17,9 @@ seed: 1
 duration: 45.0
 start: {x: 0.0, y: 0.0, yaw: 0.0}
 task: {viewpoint: {}}
+sensors: {odometry: {slip_per_accel: 0.05}}
 stack:
-  viewpoint: {}
+  viewpoint: {fusion: {sor_enabled: false, speckle_size: 100}, compute: {distributed: true}}
 trials:
   seeds: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]
   min_success_rate: 0.8   # the paper's row (b): 80%

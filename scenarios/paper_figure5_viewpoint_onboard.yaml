@@ -1,7 +1,10 @@
-# The second paper's reference task (Figure 5) as Table 3's row (a): the
-# processing on board, modelled as 0.4 s of compute charged to every
-# command (they reach the base late). Compare paper_figure5_viewpoint
-# (row (b), no latency): the paper has 60% / 42.7 s against 80% / 30.7 s.
+# The second paper's reference task (Figure 5) as Table 3's row (a): all
+# the processing on the robot's laptop (the compute model,
+# stack/compute_model.h): a frame of the simplified pipeline takes 3.44 s
+# there and holds the control steps back, the base's watchdog (2 s) stops
+# the robot between commands, the stop-and-go makes the wheels slip, and
+# each cloud joins the map seconds late. Compare paper_figure5_viewpoint
+# (row (b), distributed): the paper has 60% / 42.7 s against 80% / 30.7 s.
 # The robot must still be at the viewpoint when the run ends (no
 # end_on_goal, issue 13), and the box be the stack's committed target.
 name: paper_figure5_viewpoint_onboard
@@ -13,8 +16,9 @@ seed: 1
 duration: 45.0
 start: {x: 0.0, y: 0.0, yaw: 0.0}
 task: {viewpoint: {}}
+sensors: {odometry: {slip_per_accel: 0.05}}
 stack:
-  viewpoint: {latency: 0.4}
+  viewpoint: {fusion: {sor_enabled: false, speckle_size: 100}, compute: {}}
 trials:
   seeds: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]
   min_success_rate: 0.6   # the paper's row (a): 60%

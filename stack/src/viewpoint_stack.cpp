@@ -10,7 +10,7 @@
 namespace stack {
 
 ViewpointStackConfig load_viewpoint_stack_config(const config::YamlNode& n) {
-  n.allow_only({"fusion", "detector", "costmap", "dwa", "viewpoint", "tracker", "goal", "control_rate_hz", "latency"});
+  n.allow_only({"fusion", "detector", "costmap", "dwa", "viewpoint", "tracker", "goal", "control_rate_hz", "latency", "compute"});
   ViewpointStackConfig c;
   if (const auto f = n.optional("fusion")) c.fusion = perception::load_fusion_config(*f);
   if (const auto d = n.optional("detector")) c.detector = perception::load_detector_config(*d);
@@ -24,6 +24,7 @@ ViewpointStackConfig load_viewpoint_stack_config(const config::YamlNode& n) {
   }
   if (const auto r = n.optional("control_rate_hz")) c.control_period_ns = drivers::seconds_to_ns(1.0 / r->number(1.0, 100.0, "Hz"));
   if (const auto l = n.optional("latency")) c.latency_ns = drivers::seconds_to_ns(l->number(0.0, 10.0, "s"));
+  if (const auto m = n.optional("compute")) c.compute = load_compute_model_config(*m);
   return c;
 }
 
@@ -41,15 +42,15 @@ ViewpointStack::ViewpointStack(const ViewpointStackConfig& config, drivers::Lase
   if (goal_) state_ = State::kDriving;
 }
 
-void ViewpointStack::on_frame(const drivers::StereoFrame& frame) {
-  const drivers::Pose2D odom = base_->odometry().pose;
+void ViewpointStack::on_frame(const drivers::StereoFrame& frame, std::vector<perception::TimedScan>& scans,
+                              const drivers::Pose2D& odom) {
   // The costmap and the detector work on the registered cloud at the
   // registration's voxel size: the full cloud holds k stereo frames, and
   // clustering it point by point would cost seconds per cycle.
-  const perception::Cloud::Ptr cloud = fusion_.downsample(fusion_.cycle(frame, scans_, odom));
+  const perception::Cloud::Ptr cloud = fusion_.downsample(fusion_.cycle(frame, scans, odom));
   // Per sensor, with what each observes (issue 13, item 3).
-  costmap_.update(costmap_observations(*cloud, frame, scans_, config_), odom, frame.stamp_ns);
-  scans_.clear();
+  costmap_.update(costmap_observations(*cloud, frame, scans, config_), odom, frame.stamp_ns);
+  scans.clear();
   ++cycles_;
   // What the camera and the laser could see decides which sizes are lower bounds (issue 13).
   objects_ = perception::detect_objects(*cloud, config_.detector,
@@ -248,6 +249,11 @@ drivers::TimeNs ViewpointStack::next_deadline_ns() const {
   // Before the first tick the servo command is still to be sent.
   if (!servo_sent_) return 0;
   drivers::TimeNs t = next_control_ns_;
+  if (config_.compute.enabled) {
+    t = std::max(t, laptop_free_ns_);  // a due step waits for the laptop
+    if (job_) t = std::min(t, job_->done_ns);
+    if (waiting_frame_ && !job_ && !config_.compute.distributed) t = std::min(t, laptop_free_ns_);
+  }
   if (!pending_.empty()) t = std::min(t, pending_.front().first);
   return t;
 }
@@ -264,18 +270,62 @@ void ViewpointStack::tick(drivers::TimeNs now) {
     scans_.push_back({std::move(scan), at_scan});
   }
   drivers::StereoFrame frame;
-  while (stereo_->next_frame(&frame)) on_frame(frame);
-  if (now >= next_control_ns_) {
-    next_control_ns_ = now + config_.control_period_ns;
-    drivers::VelocityCommand cmd{now, "base_link", 0.0, 0.0};
-    if (state_ == State::kDriving && goal_) cmd = drive(now);
-    else if (state_ == State::kSearching && !config_.goal) cmd = search(now);
-    pending_.emplace_back(now + config_.latency_ns, cmd);
+  while (stereo_->next_frame(&frame)) {
+    if (!config_.compute.enabled) {
+      on_frame(frame, scans_, base_->odometry().pose);
+    } else {
+      // A queue of one: the newest frame, with the odometry at its capture
+      // (the base's history is too short for a frame processed seconds later).
+      waiting_odom_ = drivers::pose_at(base_->odometry_history(), frame.stamp_ns);
+      waiting_frame_ = std::move(frame);
+      waiting_since_ns_ = now;
+    }
   }
+  if (config_.compute.enabled) run_compute(now);
+  else if (now >= next_control_ns_) control_step(now);
   while (!pending_.empty() && pending_.front().first <= now) {
     base_->send(pending_.front().second);
     pending_.pop_front();
   }
+}
+
+void ViewpointStack::control_step(drivers::TimeNs now) {
+  next_control_ns_ = now + config_.control_period_ns;  // missed steps are not made up (a ROS timer)
+  drivers::VelocityCommand cmd{now, "base_link", 0.0, 0.0};
+  if (state_ == State::kDriving && goal_) cmd = drive(now);
+  else if (state_ == State::kSearching && !config_.goal) cmd = search(now);
+  drivers::TimeNs ready = now;
+  if (config_.compute.enabled) ready = laptop_free_ns_ = now + control_job_ns(config_.compute);
+  pending_.emplace_back(ready + config_.latency_ns, cmd);
+}
+
+// One processor per host, one job at a time, the earliest released first.
+void ViewpointStack::run_compute(drivers::TimeNs now) {
+  if (job_ && job_->done_ns <= now) {
+    on_frame(job_->frame, job_->scans, job_->odom);
+    job_.reset();
+  }
+  const bool distributed = config_.compute.distributed;
+  if (distributed && !job_ && waiting_frame_) start_frame_job(now);
+  if (laptop_free_ns_ > now) return;
+  const bool control_due = now >= next_control_ns_;
+  const bool frame_due = !distributed && !job_ && waiting_frame_;
+  if (frame_due && (!control_due || waiting_since_ns_ < next_control_ns_)) start_frame_job(now);
+  else if (control_due) control_step(now);
+}
+
+void ViewpointStack::start_frame_job(drivers::TimeNs now) {
+  const auto& points = waiting_frame_->cloud.points;
+  const auto valid = static_cast<std::size_t>(std::count_if(points.begin(), points.end(), [](const auto& p) { return std::isfinite(p.z); }));
+  FrameJob job;
+  job.frame = std::move(*waiting_frame_);
+  job.scans = std::move(scans_);
+  job.odom = waiting_odom_;
+  scans_.clear();
+  waiting_frame_.reset();
+  job.done_ns = now + frame_job_ns(config_.compute, valid, fusion_.stored_clouds(), config_.fusion.sor_enabled);
+  if (!config_.compute.distributed) laptop_free_ns_ = job.done_ns;
+  job_ = std::move(job);
 }
 
 }  // namespace stack

@@ -70,6 +70,50 @@ TEST(Figure5, TheRobotReachesTheBackOfTheObjectFromTheFreeSide) {
   EXPECT_FALSE(loop.touched().count("target"));
 }
 
+// Table 3's compute model (stack/compute_model.h) holds the paper's figures
+// for a frame of the Figure 5 scene: 6.44 s for Algorithm 1 and the
+// acquisition on the laptop, "almost halves" without SOR, "under 1 s"
+// distributed (sec. 3.2).
+TEST(ComputeModel, AFrameCostsWhatSection3Says) {
+  const stack::ComputeModelConfig laptop;
+  EXPECT_NEAR(drivers::ns_to_seconds(stack::frame_job_ns(laptop, 19'400, 4, true)), 6.44, 0.01);
+  EXPECT_NEAR(drivers::ns_to_seconds(stack::frame_job_ns(laptop, 19'400, 4, false)), 3.44, 0.01);
+  stack::ComputeModelConfig workstation;
+  workstation.distributed = true;
+  EXPECT_LT(drivers::ns_to_seconds(stack::frame_job_ns(workstation, 19'400, 4, false)), 1.0);
+  EXPECT_GT(stack::frame_job_ns(laptop, 40'000, 4, true), stack::frame_job_ns(laptop, 19'400, 4, true));  // SOR grows with the points
+}
+
+// On board, a frame job holds the control steps back: the commands reach
+// the base in bursts with gaps as long as a frame's processing (the paper's
+// "the robot requires a new command before the time-out elapses"); off the
+// robot they come every control period.
+TEST(ComputeModel, OnBoardTheCommandsComeWithGapsOfAFramesProcessing) {
+  for (const bool distributed : {false, true}) {
+    stack::ViewpointStackConfig config;
+    config.fusion.sor_enabled = false;
+    config.fusion.speckle_size = 100;
+    config.compute.enabled = true;
+    config.compute.distributed = distributed;
+    sim::test::ClosedLoop loop(figure5_scene(), seeded(1));
+    sim::SimSensors& sensors = loop.sensors();
+    stack::ViewpointStack s(config, &sensors.laser(), &sensors.stereo(), &sensors.base());
+    drivers::TimeNs last_ns = -1, longest_gap_ns = 0;
+    std::int64_t commands = 0;
+    loop.add_stack([&](drivers::TimeNs now) {
+      s.tick(now);
+      if (sensors.commands_received() == commands) return;
+      commands = sensors.commands_received();
+      if (last_ns >= 0) longest_gap_ns = std::max(longest_gap_ns, now - last_ns);
+      last_ns = now;
+    });
+    loop.run_for(12.0);
+    if (distributed) EXPECT_LT(drivers::ns_to_seconds(longest_gap_ns), 0.2);
+    else EXPECT_GT(drivers::ns_to_seconds(longest_gap_ns), 3.0);
+    EXPECT_GE(s.cycles(), distributed ? 10u : 2u);
+  }
+}
+
 TEST(Goal, AnUnreachableGoalIsReportedAndTheRobotStops) {
   sim::WorldModel w = sim::test::empty_room();
   // A closed ring of boxes around (2, 0).

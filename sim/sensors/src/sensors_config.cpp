@@ -80,9 +80,10 @@ void load_stereo(const config::YamlNode& n, SensorsConfig* out) {
 }
 
 void load_odometry(const config::YamlNode& n, SensorsConfig* out) {
-  n.allow_only({"slip_sigma", "left_scale_error", "right_scale_error", "rate_hz"});
+  n.allow_only({"slip_sigma", "slip_per_accel", "left_scale_error", "right_scale_error", "rate_hz"});
   OdometryConfig& c = out->odometry;
   c.slip_sigma = n.number_or("slip_sigma", c.slip_sigma, 0.0, 1.0, "");
+  c.slip_per_accel = n.number_or("slip_per_accel", c.slip_per_accel, 0.0, 10.0, "per m/s^2");
   c.left_scale_error = n.number_or("left_scale_error", c.left_scale_error, -0.5, 0.5, "");
   c.right_scale_error = n.number_or("right_scale_error", c.right_scale_error, -0.5, 0.5, "");
   c.period_ns = period_from_rate(n, "rate_hz", c.period_ns);

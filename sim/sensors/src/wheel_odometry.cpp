@@ -21,8 +21,12 @@ void WheelOdometry::update(const World& world) {
   // What each wheel really rolled, then what its encoder makes of it.
   const double left = (v - w * separation_m_ / 2) * dt, right = (v + w * separation_m_ / 2) * dt;
   const double gl = noise_.normal(), gr = noise_.normal();
-  const double left_read = left * (1.0 + config_.left_scale_error) + config_.slip_sigma * std::fabs(left) * gl;
-  const double right_read = right * (1.0 + config_.right_scale_error) + config_.slip_sigma * std::fabs(right) * gr;
+  const double left_mps = left / dt, right_mps = right / dt;
+  const double left_slip = config_.slip_sigma + config_.slip_per_accel * std::fabs(left_mps - last_left_mps_) / dt;
+  const double right_slip = config_.slip_sigma + config_.slip_per_accel * std::fabs(right_mps - last_right_mps_) / dt;
+  last_left_mps_ = left_mps, last_right_mps_ = right_mps;
+  const double left_read = left * (1.0 + config_.left_scale_error) + left_slip * std::fabs(left) * gl;
+  const double right_read = right * (1.0 + config_.right_scale_error) + right_slip * std::fabs(right) * gr;
   const double ds = (left_read + right_read) / 2, dtheta = (right_read - left_read) / separation_m_;
   drivers::Pose2D& p = reading_.pose;
   const double mid = p.yaw_rad + dtheta / 2;

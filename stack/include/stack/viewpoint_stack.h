@@ -14,6 +14,7 @@
 #include "nav/viewpoint.h"
 #include "perception/cloud_fusion.h"
 #include "perception/object_detector.h"
+#include "stack/compute_model.h"
 
 namespace stack {
 
@@ -33,6 +34,7 @@ struct ViewpointStackConfig {
   std::optional<drivers::Pose2D> goal;                  // a fixed goal (odom); none: viewpoint planning
   drivers::TimeNs control_period_ns = 100'000'000;      // DWA at 10 Hz (ns)
   drivers::TimeNs latency_ns = 0;                       // compute time charged to each command (ns)
+  ComputeModelConfig compute;                           // the processing time on the paper's hardware (Table 3)
 };
 ViewpointStackConfig load_viewpoint_stack_config(const config::YamlNode& node);
 
@@ -81,7 +83,10 @@ class ViewpointStack {
   std::size_t cycles() const { return cycles_; }
 
  private:
-  void on_frame(const drivers::StereoFrame& frame);
+  void on_frame(const drivers::StereoFrame& frame, std::vector<perception::TimedScan>& scans, const drivers::Pose2D& odom);
+  void run_compute(drivers::TimeNs now);
+  void start_frame_job(drivers::TimeNs now);
+  void control_step(drivers::TimeNs now);
   void plan_target(const drivers::Pose2D& odom, drivers::TimeNs now);
   void commit(int track_id, const drivers::Pose2D& frame, drivers::TimeNs now);
   drivers::VelocityCommand drive(drivers::TimeNs now);
@@ -122,6 +127,19 @@ class ViewpointStack {
   std::size_t cycles_ = 0;
   drivers::TimeNs next_control_ns_ = 0;
   std::deque<std::pair<drivers::TimeNs, drivers::VelocityCommand>> pending_;
+  // The compute model (compute_model.h): the frame being processed, the
+  // newest one waiting for its host, and when the laptop is next free.
+  struct FrameJob {
+    drivers::StereoFrame frame;
+    std::vector<perception::TimedScan> scans;
+    drivers::Pose2D odom;  // at the frame's capture: where its cloud is registered, as tf at its stamp would
+    drivers::TimeNs done_ns = 0;
+  };
+  std::optional<FrameJob> job_;
+  std::optional<drivers::StereoFrame> waiting_frame_;
+  drivers::Pose2D waiting_odom_;
+  drivers::TimeNs waiting_since_ns_ = 0;
+  drivers::TimeNs laptop_free_ns_ = 0;
 };
 
 }  // namespace stack
