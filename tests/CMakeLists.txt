@@ -131,7 +131,7 @@ nodsim_cli_test(package_path_env 0 "meshes loaded: 1"
 # A deliberately broken stack parameter (the virtual corridor below the
 # cans): the cans scenario fails and says where and why.
 nodsim_cli_test(broken_corridor 1
-                "FAILED.*no_contact \\(cans_corridor_too_low.yaml:20\\): the robot touched 'can_1' at t=[0-9.]+ s, robot at.*snapshot failure_no_contact_line20.png.*obstacle_at \\(cans_corridor_too_low.yaml:21\\): the obstacle map held no point"
+                "FAILED.*no_contact \\(cans_corridor_too_low.yaml:21\\): the robot touched 'can_1' at t=[0-9.]+ s, robot at.*snapshot failure_no_contact_line21.png.*obstacle_at \\(cans_corridor_too_low.yaml:22\\): the obstacle map held no point"
                 ARGS run ${fixtures}/broken_stack/cans_corridor_too_low.yaml --out ${CMAKE_BINARY_DIR}/cli_out/broken_corridor)
 # One per family: a deliberately broken stack parameter that the family's
 # scenarios catch (the fixture is a family scenario, or one in its geometry,

@@ -49,7 +49,9 @@ TEST(FloorClassifier, ALowObjectBelowTheHeightToleranceIsAnObstacle) {
   FloorConfig c;
   c.low_objects = true;
   const auto book = fan(1.0, [](int i) { return std::abs(i) <= 5 ? 0.017 : 0.0; });
-  EXPECT_EQ(classify_floor(book, {}, FloorConfig{}, kLaserHeight)[30 - 5], PointClass::kFloor);  // the rule off: height alone
+  FloorConfig height_only;
+  height_only.low_objects = false;
+  EXPECT_EQ(classify_floor(book, {}, height_only, kLaserHeight)[30 - 5], PointClass::kFloor);  // the rule off: height alone
   const auto classes = classify_floor(book, {}, c, kLaserHeight);
   EXPECT_EQ(classes[30 - 5], PointClass::kObstacle);
   EXPECT_EQ(classes[30 + 5], PointClass::kObstacle);

@@ -88,8 +88,9 @@ TEST(VirtualMapsInSim, LowObjectsDownToACentimetreAreObstacles) {
         EXPECT_EQ(miss < 0.2, found) << height << " m tall, " << ahead << " m ahead, seed " << seed << ": nearest obstacle point " << miss << " m off";
       }
     }
-    // Height alone (the rule off, the default for now) misses the 1.5 cm slab.
-    const VirtualMapsConfig height_only;
+    // Height alone (the rule off) misses the 1.5 cm slab.
+    VirtualMapsConfig height_only;
+    height_only.floor.low_objects = false;
     sim::WorldModel w = sim::test::empty_room();
     sim::test::add_box(&w, "slab", {ahead + 0.1, 0.0, 0.0075}, {0.2, 0.3, 0.015}, "grey");
     MapsLoop loop(w, {}, sim::SensorsConfig{}, height_only);

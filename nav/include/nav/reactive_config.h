@@ -21,7 +21,7 @@ struct ReactiveConfig {
   double front_m = 0.23;           // front edge ahead of base_link (m)
   double back_m = 0.23;            // rear edge behind base_link (m)
   double footprint_half_width_m = 0.19;  // (m)
-  double sweep_margin_m = 0.05;    // map points this near the swept footprint count as hit (m); artificial stair obstacles lie a few cm beyond the real edge
+  double sweep_margin_m = 0.08;    // map points this near the swept footprint count as hit (m); artificial stair obstacles lie up to several cm beyond the real edge (issue 16: 5 cm let a turn graze the edge)
   double half_width_m = 0.25;      // half the virtual corridor's width: half the robot's plus a margin (m)
   // Stop and turn.
   double turn_rate_radps = 0.6;    // turning on the spot (rad/s)

@@ -28,12 +28,9 @@ struct FloorConfig {
   // through each beam's elevation: a floor point's height error is
   // range_sigma * sin(elevation)), and by at least min_low_step, is an
   // object's top edge. Along the scan only: its beams share one pitch, so an
-  // error in the measured pitch does not fake a step. Off by default until
-  // the reactive stack passes with it (issue 16's note: with it, the robot
-  // in scenario_long.oblique_drop_30deg no longer stalls, drives on, and
-  // turning on the spot at the corner of wall and edge sweeps a footprint
-  // corner onto the edge line).
-  bool low_objects = false;
+  // error in the measured pitch does not fake a step. false: height alone
+  // below epsilon_z, as before issue 16.
+  bool low_objects = true;
   double range_sigma_m = 0.005;       // the scanner's 1-sigma range noise the threshold assumes (m): LMS 200, mm mode
   double low_step_sigmas = 6.0;       // how far above the noise a low step must stand (standard deviations): at 5, Gaussian tails made a phantom per ~100 s of scans
   double min_low_step_m = 0.008;      // never a lower step than this: floors are not flat to the millimetre (m)
