@@ -255,9 +255,10 @@ TEST(CloudFusion, StereoPointsNearLaserPointsGiveWayToTheLaser) {
 TEST(CloudFusion, DownsamplingKeepsTheLasersPointsWhereTheCameraSharesTheirVoxel) {
   FusionConfig c = no_sor();
   c.voxel_leaf_m = 0.5;  // the hit (2.16, -0.20, 0.36) well inside its voxel
-  const CloudFusion one_mean(c, CameraMount{}, LaserMount{});
-  c.voxel_laser_priority = true;
+  ASSERT_TRUE(c.voxel_laser_priority);  // the default
   const CloudFusion fusion(c, CameraMount{}, LaserMount{});
+  c.voxel_laser_priority = false;
+  const CloudFusion one_mean(c, CameraMount{}, LaserMount{});
   const Cloud::Ptr laser = fusion.laser_to_base({{fusion_scan({2.05f, 8.0f, 8.0f}), {0.0, 0.0, 0.0}}}, {0.0, 0.0, 0.0}, nullptr);
   ASSERT_EQ(laser->size(), 1u);
   const pcl::PointXYZRGB hit = (*laser)[0];
@@ -266,7 +267,7 @@ TEST(CloudFusion, DownsamplingKeepsTheLasersPointsWhereTheCameraSharesTheirVoxel
   both.push_back(point(hit.x + 0.02, hit.y - 0.01, hit.z));
   both.push_back(point(3.1, 1.1, 1.1));  // the camera alone
   both.push_back(point(3.12, 1.12, 1.1));
-  const Cloud::Ptr mixed = one_mean.downsample(both);  // PCL's VoxelGrid, the default
+  const Cloud::Ptr mixed = one_mean.downsample(both);  // PCL's VoxelGrid
   ASSERT_EQ(mixed->size(), 2u);
   EXPECT_EQ(std::count_if(mixed->begin(), mixed->end(), is_laser_point), 0);  // the laser's hit is lost
   const Cloud::Ptr voxels = fusion.downsample(both);

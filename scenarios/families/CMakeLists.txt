@@ -11,7 +11,7 @@
 # ../CMakeLists.txt, which registers them (nodsim_scenario_tests). They were
 # written to fail on the stack before issue 12's fixes, and 19 of the 28 did
 # (docs/scenario_families_old_verdicts.md); a failure now goes on that file's
-# `known_failures` list, which is empty.
+# `known_failures` list below (issue 12's families have none).
 #
 # The viewpoint family of issue 13 (viewpoint_*.yaml, `family: viewpoint`)
 # are trials over ten seeds each (labels trials, family, viewpoint; no
@@ -20,15 +20,14 @@
 # (docs/scenario_families.md).
 #
 # Known failures of issue 13 (each fails, exit 1; the issue's note has the why):
-# - viewpoint_two_boxes (7/10): the near box is the target, but its
-#   viewpoint lies 0.45 m from the far box, in that box's inflation band; the
-#   nearest free pose within 0.25 m is sometimes still refused.
-# - viewpoint_box_against_wall (2/10): the target's estimate takes in part
-#   of the wall in some seeds, and the look before giving up is short.
-# - viewpoint_cabinet_2m6 (4/10): the robot ends 0.3-0.4 m to the side of
-#   the viewpoint, about the odometry's systematic drift over the 3.6 m
-#   drive (the wheels' scale errors); the estimate is placed by early views.
-set(known_failures viewpoint_two_boxes viewpoint_box_against_wall viewpoint_cabinet_2m6)
+# - viewpoint_cabinet_2m6 (2/10): the robot ends 0.3-0.44 m from the
+#   viewpoint, to the side and beyond it. With the wheels' scale errors at 0
+#   it ends within 0.3 m but the target estimate is 0.12-0.19 m off (views
+#   from the side, merged as boxes, widen it): both the odometry's systematic
+#   drift over the drive around it and the estimate.
+# (viewpoint_two_boxes, 9/10, and viewpoint_box_against_wall, 10/10, pass
+# since the laser-priority voxels and the wall removal are the default.)
+set(known_failures viewpoint_cabinet_2m6)
 # One file per kind of viewpoint task keeps its rerun and motionless control.
 set(viewpoint_controls viewpoint_bin_1m6 viewpoint_search_box_left viewpoint_bar_040_right)
 file(GLOB family_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.yaml)

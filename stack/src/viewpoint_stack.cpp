@@ -125,7 +125,7 @@ void ViewpointStack::plan_target(const drivers::Pose2D& odom, drivers::TimeNs no
 drivers::VelocityCommand ViewpointStack::drive(drivers::TimeNs now) {
   drivers::VelocityCommand stop{now, "base_link", 0.0, 0.0};
   const drivers::Odometry odom = base_->odometry();
-  if (now < retry_until_ns_) return config_.viewpoint.face_goal_while_waiting ? face_the_way(odom, now) : stop;
+  if (now < retry_until_ns_) return config_.viewpoint.face_goal_while_waiting && !target_ ? face_the_way(odom, now) : stop;
   if (facing_) {  // the wait is over: the plan starts afresh
     facing_ = false;
     dwa_.reset();
@@ -173,7 +173,7 @@ drivers::VelocityCommand ViewpointStack::face_the_way(const drivers::Odometry& o
   // class 3), so standing still re-plans on the same map (move_base's rotate
   // recovery, aimed).
   drivers::VelocityCommand stop{now, "base_link", 0.0, 0.0};
-  const drivers::Pose2D& to = approach_ ? *approach_ : *goal_;
+  const drivers::Pose2D& to = *goal_;
   const double dx = to.x_m - odom.pose.x_m, dy = to.y_m - odom.pose.y_m;
   if (std::hypot(dx, dy) < config_.viewpoint.goal_tolerance_m) return stop;
   const drivers::Pose2D look{odom.pose.x_m, odom.pose.y_m, std::atan2(dy, dx)};

@@ -144,12 +144,10 @@ sim::WorldModel blocked_corridor() {
   return w;
 }
 
-drivers::Pose2D run_blocked_corridor(int max_retries, stack::ViewpointStack::State* state, bool laser_voxels = false,
-                                     bool face_goal = false) {
+drivers::Pose2D run_blocked_corridor(int max_retries, stack::ViewpointStack::State* state, bool face_goal = true) {
   stack::ViewpointStackConfig config;
   config.goal = drivers::Pose2D{3.0, 0.0, 0.0};
   config.viewpoint.max_retries = max_retries;
-  config.fusion.voxel_laser_priority = laser_voxels;
   config.viewpoint.face_goal_while_waiting = face_goal;
   ViewpointLoop loop(blocked_corridor(), config);
   bool moved = false;
@@ -175,17 +173,17 @@ TEST(Goal, AMomentarilyBlockedGoalIsReachedAfterReplanning) {
   EXPECT_LT(old.x_m, 0.5);
 }
 
-// With the laser-priority voxels the blocker's marks close the corridor
-// for good: DWA left the robot facing the side wall, so no sensor observes
-// the blocker's cells again and the costmap keeps them (class 3). Turning
-// toward the goal while waiting to re-plan lets the camera see the way is
-// clear; standing still does not.
+// The blocker's marks close the corridor for good unless a sensor sees
+// its cells again: DWA left the robot facing the side wall, and the costmap
+// keeps what no sensor observes (class 3). Turning toward the goal while
+// waiting to re-plan lets the camera see the way is clear; standing still
+// does not.
 TEST(Goal, TurningTowardTheGoalWhileWaitingSeesTheBlockerGone) {
   stack::ViewpointStack::State state{};
-  const drivers::Pose2D p = run_blocked_corridor(3, &state, true, true);
+  const drivers::Pose2D p = run_blocked_corridor(3, &state, true);
   EXPECT_EQ(state, stack::ViewpointStack::State::kReached);
   EXPECT_NEAR(p.x_m, 3.0, 0.3);
-  run_blocked_corridor(3, &state, true, false);
+  run_blocked_corridor(3, &state, false);
   EXPECT_EQ(state, stack::ViewpointStack::State::kUnreachable);
 }
 

@@ -43,10 +43,12 @@ struct ViewpointConfig {
   double face_tolerance_rad = 0.25; // an object found while searching is selected once faced this well (rad), above DWA's yaw tolerance
   int max_retries = 3;              // unreachable goals re-planned before giving up (attempts)
   double retry_delay_s = 1.0;       // standing still before each re-plan: the map updates (s)
-  // Turn in place toward the goal while waiting to re-plan, so the sensors
-  // observe what blocked the way (false, the default: stand still; see
-  // docs/viewpoint.md for what each choice passes and fails).
-  bool face_goal_while_waiting = false;
+  // Turn in place toward a given goal (no target) while waiting to re-plan,
+  // so the sensors observe what blocked the way (false: stand still). With
+  // a target the recovery that looks is the approach to the pose in front
+  // of it (ViewpointStack::look_pose), so the wait stands still; turning then
+  // too cost viewpoint_two_boxes 9 -> 3/10 (docs/viewpoint.md).
+  bool face_goal_while_waiting = true;
   double goal_tolerance_m = 0.25;   // a blocked viewpoint moves to the nearest free pose this near (m), move_base's default_tolerance
 };
 

@@ -67,11 +67,11 @@ struct FusionConfig {
   int k = 5;                              // fused clouds accumulated, the current one included (clouds)
   double voxel_leaf_m = 0.03;             // voxel grid edge before ICP (m)
   // A voxel the laser hit keeps the mean of the laser's points only (true),
-  // or one mean of all its points, PCL's VoxelGrid (false, the default until
-  // the suite passes with it: issue 13's note). The mean of both carries
-  // neither sensor's colour, so the detector and the costmap lose the
-  // laser's hits wherever camera points share their voxel.
-  bool voxel_laser_priority = false;
+  // or one mean of all its points, PCL's VoxelGrid (false). The mean of both
+  // carries neither sensor's colour, so the detector and the costmap lose
+  // the laser's hits wherever camera points share their voxel (the default
+  // since the viewpoint family passes better with it: docs/viewpoint.md).
+  bool voxel_laser_priority = true;
   // The matcher's speckle filter on the frame's disparity (src/speckle_filter.h;
   // stereo_image_proc's defaults are 100 and 4): regions of at most
   // speckle_size pixels, neighbours within speckle_range of disparity, are

@@ -159,9 +159,10 @@ struct DetectorConfig {
   // A laser-only cluster needs this many points: the laser puts one row of
   // 1 degree samples on an object, a few voxels at 3 cm (points).
   int min_laser_only_points = 5;
-  // Walls (above; the level laser's plane must be known). Off by default
-  // until the viewpoint family passes with it (issue 13's note).
-  bool remove_walls = false;
+  // Walls (above; the level laser's plane must be known). On by default: a
+  // box against a wall is otherwise part of the wall's cluster and never a
+  // target (docs/viewpoint.md, the family's rates with and without).
+  bool remove_walls = true;
   double wall_min_length_m = 1.2;      // a shorter straight laser run is no wall: above max_size (m)
   double wall_inlier_m = 0.03;         // a laser point within this of the wall's line is on it (m)
   double wall_max_gap_m = 0.2;         // a gap the laser sees through, longer than this, ends the wall (m)
