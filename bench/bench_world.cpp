@@ -9,6 +9,7 @@
 #include <map>
 
 #include "sim/package_resolver.h"
+#include "sim/ray_caster.h"
 #include "sim/robot_model.h"
 #include "sim/world.h"
 #include "sim/world_model.h"
@@ -120,3 +121,62 @@ int main(int argc, char** argv) {
   benchmark::Shutdown();
   return 0;
 }
+
+// Resting bodies (issue 14): N cans standing on a 20 x 20 m floor, away
+// from the robot, which drives straight. Build: the World and the ray
+// caster made from it. Run: 10 s of 1 ms steps, the caster synced each
+// step as the laser does. N = 0 is the baseline of both, in the same run.
+sim::WorldModel floor_with_cans(int n) {
+  sim::WorldModel w;
+  w.name = "floor_with_cans";
+  w.materials["default"] = sim::Material{"default"};
+  sim::BodyModel floor;
+  floor.name = "floor";
+  floor.pose.translation().z() = -0.05;
+  floor.shapes.push_back({Eigen::Isometry3d::Identity(), sim::Box{{20, 20, 0.1}}, "default"});
+  w.bodies.push_back(floor);
+  for (int i = 0; i < n; ++i) {
+    sim::BodyModel b;
+    b.name = "can_" + std::to_string(i);
+    b.is_static = false;
+    b.mass_kg = 0.3;
+    b.pose.translation() = Eigen::Vector3d(-9 + (i % 40) * 0.45, 2 + (i / 40) * 0.35, 0.06);
+    b.shapes.push_back({Eigen::Isometry3d::Identity(), sim::Cylinder{0.033, 0.12}, "default"});
+    w.bodies.push_back(b);
+  }
+  return w;
+}
+
+void BM_Build_RestingCans(benchmark::State& state) {
+  static const Models m = load("kitchen.yaml", 0);
+  const sim::WorldModel world = floor_with_cans(static_cast<int>(state.range(0)));
+  for (auto _ : state) {
+    sim::World w(world, &m.robot, {{-8.0, -5.0, 0.0}, 0.0});
+    sim::RayCaster caster(w, {w.robot_body_name()});
+    benchmark::DoNotOptimize(&caster);
+  }
+}
+
+void BM_Run10s_RestingCans(benchmark::State& state) {
+  static const Models m = load("kitchen.yaml", 0);
+  const sim::WorldModel world = floor_with_cans(static_cast<int>(state.range(0)));
+  std::uint64_t hash = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    sim::World w(world, &m.robot, {{-8.0, -5.0, 0.0}, 0.0});
+    sim::RayCaster caster(w, {w.robot_body_name()});
+    drivers::VelocityCommand c;
+    c.linear_mps = 0.3;
+    w.set_velocity_command(c);
+    state.ResumeTiming();
+    for (int i = 0; i < 10000; ++i) {
+      w.step();
+      caster.sync(w);
+    }
+    hash = w.state_hash();
+  }
+  state.counters["state_hash_low32"] = static_cast<double>(hash & 0xffffffffu);
+}
+
+BENCHMARK(BM_Build_RestingCans)->ArgName("cans")->Arg(0)->Arg(800)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Run10s_RestingCans)->ArgName("cans")->Arg(0)->Arg(800)->Unit(benchmark::kMillisecond)->Iterations(1);

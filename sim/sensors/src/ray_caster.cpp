@@ -9,6 +9,8 @@
 #include <tbb/task_arena.h>
 
 #include <algorithm>
+#include <bit>
+#include <map>
 #include <cmath>
 #include <stdexcept>
 
@@ -40,6 +42,7 @@ struct RayCaster::Impl {
   RTCScene top = nullptr;
   std::vector<std::unique_ptr<Instance>> instances;  // by instID in the top scene
   std::vector<std::size_t> dynamic;                  // instances that follow a moving body
+  std::map<std::vector<std::uint32_t>, RTCScene> shared_scenes;  // body scenes by their triangles' bits
 
   ~Impl() {
     for (auto& inst : instances) {
@@ -49,34 +52,79 @@ struct RayCaster::Impl {
     if (device) rtcReleaseDevice(device);
   }
 
-  void add_shape(RTCScene scene, SceneShapes* shapes, const PlacedGeometry& g, const Eigen::Isometry3d& to_scene, int body) {
+  // A shape's triangles in its scene's frame.
+  struct PosedTriangles {
+    std::vector<float> xyz;             // 3 per vertex (m)
+    std::vector<std::uint32_t> indices; // 3 per triangle
+  };
+  static PosedTriangles posed(const PlacedGeometry& g, const Eigen::Isometry3d& to_scene) {
     const Eigen::Isometry3d pose = to_scene * g.pose;
     const Triangles triangles = tessellate(*g.geometry);
+    PosedTriangles out;
+    out.xyz.reserve(3 * triangles.vertices.size());
+    for (const auto& vertex : triangles.vertices) {
+      const Eigen::Vector3f v = (pose * vertex.cast<double>()).cast<float>();
+      out.xyz.insert(out.xyz.end(), {v.x(), v.y(), v.z()});
+    }
+    out.indices.reserve(3 * triangles.indices.size());
+    for (const auto& t : triangles.indices) out.indices.insert(out.indices.end(), {t[0], t[1], t[2]});
+    return out;
+  }
+
+  void add_geometry(RTCScene scene, const PosedTriangles& t) {
     RTCGeometry geom = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
     auto* vb = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float),
-                                                           triangles.vertices.size()));
-    for (std::size_t i = 0; i < triangles.vertices.size(); ++i) {
-      const Eigen::Vector3f v = (pose * triangles.vertices[i].cast<double>()).cast<float>();
-      vb[3 * i] = v.x(), vb[3 * i + 1] = v.y(), vb[3 * i + 2] = v.z();
-    }
+                                                           t.xyz.size() / 3));
+    std::copy(t.xyz.begin(), t.xyz.end(), vb);
     auto* ib = static_cast<std::uint32_t*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
-                                                                   3 * sizeof(std::uint32_t), triangles.indices.size()));
-    for (std::size_t i = 0; i < triangles.indices.size(); ++i) {
-      ib[3 * i] = triangles.indices[i][0], ib[3 * i + 1] = triangles.indices[i][1], ib[3 * i + 2] = triangles.indices[i][2];
-    }
+                                                                   3 * sizeof(std::uint32_t), t.indices.size() / 3));
+    std::copy(t.indices.begin(), t.indices.end(), ib);
     rtcCommitGeometry(geom);
-    const unsigned id = rtcAttachGeometry(scene, geom);
+    rtcAttachGeometry(scene, geom);
     rtcReleaseGeometry(geom);
-    if (id != shapes->materials.size()) throw std::logic_error("RayCaster: unexpected geometry id");
+  }
+
+  static void add_shape_info(SceneShapes* shapes, const PlacedGeometry& g, int body) {
     shapes->materials.push_back(g.material);
     shapes->bodies.push_back(body);
   }
 
-  Instance* add_instance(int body) {
+  void add_shape(RTCScene scene, SceneShapes* shapes, const PlacedGeometry& g, const Eigen::Isometry3d& to_scene, int body) {
+    add_geometry(scene, posed(g, to_scene));
+    add_shape_info(shapes, g, body);
+  }
+
+  // A dynamic body's scene, shared by every body of the same shapes (a shelf
+  // of identical cans is one BVH, instanced): each was a BVH build of its
+  // own, about 0.25 ms a can. Same triangles, bit for bit, so the same BVH
+  // and the same hits as a scene of its own.
+  RTCScene body_scene(const std::vector<PlacedGeometry>& shapes) {
+    std::vector<PosedTriangles> parts;
+    std::vector<std::uint32_t> key;
+    for (const auto& g : shapes) {
+      parts.push_back(posed(g, Eigen::Isometry3d::Identity()));
+      const PosedTriangles& t = parts.back();
+      key.push_back(static_cast<std::uint32_t>(t.xyz.size()));
+      for (const float f : t.xyz) key.push_back(std::bit_cast<std::uint32_t>(f));
+      key.push_back(static_cast<std::uint32_t>(t.indices.size()));
+      key.insert(key.end(), t.indices.begin(), t.indices.end());
+    }
+    if (const auto it = shared_scenes.find(key); it != shared_scenes.end()) {
+      rtcRetainScene(it->second);
+      return it->second;
+    }
+    RTCScene scene = rtcNewScene(device);
+    rtcSetSceneBuildQuality(scene, RTC_BUILD_QUALITY_HIGH);
+    for (const auto& t : parts) add_geometry(scene, t);
+    commit(scene);
+    shared_scenes.emplace(std::move(key), scene);
+    return scene;
+  }
+
+  Instance* add_instance(int body, RTCScene scene) {
     auto inst = std::make_unique<Instance>();
     inst->body = body;
-    inst->scene = rtcNewScene(device);
-    rtcSetSceneBuildQuality(inst->scene, RTC_BUILD_QUALITY_HIGH);
+    inst->scene = scene;
     instances.push_back(std::move(inst));
     return instances.back().get();
   }
@@ -88,7 +136,6 @@ struct RayCaster::Impl {
   }
 
   void attach(Instance* inst, const Eigen::Isometry3d& pose) {
-    commit(inst->scene);
     inst->geometry = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_INSTANCE);
     rtcSetGeometryInstancedScene(inst->geometry, inst->scene);
     set_pose(inst, pose);
@@ -134,18 +181,21 @@ RayCaster::RayCaster(const World& world, const std::vector<std::string>& exclude
   if (s.device == nullptr) throw std::runtime_error("RayCaster: Embree device creation failed");
   s.top = rtcNewScene(s.device);
   const auto bodies = world.bodies();
-  Instance* statics = s.add_instance(-1);
+  RTCScene static_scene = rtcNewScene(s.device);
+  rtcSetSceneBuildQuality(static_scene, RTC_BUILD_QUALITY_HIGH);
+  Instance* statics = s.add_instance(-1, static_scene);
   for (std::size_t b = 0; b < bodies.size(); ++b) {
     const BodyView& body = bodies[b];
     if (std::find(excluded.begin(), excluded.end(), body.name) != excluded.end() || !body.is_static) continue;
     for (const auto& g : body.shapes) s.add_shape(statics->scene, &statics->shapes, g, body.pose, static_cast<int>(b));
   }
+  Impl::commit(statics->scene);
   s.attach(statics, Eigen::Isometry3d::Identity());
   for (std::size_t b = 0; b < bodies.size(); ++b) {
     const BodyView& body = bodies[b];
     if (std::find(excluded.begin(), excluded.end(), body.name) != excluded.end() || body.is_static || body.shapes.empty()) continue;
-    Instance* inst = s.add_instance(static_cast<int>(b));
-    for (const auto& g : body.shapes) s.add_shape(inst->scene, &inst->shapes, g, Eigen::Isometry3d::Identity(), static_cast<int>(b));
+    Instance* inst = s.add_instance(static_cast<int>(b), s.body_scene(body.shapes));
+    for (const auto& g : body.shapes) Impl::add_shape_info(&inst->shapes, g, static_cast<int>(b));
     s.attach(inst, body.pose);
     s.dynamic.push_back(s.instances.size() - 1);
   }
