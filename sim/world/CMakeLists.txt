@@ -13,6 +13,7 @@ add_library(nodsim_sim_world
   src/world_bodies.cpp
   src/world_build.cpp
   src/world_drive.cpp
+  src/world_dormant.cpp
   src/world_queries.cpp
   src/world_visuals.cpp
   src/scheduler.cpp
@@ -23,7 +24,7 @@ target_link_libraries(nodsim_sim_world
   PRIVATE nodsim_bullet nodsim_urdfdom assimp::assimp)
 nodsim_target_settings(nodsim_sim_world)
 nodsim_unity(nodsim_sim_world world src/world.cpp src/world_build.cpp src/world_bodies.cpp src/world_drive.cpp
-             src/world_queries.cpp src/world_visuals.cpp)
+             src/world_dormant.cpp src/world_queries.cpp src/world_visuals.cpp)
 
 # nodsim_bullet_reference: plain Bullet ray tests over the world's triangles,
 # the reference the RayCaster is checked and benchmarked against. Tests and
@@ -42,6 +43,7 @@ nodsim_gtest(sim_world_test
     test/world_loader_test.cpp
     test/scheduler_test.cpp
     test/world_test.cpp
+    test/resting_bodies_test.cpp
     test/tessellation_test.cpp
   LIBS nodsim_sim_world nodsim_testing
   LABELS unit)

@@ -63,6 +63,7 @@ World::World(const WorldModel& world, const RobotModel* robot, const RobotPlacem
   for (const auto& b : world.bodies) s.build_scene_body(b);
   for (const auto& m : world.models) s.build_model(m);
   if (robot != nullptr) s.build_robot();
+  s.sleep_resting_bodies();
   s.cache_visuals();
 }
 
@@ -71,7 +72,9 @@ World::~World() = default;
 World::Impl::~Impl() {
   if (dynamics) {
     for (auto& c : constraints) dynamics->removeConstraint(c.get());
-    for (auto& b : bodies) dynamics->removeRigidBody(b->rigid.get());
+    for (std::size_t i = 0; i < bodies.size(); ++i) {
+      if (!dormant(i)) dynamics->removeRigidBody(bodies[i]->rigid.get());
+    }
   }
 }
 
@@ -79,8 +82,10 @@ void World::step() {
   Impl& s = *impl_;
   const double dt = drivers::ns_to_seconds(s.options.step_ns);
   if (s.robot_body) s.drive(dt);
+  s.wake_near_awake();
   // maxSubSteps = 0: exactly one internal step of dt, no interpolation.
   s.dynamics->stepSimulation(static_cast<btScalar>(dt), 0, static_cast<btScalar>(dt));
+  s.retire_sleeping();
   if (s.robot_body) s.update_wheels(dt);
   ++s.steps;
   s.time_ns = s.steps * s.options.step_ns;
@@ -172,6 +177,7 @@ const RobotModel& World::robot_model() const {
 
 void World::set_body_pose(const std::string& name, const Eigen::Isometry3d& pose) {
   Body* b = impl_->find_dynamic_body(name);
+  impl_->ensure_in_world(b);
   b->rigid->setWorldTransform(bt(pose * b->com_in_body));
   b->rigid->setInterpolationWorldTransform(b->rigid->getWorldTransform());
   b->rigid->setLinearVelocity(btVector3(0, 0, 0));
@@ -181,6 +187,7 @@ void World::set_body_pose(const std::string& name, const Eigen::Isometry3d& pose
 
 void World::set_body_velocity(const std::string& name, const Eigen::Vector3d& linear, const Eigen::Vector3d& angular) {
   Body* b = impl_->find_dynamic_body(name);
+  impl_->ensure_in_world(b);
   b->rigid->setLinearVelocity(bt(linear));
   b->rigid->setAngularVelocity(bt(angular));
   b->rigid->activate(true);

@@ -2,6 +2,8 @@
 // link group, a servoed constraint per movable joint) and the robot.
 #include <string>
 
+#include <algorithm>
+
 #include "config/load_error.h"
 #include "drivers/pose2d.h"
 #include "world_impl.h"
@@ -39,7 +41,40 @@ void World::Impl::build_scene_body(const BodyModel& b) {
     shapes.push_back({s.pose, &s.geometry, material_for(s.material)});
     if (!b.is_static) parts.push_back(solid(s.geometry, s.pose, b.mass_kg * volume(s.geometry) / total_volume));
   }
-  add_body(world_detail::make_body(b.name, shapes, combine(parts), b.pose));
+  Body* body = add_body(world_detail::make_body(b.name, shapes, combine(parts), b.pose));
+  if (!b.is_static) add_free_body(body);
+}
+
+// A scene body resting on something at the start sleeps from its first
+// steps, not after Bullet's deactivation time (2 s of contact solving for
+// every can on a shelf: 800 resting cans made a 10 s run 15x slower than
+// none, bench/resting_cans.py). Resting: a contact within kRestGap below it
+// (its normal within 45 deg of up). Its timer is set to the deactivation
+// time, so it sleeps once a step leaves it slower than Bullet's sleeping
+// thresholds; a body placed in the air, or one that starts to slide or
+// fall, has no such contact or is too fast, and settles as before. Whatever
+// comes near (an awake body's bounds overlapping its own), an event that
+// moves it or a joint target wakes it, as it would any sleeping body.
+void World::Impl::sleep_resting_bodies() {
+  if (dormancy.free.empty()) return;
+  constexpr btScalar kRestGap = btScalar(0.001);  // (m)
+  dynamics->performDiscreteCollisionDetection();
+  std::vector<const btCollisionObject*> resting;
+  btDispatcher* found = dynamics->getDispatcher();
+  for (int m = 0; m < found->getNumManifolds(); ++m) {
+    const btPersistentManifold* manifold = found->getManifoldByIndexInternal(m);
+    for (int c = 0; c < manifold->getNumContacts(); ++c) {
+      const btManifoldPoint& p = manifold->getContactPoint(c);
+      if (p.getDistance() > kRestGap) continue;
+      // The normal is on body 1, toward body 0: up when 0 rests on 1.
+      if (p.m_normalWorldOnB.z() > SIMDSQRT12) resting.push_back(manifold->getBody0());
+      if (p.m_normalWorldOnB.z() < -SIMDSQRT12) resting.push_back(manifold->getBody1());
+    }
+  }
+  for (Body* body : dormancy.free) {
+    btRigidBody* rigid = body->rigid.get();
+    if (std::find(resting.begin(), resting.end(), rigid) != resting.end()) rigid->setDeactivationTime(gDeactivationTime);
+  }
 }
 
 void World::Impl::build_model(const ModelInstance& m) {

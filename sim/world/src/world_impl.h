@@ -97,6 +97,16 @@ GroupContent gather_group(const Articulation& a, const LinkGroups& groups, int g
                           const std::vector<Eigen::Isometry3d>& link_poses,
                           const std::function<const Material*(const std::string&)>& material_for);
 
+// Free bodies and which of them are out of Bullet's world (world_dormant.cpp).
+struct Dormancy {
+  std::vector<Body*> free;                      // dynamic scene bodies (not the robot's, not a model's links)
+  std::vector<std::size_t> index;               // free[i]'s index in World::Impl::bodies
+  std::vector<btDbvtNode*> leaf;                // free[i]'s leaf in `tree` while dormant, else null
+  std::vector<std::uint8_t> dormant_by_body;    // per body index
+  std::size_t count = 0;                        // dormant now
+  btDbvt tree;                                  // the dormant bodies' bounds
+};
+
 }  // namespace world_detail
 
 struct World::Impl {
@@ -115,6 +125,7 @@ struct World::Impl {
   std::unique_ptr<btSequentialImpulseConstraintSolver> solver;
   std::unique_ptr<btDiscreteDynamicsWorld> dynamics;
   std::vector<std::unique_ptr<Body>> bodies;  // creation order = hash order
+  world_detail::Dormancy dormancy;
   std::vector<std::unique_ptr<btGeneric6DofSpring2Constraint>> constraints;
   std::vector<world_detail::ModelRuntime> models;
   std::vector<std::vector<world_detail::VisualSlot>> visual_slots;  // per body, creation order
@@ -136,6 +147,17 @@ struct World::Impl {
   const Material* material_for(const std::string& name) const;
   Body* add_body(std::unique_ptr<Body> body);
   void build_scene_body(const BodyModel& b);
+  void sleep_resting_bodies();
+  void add_free_body(Body* body);
+
+  // Resting bodies out of Bullet's world (world_dormant.cpp).
+  std::vector<btDbvtVolume> awake_bounds(btScalar pad) const;
+  void retire_sleeping();   // after a step
+  void wake_near_awake();   // before a step
+  void bring_back(std::size_t free_index);
+  void ensure_in_world(const Body* body);
+  bool dormant(std::size_t body_index) const;
+  void ray_test_dormant(const btVector3& from, const btVector3& to, btCollisionWorld::RayResultCallback* cb) const;
   void build_model(const ModelInstance& m);
   void add_joint_constraint(const ModelInstance& m, const world_detail::LinkGroups& groups,
                             const std::vector<Eigen::Isometry3d>& poses, std::size_t j,

@@ -75,7 +75,7 @@ Eigen::Isometry3d World::body_pose(std::size_t index) const { return impl_->bodi
 
 bool World::body_awake(std::size_t index) const {
   const auto& b = *impl_->bodies.at(index);
-  return b.rigid != nullptr && b.rigid->isActive();
+  return !impl_->dormant(index) && b.rigid != nullptr && b.rigid->isActive();
 }
 
 BulletRayHit World::bullet_ray_test(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double max_range_m,
@@ -93,6 +93,7 @@ BulletRayHit World::bullet_ray_test(const Eigen::Vector3d& origin, const Eigen::
   const btCollisionObject* skip = include_robot || !impl_->robot_body ? nullptr : impl_->robot_body->rigid.get();
   Callback cb(from, to, skip);
   impl_->dynamics->rayTest(from, to, cb);
+  impl_->ray_test_dormant(from, to, &cb);
   BulletRayHit out;
   if (!cb.hasHit()) return out;
   out.hit = true;
