@@ -35,11 +35,17 @@ std::uint64_t RandomStream::next() {
 
 double RandomStream::uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
 
-double RandomStream::normal() {
+RandomStream::NormalDraw RandomStream::normal_draw() {
   // 1 - uniform() is in (0, 1]: the log is finite.
-  const double u1 = 1.0 - uniform(), u2 = uniform();
-  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
+  const double u1 = 1.0 - uniform();
+  return {u1, uniform()};
 }
+
+double RandomStream::box_muller(const NormalDraw& d) {
+  return std::sqrt(-2.0 * std::log(d.u1)) * std::cos(2.0 * std::numbers::pi * d.u2);
+}
+
+double RandomStream::normal() { return box_muller(normal_draw()); }
 
 std::uint64_t stream_seed(std::uint64_t run_seed, std::string_view name) {
   std::uint64_t h = 0xcbf29ce484222325ULL;  // FNV-1a of the name, mixed with the run's seed

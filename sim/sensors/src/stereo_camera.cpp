@@ -39,6 +39,14 @@ StereoCamera::StereoCamera(const StereoConfig& config, const World& world, Rando
   fx_ = (config.width / 2.0) / std::tan(config.hfov_deg * std::numbers::pi / 360.0);
   cx_ = (config.width - 1) / 2.0;
   cy_ = (config.height - 1) / 2.0;
+  const auto w = static_cast<std::size_t>(config.width), h = static_cast<std::size_t>(config.height);
+  directions_.resize(w * h);
+  for (std::size_t v = 0; v < h; ++v) {
+    for (std::size_t u = 0; u < w; ++u) {
+      const Eigen::Vector3d d_opt((static_cast<double>(u) - cx_) / fx_, (static_cast<double>(v) - cy_) / fx_, 1.0);
+      directions_[v * w + u] = d_opt.normalized();
+    }
+  }
 }
 
 drivers::StereoFrame StereoCamera::capture(const World& world, const RayCaster& caster, int threads) {
@@ -46,10 +54,9 @@ drivers::StereoFrame StereoCamera::capture(const World& world, const RayCaster& 
   const Eigen::Isometry3d left = base * left_optical_in_base_;
   const Eigen::Isometry3d right = base * right_optical_in_base_;
   cast_left_pixels(left, caster, threads);
-  const std::vector<RayHit> left_hits = hits_;
-  cast_back_from_right(right, left_hits, caster, threads);
+  cast_back_from_right(right, left_hits_, caster, threads);
   drivers::StereoFrame frame = empty_frame(world.time_ns());
-  match(right.inverse() * left, left_hits, &frame);
+  match(right.inverse() * left, left_hits_, &frame);
   return frame;
 }
 
@@ -57,14 +64,11 @@ void StereoCamera::cast_left_pixels(const Eigen::Isometry3d& left, const RayCast
   const auto w = static_cast<std::size_t>(config_.width), h = static_cast<std::size_t>(config_.height);
   const float max_range = static_cast<float>(fx_ * baseline_ / config_.min_disparity_px) * 1.5f;
   rays_.resize(w * h);
+  left_hits_.resize(w * h);
   hits_.resize(w * h);
-  for (std::size_t v = 0; v < h; ++v) {
-    for (std::size_t u = 0; u < w; ++u) {
-      const Eigen::Vector3d d_opt((static_cast<double>(u) - cx_) / fx_, (static_cast<double>(v) - cy_) / fx_, 1.0);
-      rays_[v * w + u] = {left.translation().cast<float>(), (left.linear() * d_opt.normalized()).cast<float>(), max_range};
-    }
-  }
-  caster.cast(rays_, hits_, threads);
+  const Eigen::Vector3f origin = left.translation().cast<float>();
+  for (std::size_t i = 0; i < w * h; ++i) rays_[i] = {origin, (left.linear() * directions_[i]).cast<float>(), max_range};
+  caster.cast(rays_, left_hits_, threads);
 }
 
 // Visibility from the right camera: cast back toward each point the left
@@ -120,7 +124,7 @@ void StereoCamera::match(const Eigen::Isometry3d& right_from_left, const std::ve
   for (std::size_t v = 0; v < h; ++v) {
     for (std::size_t u = 0; u < w; ++u) {
       const std::size_t i = v * w + u;
-      const double gauss = noise_.normal();
+      const RandomStream::NormalDraw gauss_draw = noise_.normal_draw();
       const double u_speckle = noise_.uniform();
       const double u_value = noise_.uniform();
       const RayHit& hit = left_hits[i];
@@ -132,7 +136,7 @@ void StereoCamera::match(const Eigen::Isometry3d& right_from_left, const std::ve
       const Eigen::Vector3d p_right = right_from_left * p_left;
       const double u_right = fx_ * p_right.x() / p_right.z() + cx_;
       if (p_right.z() <= 0 || u_right < 0 || u_right > static_cast<double>(w - 1)) continue;  // outside the right image
-      double d = fb / z + config_.disparity_sigma_px * gauss;
+      double d = fb / z + config_.disparity_sigma_px * RandomStream::box_muller(gauss_draw);
       if (u_speckle < config_.speckle_rate) {
         d = config_.min_disparity_px + u_value * (config_.max_disparity_px - config_.min_disparity_px);
       }

@@ -14,6 +14,15 @@ class RandomStream {
   std::uint64_t next();
   double uniform();  // in [0, 1)
   double normal();   // standard normal (Box-Muller; one draw per call)
+  // normal() in two halves, for a caller that may not use the value: the
+  // stream advances as normal() would, and box_muller(draw) gives the same
+  // value bit for bit, computed only where it is needed (the transcendental
+  // functions were most of a stereo frame's noise cost).
+  struct NormalDraw {
+    double u1, u2;
+  };
+  NormalDraw normal_draw();
+  static double box_muller(const NormalDraw& d);
 
  private:
   std::uint64_t s_[4];

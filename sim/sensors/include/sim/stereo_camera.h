@@ -39,7 +39,7 @@ class StereoCamera {
   const StereoConfig& config() const { return config_; }
 
  private:
-  void cast_left_pixels(const Eigen::Isometry3d& left, const RayCaster& caster, int threads);
+  void cast_left_pixels(const Eigen::Isometry3d& left, const RayCaster& caster, int threads);  // into left_hits_
   void cast_back_from_right(const Eigen::Isometry3d& right, const std::vector<RayHit>& left_hits, const RayCaster& caster,
                             int threads);
   drivers::StereoFrame empty_frame(drivers::TimeNs stamp_ns) const;
@@ -50,8 +50,10 @@ class StereoCamera {
   double fx_ = 0, cx_ = 0, cy_ = 0, baseline_ = 0;
   Eigen::Isometry3d left_optical_in_base_;   // optical frame: z forward, x right, y down
   Eigen::Isometry3d right_optical_in_base_;
-  std::vector<Ray> rays_;  // scratch, reused between frames
-  std::vector<RayHit> hits_;
+  std::vector<Eigen::Vector3d> directions_;  // per pixel, unit, in the optical frame (fixed by the intrinsics)
+  std::vector<Ray> rays_;                    // scratch, reused between frames
+  std::vector<RayHit> left_hits_;            // what each left pixel sees
+  std::vector<RayHit> hits_;                 // the right camera's visibility casts
 };
 
 }  // namespace sim
