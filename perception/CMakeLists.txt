@@ -42,5 +42,8 @@ nodsim_gtest(perception_test
     test/camera_view_test.cpp
     test/object_extent_test.cpp
     test/wall_removal_test.cpp
+    test/neighbour_search_test.cpp
   LIBS nodsim_perception
   LABELS unit)
+# neighbour_search_test checks the internal header's fast paths against its plain ones.
+target_include_directories(perception_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

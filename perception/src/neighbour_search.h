@@ -26,6 +26,7 @@
 #include <pcl/search/search.h>
 
 #include <Eigen/Core>
+#include <xmmintrin.h>
 #include <algorithm>
 #include <array>
 #include <bit>
@@ -264,6 +265,70 @@ class WindowKnn {
     // so the image stays in cache.
     xyz_.resize(organized.size());
     for (std::size_t i = 0; i < organized.size(); ++i) xyz_[i] = {organized[i].x, organized[i].y, organized[i].z};
+    // The same, as planes, and which pixels have depth: mean_distance4's.
+    for (int c = 0; c < 3; ++c) plane_[c].resize(organized.size());
+    finite_.resize(organized.size());
+    for (std::size_t i = 0; i < organized.size(); ++i) {
+      for (int c = 0; c < 3; ++c) plane_[c][i] = xyz_[i][static_cast<std::size_t>(c)];
+      finite_[i] = std::isfinite(xyz_[i][0]) && std::isfinite(xyz_[i][1]) && std::isfinite(xyz_[i][2]);
+    }
+  }
+
+  // Whether mean_distance4 answers for the four pixels from `index` on:
+  // they lie in one row, each 5 x 5 window inside the image and all its
+  // pixels with depth, and k leaves at most four of a window's 24 others
+  // out (the window is then the first and only one mean_distance looks at).
+  bool four_full_windows(std::size_t index, int k) const {
+    if (k < 20 || k > 24) return false;
+    const auto i = static_cast<std::int64_t>(index);
+    const std::int64_t u0 = i % width_, v0 = i / width_;
+    if (u0 < 2 || u0 + 3 + 2 >= width_ || v0 < 2 || v0 + 2 >= height_) return false;
+    for (std::int64_t v = v0 - 2; v <= v0 + 2; ++v) {
+      const std::uint8_t* row = &finite_[static_cast<std::size_t>(v * width_ + u0 - 2)];
+      for (int u = 0; u < 8; ++u) {
+        if (row[u] == 0) return false;
+      }
+    }
+    return true;
+  }
+
+  // mean_distance for four neighbouring pixels at once, one SSE lane each,
+  // every lane the scalar path's operations in its order (no FMA in the
+  // x86-64 baseline, sqrtps and min/max as exact as their scalar forms, no
+  // signed zeros among the distances), so the same values bit for bit:
+  // SOR's largest cost, the scalar path's dependency chains, spread over
+  // four. Only where four_full_windows(index, k).
+  void mean_distance4(std::size_t index, int k, double out[4]) const {
+    const auto w = static_cast<std::size_t>(width_);
+    const __m128 qx = _mm_loadu_ps(&plane_[0][index]), qy = _mm_loadu_ps(&plane_[1][index]), qz = _mm_loadu_ps(&plane_[2][index]);
+    __m128 s0 = _mm_setzero_ps(), s1 = _mm_setzero_ps();
+    __m128 l0 = _mm_setzero_ps(), l1 = _mm_setzero_ps(), l2 = _mm_setzero_ps(), l3 = _mm_setzero_ps();
+    std::size_t j = 0;
+    for (std::size_t v = index / w - 2; v <= index / w + 2; ++v) {
+      for (std::size_t u = index % w - 2; u <= index % w + 2; ++u, ++j) {
+        const std::size_t p = v * w + u;
+        const __m128 dx = _mm_sub_ps(_mm_loadu_ps(&plane_[0][p]), qx);
+        const __m128 dy = _mm_sub_ps(_mm_loadu_ps(&plane_[1][p]), qy);
+        const __m128 dz = _mm_sub_ps(_mm_loadu_ps(&plane_[2][p]), qz);
+        const __m128 d = _mm_sqrt_ps(_mm_add_ps(_mm_add_ps(_mm_mul_ps(dx, dx), _mm_mul_ps(dy, dy)), _mm_mul_ps(dz, dz)));
+        if (j & 1) s1 = _mm_add_ps(s1, d);
+        else s0 = _mm_add_ps(s0, d);
+        // std::max(l, t) and std::min(l, t) of the scalar network, as
+        // maxps(t, l) and minps(t, l): both return l when equal.
+        __m128 t = d, a = _mm_max_ps(t, l0);
+        t = _mm_min_ps(t, l0), l0 = a;
+        a = _mm_max_ps(t, l1), t = _mm_min_ps(t, l1), l1 = a;
+        a = _mm_max_ps(t, l2), t = _mm_min_ps(t, l2), l2 = a;
+        l3 = _mm_max_ps(t, l3);
+      }
+    }
+    const std::size_t extra = 25 - (static_cast<std::size_t>(k) + 1);
+    __m128 total = _mm_add_ps(s0, s1);
+    const __m128 largest[4] = {l0, l1, l2, l3};
+    for (std::size_t e = 0; e < extra; ++e) total = _mm_sub_ps(total, largest[e]);
+    alignas(16) float t4[4];
+    _mm_store_ps(t4, total);
+    for (int lane = 0; lane < 4; ++lane) out[lane] = (static_cast<double>(t4[lane]) + 0.0) / k;
   }
 
   double mean_distance(std::size_t index, int k) {
@@ -318,6 +383,8 @@ class WindowKnn {
  private:
   std::int64_t width_, height_;
   std::vector<std::array<float, 3>> xyz_;
+  std::array<std::vector<float>, 3> plane_;  // x, y, z
+  std::vector<std::uint8_t> finite_;         // per pixel: has depth
   std::array<float, 17 * 17> d_{};  // the largest window
 };
 
@@ -333,10 +400,21 @@ inline pcl::Indices organized_statistical_outlier_removal(const PointCloud& orga
   WindowKnn knn(organized);
   std::vector<double> distances(indices.size());
   double sum = 0.0, sq_sum = 0.0;
-  for (std::size_t i = 0; i < indices.size(); ++i) {
-    distances[i] = knn.mean_distance(static_cast<std::size_t>(indices[i]), mean_k);
-    sum += distances[i];
-    sq_sum += distances[i] * distances[i];
+  for (std::size_t i = 0; i < indices.size();) {
+    const auto first = static_cast<std::size_t>(indices[i]);
+    if (i + 4 <= indices.size() && static_cast<std::size_t>(indices[i + 3]) == first + 3 &&
+        static_cast<std::size_t>(indices[i + 1]) == first + 1 && static_cast<std::size_t>(indices[i + 2]) == first + 2 &&
+        knn.four_full_windows(first, mean_k)) {
+      knn.mean_distance4(first, mean_k, &distances[i]);
+      i += 4;
+    } else {
+      distances[i] = knn.mean_distance(first, mean_k);
+      ++i;
+    }
+  }
+  for (const double d : distances) {  // in index order, as before
+    sum += d;
+    sq_sum += d * d;
   }
   const auto n = static_cast<double>(indices.size());
   const double mean = sum / n;
