@@ -41,14 +41,15 @@ Models load(const std::string& scene, int cans) {
   return m;
 }
 
-sim::WorldModel floor_only() {
+// A bare floor of `size` x `size` m, its top at z = 0.
+sim::WorldModel floor_only(double size = 10.0) {
   sim::WorldModel w;
   w.name = "floor_only";
   w.materials["default"] = sim::Material{"default"};
   sim::BodyModel floor;
   floor.name = "floor";
   floor.pose.translation().z() = -0.05;
-  floor.shapes.push_back({Eigen::Isometry3d::Identity(), sim::Box{{10, 10, 0.1}}, "default"});
+  floor.shapes.push_back({Eigen::Isometry3d::Identity(), sim::Box{{size, size, 0.1}}, "default"});
   w.bodies.push_back(floor);
   return w;
 }
@@ -127,14 +128,8 @@ int main(int argc, char** argv) {
 // caster made from it. Run: 10 s of 1 ms steps, the caster synced each
 // step as the laser does. N = 0 is the baseline of both, in the same run.
 sim::WorldModel floor_with_cans(int n) {
-  sim::WorldModel w;
+  sim::WorldModel w = floor_only(20.0);
   w.name = "floor_with_cans";
-  w.materials["default"] = sim::Material{"default"};
-  sim::BodyModel floor;
-  floor.name = "floor";
-  floor.pose.translation().z() = -0.05;
-  floor.shapes.push_back({Eigen::Isometry3d::Identity(), sim::Box{{20, 20, 0.1}}, "default"});
-  w.bodies.push_back(floor);
   for (int i = 0; i < n; ++i) {
     sim::BodyModel b;
     b.name = "can_" + std::to_string(i);

@@ -1,8 +1,7 @@
 // World::Impl's construction: scene bodies, furniture models (one body per
 // link group, a servoed constraint per movable joint) and the robot.
-#include <string>
-
 #include <algorithm>
+#include <string>
 
 #include "config/load_error.h"
 #include "drivers/pose2d.h"
@@ -47,7 +46,7 @@ void World::Impl::build_scene_body(const BodyModel& b) {
 
 // A scene body resting on something at the start sleeps from its first
 // steps, not after Bullet's deactivation time (2 s of contact solving for
-// every can on a shelf: 800 resting cans made a 10 s run 15x slower than
+// every can on a shelf: 800 resting cans made a 10 s run 16x slower than
 // none, bench/resting_cans.py). Resting: a contact within kRestGap below it
 // (its normal within 45 deg of up). Its timer is set to the deactivation
 // time, so it sleeps once a step leaves it slower than Bullet's sleeping
@@ -71,9 +70,10 @@ void World::Impl::sleep_resting_bodies() {
       if (p.m_normalWorldOnB.z() < -SIMDSQRT12) resting.push_back(manifold->getBody1());
     }
   }
+  std::sort(resting.begin(), resting.end());
   for (Body* body : dormancy.free) {
     btRigidBody* rigid = body->rigid.get();
-    if (std::find(resting.begin(), resting.end(), rigid) != resting.end()) rigid->setDeactivationTime(gDeactivationTime);
+    if (std::binary_search(resting.begin(), resting.end(), rigid)) rigid->setDeactivationTime(gDeactivationTime);
   }
 }
 
