@@ -48,15 +48,21 @@ void World::Impl::build_scene_body(const BodyModel& b) {
 // steps, not after Bullet's deactivation time (2 s of contact solving for
 // every can on a shelf: 800 resting cans made a 10 s run 16x slower than
 // none, bench/resting_cans.py). Resting: a contact within kRestGap below it
-// (its normal within 45 deg of up). Its timer is set to the deactivation
-// time, so it sleeps once a step leaves it slower than Bullet's sleeping
-// thresholds; a body placed in the air, or one that starts to slide or
-// fall, has no such contact or is too fast, and settles as before. Whatever
-// comes near (an awake body's bounds overlapping its own), an event that
-// moves it or a joint target wakes it, as it would any sleeping body.
+// on a surface within kLevel of horizontal, where nothing slides (tan 8 deg
+// = 0.14, below any friction in the materials). Its timer is set to the
+// deactivation time, so it sleeps once a step leaves it slower than
+// Bullet's sleeping thresholds; a body in the air or on a slope settles as
+// before. Not caught: a body placed level but beyond its balance (its
+// centre of mass outside its support) stays as placed until something
+// wakes it. Whatever comes near (an awake body's bounds overlapping its
+// own), an event that moves it or a joint target wakes it, as it would any
+// sleeping body. (Judging stillness after a few steps instead does not
+// work: resting cylinders on a box still rock at up to 6 mm/s and
+// 0.1 rad/s after 20 ms, as fast as a slow slide.)
 void World::Impl::sleep_resting_bodies() {
   if (dormancy.free.empty()) return;
   constexpr btScalar kRestGap = btScalar(0.001);  // (m)
+  const btScalar kLevel = btCos(btRadians(8));      // cosine of the largest tilt
   dynamics->performDiscreteCollisionDetection();
   std::vector<const btCollisionObject*> resting;
   btDispatcher* found = dynamics->getDispatcher();
@@ -66,8 +72,8 @@ void World::Impl::sleep_resting_bodies() {
       const btManifoldPoint& p = manifold->getContactPoint(c);
       if (p.getDistance() > kRestGap) continue;
       // The normal is on body 1, toward body 0: up when 0 rests on 1.
-      if (p.m_normalWorldOnB.z() > SIMDSQRT12) resting.push_back(manifold->getBody0());
-      if (p.m_normalWorldOnB.z() < -SIMDSQRT12) resting.push_back(manifold->getBody1());
+      if (p.m_normalWorldOnB.z() > kLevel) resting.push_back(manifold->getBody0());
+      if (p.m_normalWorldOnB.z() < -kLevel) resting.push_back(manifold->getBody1());
     }
   }
   std::sort(resting.begin(), resting.end());

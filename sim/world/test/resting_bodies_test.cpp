@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <numbers>
 
 #include "sim/robot_model.h"
 #include "sim/world.h"
@@ -61,6 +62,23 @@ TEST(RestingBodies, ABodyRestingAtTheStartSleepsAtOnceAndOneInTheAirFallsFirst) 
   advance(&world, 2.0);
   EXPECT_NEAR(world.body_state("dropped").pose.translation().z(), 0.05, 0.005);  // it fell and landed
   EXPECT_NEAR(world.body_state("standing").pose.translation().z(), 0.06, 1e-4);
+}
+
+// On a slope it would slide down (35 deg, friction 0.6: 1.2 m/s^2), a box
+// placed on it at rest slides: only level supports put a body to sleep at
+// the start.
+TEST(RestingBodies, ABoxPlacedOnASlopeSlidesDownIt) {
+  const double tilt = 35.0 * std::numbers::pi / 180.0;
+  BodyModel ramp = resting_box("ramp", {0, 0, 1.0}, {2.0, 1.0, 0.1}, 0.0);  // in the air: the box stays on it
+  ramp.pose.linear() = Eigen::AngleAxisd(tilt, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  BodyModel box = resting_box("box", {0, 0, 0}, {0.1, 0.1, 0.1}, 0.5);
+  box.pose.linear() = ramp.pose.linear();
+  box.pose.translation() = ramp.pose * Eigen::Vector3d(-0.5, 0, 0.05 + 0.05);  // up the slope, its bottom face on the ramp's top
+  const WorldModel model = floor_with({ramp, box});
+  World world(model, nullptr, {});
+  const Eigen::Vector3d start = world.body_state("box").pose.translation();
+  advance(&world, 0.5);
+  EXPECT_GT((world.body_state("box").pose.translation() - start).norm(), 0.05);
 }
 
 TEST(RestingBodies, ABoxOnADormantBoxIsCarriedByItWhenWoken) {
