@@ -12,10 +12,13 @@ constexpr drivers::TimeNs kRevolutionNs = 13'320'000;  // one mirror revolution 
 
 int interlace(double resolution_deg) { return static_cast<int>(std::lround(1.0 / resolution_deg)); }
 
-Eigen::Isometry3d interpolate(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b, double f) {
+// The pose a fraction f of the way from a to b; qa and qb are their
+// rotations, converted once for all the beams between two steps.
+Eigen::Isometry3d interpolate(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b, const Eigen::Quaterniond& qa,
+                              const Eigen::Quaterniond& qb, double f) {
   Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
   out.translation() = a.translation() + f * (b.translation() - a.translation());
-  out.linear() = Eigen::Quaterniond(a.linear()).slerp(f, Eigen::Quaterniond(b.linear())).toRotationMatrix();
+  out.linear() = qa.slerp(f, qb).toRotationMatrix();
   return out;
 }
 
@@ -54,6 +57,14 @@ LmsScanner::LmsScanner(const LmsConfig& config, const World& world, RandomStream
   joint_in_base_ = world.robot_link_in_base(a.links[static_cast<std::size_t>(joint_->parent)].name) * joint_->origin;
   config_.servo.scan_period_ns = config.scan_period_ns();
   servo_ = NoddingServo(config_.servo);
+  // Each beam's yaw as start_scan lays the scan out, its cosine and sine
+  // once (they were two of a beam's few transcendental calls).
+  start_scan(0);
+  for (int beam = 0; beam < config_.beams(); ++beam) {
+    const double yaw = scan_.angle_min_rad + beam * scan_.angle_increment_rad;
+    beam_directions_.emplace_back(std::cos(yaw), std::sin(yaw), 0.0);
+  }
+  scan_ = drivers::LaserScan{};
 }
 
 void LmsScanner::start_scan(drivers::TimeNs start_ns) {
@@ -79,11 +90,12 @@ void LmsScanner::update(const World& world, const RayCaster& caster) {
     start_scan(now);
   }
   const drivers::TimeNs period = config_.scan_period_ns();
+  const Eigen::Quaterniond q_last(last_base_.linear()), q_now(base.linear());
   while (true) {
     const drivers::TimeNs t = scan_.stamp_ns + config_.beam_time_ns(next_beam_);
     if (t > now) break;
     const double f = now > last_ns_ ? static_cast<double>(t - last_ns_) / static_cast<double>(now - last_ns_) : 1.0;
-    cast_beam(next_beam_, t, interpolate(last_base_, base, std::clamp(f, 0.0, 1.0)), caster);
+    cast_beam(next_beam_, t, interpolate(last_base_, base, q_last, q_now, std::clamp(f, 0.0, 1.0)), caster);
     if (++next_beam_ == config_.beams()) {
       done_.push_back(std::move(scan_));
       start_scan(done_.back().stamp_ns + period);
@@ -99,18 +111,18 @@ void LmsScanner::cast_beam(int beam, drivers::TimeNs t_ns, const Eigen::Isometry
   // The encoder reading of the scan is taken with the centre beam.
   if (beam == config_.beams() / 2) scan_.pitch_rad = servo_.encoder_rad();
   const Eigen::Isometry3d laser = base * joint_in_base_ * joint_motion(*joint_, servo_.pitch_rad());
-  const double yaw = scan_.angle_min_rad + beam * scan_.angle_increment_rad;
-  const Eigen::Vector3d dir = laser.linear() * Eigen::Vector3d(std::cos(yaw), std::sin(yaw), 0.0);
-  // Fixed draws per beam: one beam's outcome never shifts another's noise.
+  const Eigen::Vector3d dir = laser.linear() * beam_directions_[static_cast<std::size_t>(beam)];
+  // Fixed draws per beam: one beam's outcome never shifts another's noise
+  // (the Gaussian's transform only where a return uses it).
   const double u_return = noise_.uniform();
-  const double gauss = noise_.normal();
+  const RandomStream::NormalDraw gauss = noise_.normal_draw();
   const RayHit hit = caster.cast({laser.translation().cast<float>(), dir.cast<float>(), static_cast<float>(config_.max_range_m)});
   float& range = scan_.ranges_m[static_cast<std::size_t>(beam)];
   range = static_cast<float>(config_.max_range_m);
   if (!hit.hit()) return;
   const double cos_incidence = -static_cast<double>(hit.normal.dot(dir.cast<float>()));
   if (u_return >= lms_return_probability(config_, *hit.material, cos_incidence)) return;
-  double r = static_cast<double>(hit.range_m) + config_.range_bias_m + config_.range_sigma_m * gauss;
+  double r = static_cast<double>(hit.range_m) + config_.range_bias_m + config_.range_sigma_m * RandomStream::box_muller(gauss);
   r = std::round(r / config_.range_resolution_m) * config_.range_resolution_m;
   if (r >= config_.max_range_m) return;
   range = static_cast<float>(std::max(r, config_.min_range_m));

@@ -2,6 +2,7 @@
 #include <Eigen/Geometry>
 #include <deque>
 #include <string>
+#include <vector>
 
 #include "drivers/laser_scan.h"
 #include "sim/nodding_servo.h"
@@ -67,6 +68,7 @@ class LmsScanner {
   Eigen::Isometry3d last_base_ = Eigen::Isometry3d::Identity();
   drivers::LaserScan scan_;  // being filled
   int next_beam_ = 0;
+  std::vector<Eigen::Vector3d> beam_directions_;  // per beam, in the laser's frame (cos yaw, sin yaw, 0)
   std::deque<drivers::LaserScan> done_;
 };
 
