@@ -1,7 +1,5 @@
 #include "stack/compute_model.h"
 
-#include <cmath>
-
 namespace stack {
 
 ComputeModelConfig load_compute_model_config(const config::YamlNode& n) {

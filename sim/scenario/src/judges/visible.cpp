@@ -94,13 +94,16 @@ class VisibleJudge : public Judge {
   void end_window(Verdict& verdict) {
     if (check_.when == When::kDuring && samples_ > 0) {
       const std::string bound = check_.visible ? "at least " : "at most ";
-      verdict.pass("camera '" + check_.camera + "' saw " + bound + std::to_string(extreme_) + " pixels of '" + check_.body + "' during " + window_text());
+      verdict.pass(seen_text(extreme_, bound) + " during " + window_text());
     } else {
       verdict.fail(missed_text());
     }
   }
 
-  std::string seen_text(int pixels) const { return "camera '" + check_.camera + "' saw " + std::to_string(pixels) + " pixels of '" + check_.body + "'"; }
+  // "camera 'C' saw [qualifier]N pixels of 'B'": every verdict's wording.
+  std::string seen_text(int pixels, const std::string& qualifier = "") const {
+    return "camera '" + check_.camera + "' saw " + qualifier + std::to_string(pixels) + " pixels of '" + check_.body + "'";
+  }
   std::string asked_text() const { return check_.visible ? " (at least " + std::to_string(check_.min_pixels) + " asked)" : " (none asked)"; }
   std::string window_text() const {
     return text::seconds(check_.from_ns) + ".." + text::seconds(check_.until_ns) + " (" + std::to_string(samples_) + (samples_ == 1 ? " sample)" : " samples)");
@@ -108,8 +111,7 @@ class VisibleJudge : public Judge {
   std::string missed_text() const {
     if (samples_ == 0) return "no sample fell within " + window_text();
     const std::string best = check_.visible ? "most" : "fewest";
-    return "camera '" + check_.camera + "' saw at " + best + " " + std::to_string(extreme_) + " pixels of '" + check_.body + "' (at " +
-           text::seconds(extreme_ns_) + ") within " + window_text() + asked_text();
+    return seen_text(extreme_, "at " + best + " ") + " (at " + text::seconds(extreme_ns_) + ") within " + window_text() + asked_text();
   }
 
   const Visible& check_;
