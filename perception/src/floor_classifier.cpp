@@ -18,17 +18,25 @@ double slope(const ScanPoint& a, const ScanPoint& b, const FloorConfig& c) {
   return std::atan2(vertical, horizontal);
 }
 
-// The nearest neighbour along the scan in direction `step` that is at least
-// the minimum baseline away.
-double slope_along_scan(const std::vector<ScanPoint>& scan, std::size_t i, int step, const FloorConfig& c) {
+// The first point along the scan from i in direction `step` that lies
+// min_m..max_m from it, or null when a point without a return or one beyond
+// max_m comes first.
+const ScanPoint* next_along_scan(const std::vector<ScanPoint>& scan, std::size_t i, int step, double min_m, double max_m) {
   for (long j = static_cast<long>(i) + step; j >= 0 && j < static_cast<long>(scan.size()); j += step) {
     const ScanPoint& q = scan[static_cast<std::size_t>(j)];
-    if (q.max_range) return -1.0;
+    if (q.max_range) return nullptr;
     const double d = (q.p - scan[i].p).norm();
-    if (d > c.max_baseline_m) return -1.0;
-    if (d >= c.min_baseline_m) return slope(scan[i], q, c);
+    if (d > max_m) return nullptr;
+    if (d >= min_m) return &q;
   }
-  return -1.0;
+  return nullptr;
+}
+
+// The slope to the nearest neighbour along the scan in direction `step` that
+// is at least the minimum baseline away.
+double slope_along_scan(const std::vector<ScanPoint>& scan, std::size_t i, int step, const FloorConfig& c) {
+  const ScanPoint* q = next_along_scan(scan, i, step, c.min_baseline_m, c.max_baseline_m);
+  return q ? slope(scan[i], *q, c) : -1.0;
 }
 
 // The standard deviation of a floor point's height from range noise alone.
@@ -42,18 +50,11 @@ double height_sigma(const ScanPoint& q, const FloorConfig& c, double laser_heigh
 // allows: i is the top of a low object.
 bool above_a_neighbour(const std::vector<ScanPoint>& scan, std::size_t i, int step, const FloorConfig& c, double laser_height_m) {
   const ScanPoint& p = scan[i];
-  for (long j = static_cast<long>(i) + step; j >= 0 && j < static_cast<long>(scan.size()); j += step) {
-    const ScanPoint& q = scan[static_cast<std::size_t>(j)];
-    if (q.max_range) return false;
-    const double d = (q.p - p.p).norm();
-    if (d > c.low_baseline_m) return false;
-    if (d < c.min_baseline_m) continue;
-    if (std::fabs(q.p.z()) > c.height_tolerance_m) return false;  // not floor: the slope rule's business
-    const double sp = height_sigma(p, c, laser_height_m), sq = height_sigma(q, c, laser_height_m);
-    const double threshold = std::max(c.min_low_step_m, c.low_step_sigmas * std::sqrt(sp * sp + sq * sq));
-    return p.p.z() - q.p.z() > threshold;
-  }
-  return false;
+  const ScanPoint* q = next_along_scan(scan, i, step, c.min_baseline_m, c.low_baseline_m);
+  if (q == nullptr || std::fabs(q->p.z()) > c.height_tolerance_m) return false;  // not floor: the slope rule's business
+  const double sp = height_sigma(p, c, laser_height_m), sq = height_sigma(*q, c, laser_height_m);
+  const double threshold = std::max(c.min_low_step_m, c.low_step_sigmas * std::sqrt(sp * sp + sq * sq));
+  return p.p.z() - q->p.z() > threshold;
 }
 
 }  // namespace
@@ -87,7 +88,8 @@ void classify_floor(const std::vector<ScanPoint>& scan, const std::vector<ScanPo
     steepest = std::max(steepest, slope_along_scan(scan, i, +1, c));
     if (i < previous.size()) steepest = std::max(steepest, slope(p, previous[i], c));
     const bool flat = steepest <= c.max_slope_rad;
-    const bool low_top = c.low_objects && p.p.z() >= -c.height_tolerance_m &&
+    // Only a flat point's class hangs on it (a steep one is no floor either way).
+    const bool low_top = flat && c.low_objects && p.p.z() >= -c.height_tolerance_m &&
                          (above_a_neighbour(scan, i, -1, c, laser_height_m) || above_a_neighbour(scan, i, +1, c, laser_height_m));
     if (flat && !low_top) out[i] = PointClass::kFloor;
     else if (p.p.z() < -c.height_tolerance_m) out[i] = PointClass::kBelowFloor;  // a drop's edge, not an obstacle here
