@@ -13,6 +13,8 @@ using world_detail::Body;
 
 namespace {
 
+constexpr int kCollisionPoolSize = 256;
+
 // Only x, y, z: a btVector3's fourth float is padding with no defined value.
 void add_vector(const btVector3& v, StateHasher* h) {
   h->add(v.x());
@@ -51,7 +53,14 @@ World::World(const WorldModel& world, const RobotModel* robot, const RobotPlacem
   if (options.step_ns <= 0) throw std::invalid_argument("World: step_ns must be positive");
   Impl& s = *impl_;
   s.start = start;
-  s.config = std::make_unique<btDefaultCollisionConfiguration>();
+  // Bullet's default pools hold 4096 manifolds and 4096 algorithms, 3.6 MB
+  // written through when the world is made: in a sweep's forked run that was
+  // a fifth of its page faults, each dear in a VM. A pool that runs out falls
+  // back to the heap (btCollisionDispatcher), so the size bounds no scene.
+  btDefaultCollisionConstructionInfo pools;
+  pools.m_defaultMaxPersistentManifoldPoolSize = kCollisionPoolSize;
+  pools.m_defaultMaxCollisionAlgorithmPoolSize = kCollisionPoolSize;
+  s.config = std::make_unique<btDefaultCollisionConfiguration>(pools);
   s.dispatcher = std::make_unique<btCollisionDispatcher>(s.config.get());
   s.broadphase = std::make_unique<btDbvtBroadphase>();
   s.solver = std::make_unique<btSequentialImpulseConstraintSolver>();
