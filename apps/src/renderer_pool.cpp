@@ -14,13 +14,17 @@ render::Renderer& RendererPool::get(int width, int height) {
   return *r;
 }
 
-void warm_up_for_forks(RendererPool* pool, const sim::Scenario& scenario) {
+void set_single_threaded_rendering() {
   // llvmpipe's rasterizer threads would not exist in a forked child, which
   // would wait for them forever; on the calling thread it draws the same
   // pixels (each tile is rasterized alike whichever thread takes it).
   setenv("LP_NUM_THREADS", "0", 1);
   // Likewise Mesa's shader disk cache, which writes from a thread of its own.
   setenv("MESA_SHADER_CACHE_DISABLE", "true", 1);
+}
+
+void warm_up_for_forks(RendererPool* pool, const sim::Scenario& scenario) {
+  set_single_threaded_rendering();
   render::Renderer& r = pool->get(kSnapshotWidthPx, kSnapshotHeightPx);
   const sim::World world(*scenario.world, scenario.robot.get(), sim::RobotPlacement{scenario.start, scenario.start_floor_z_m},
                          sim::WorldOptions{scenario.step_ns});

@@ -3,6 +3,7 @@
 // Resumable: a run is done when its run.json exists (written last, through
 // a rename), so a sweep killed at any moment and started again with the
 // same command runs only what is missing.
+#include <sys/mman.h>
 #include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -16,6 +17,7 @@
 #include <fcntl.h>
 #include <fstream>
 #include <iostream>
+#include <functional>
 #include <map>
 #include <thread>
 
@@ -135,7 +137,26 @@ std::shared_ptr<RendererPool> warm_renderers(const SweepPlan& plan, const SweepO
 // next; the sweep's process runs no threads, so the fork copies no lock
 // held. As `nodsim run` would: its stdout and stderr in run.log, its exit
 // code the same (exit_code_of, as main() has it).
+//
+// Nearly all of a forked run's page faults (2,570 of 3,050 in the cans
+// crossing the path) were its first writes to the heap it inherited, each
+// a copy-on-write fault at ~12 us in this VM: a tenth of the run. Breaking
+// the sharing of the whole heap in one call costs ~4 us a page (the pages it
+// would not have written included), so the run starts with it.
+void populate_heap() {
+  std::ifstream maps("/proc/self/maps");
+  std::string line;
+  while (std::getline(maps, line)) {
+    if (line.size() < 6 || line.compare(line.size() - 6, 6, "[heap]") != 0) continue;
+    const std::uintptr_t start = std::stoull(line.substr(0, line.find('-')), nullptr, 16);
+    const std::uintptr_t end = std::stoull(line.substr(line.find('-') + 1), nullptr, 16);
+    // Older kernels (before 5.14) refuse the advice: the run faults as before.
+    (void)madvise(reinterpret_cast<void*>(start), end - start, MADV_POPULATE_WRITE);
+  }
+}
+
 [[noreturn]] void run_in_child(const RunOptions& run) {
+  populate_heap();
   const int code = exit_code_of([&run] { return run_command(run); });
   std::cout.flush();
   std::cerr.flush();
@@ -186,7 +207,7 @@ struct Pool {
   std::vector<nlohmann::json>& records;  // by run index; null: not done
   Progress& progress;
   std::shared_ptr<sim::MeshCache> meshes;  // filled before the first fork: every run inherits it
-  std::shared_ptr<RendererPool> renderers;  // made and warmed up before the first fork, likewise
+  std::shared_ptr<RendererPool> renderers;  // made and warmed up by run_all; null for the runs started before
 
   fs::path dir(std::size_t i) const { return out / "runs" / runs[i].id; }
   bool worker = false;  // an array task's: the sweep that submitted it keeps the results
@@ -198,16 +219,29 @@ struct Pool {
     fs::create_directories(dir(i));
     return spawn(run_options(plan, runs[i], dir(i), options, meshes, renderers), dir(i) / "run.log");
   }
-  void run_all(std::vector<std::size_t> todo) {
+  // `warm` makes the renderers the runs fork with. It takes a core for about
+  // a quarter of a second (OSMesa's context, llvmpipe compiling the shaders),
+  // which in a 40-run sweep at -j 2 was a tenth of the whole: so with more
+  // than one job the first jobs - 1 runs start before it, on the cores it
+  // leaves, with renderers of their own made on first use as `nodsim run`
+  // makes them (the same pixels; rendered on the run's one thread, like the
+  // warmed ones). At most `jobs` things run at once either way.
+  void run_all(std::vector<std::size_t> todo, const std::function<std::shared_ptr<RendererPool>()>& warm) {
     const std::size_t jobs = static_cast<std::size_t>(options.jobs > 0 ? options.jobs : std::max(1u, std::thread::hardware_concurrency()));
     std::map<pid_t, Child> children;
     std::size_t next = 0;
-    const auto fill = [&] {
-      while (next < todo.size() && children.size() < jobs) {
+    const auto fill_to = [&](std::size_t limit) {
+      while (next < todo.size() && children.size() < limit) {
         const std::size_t i = todo[next++];
         children[start(i)] = {i, 1, Clock::now()};
       }
     };
+    const auto fill = [&] { fill_to(jobs); };
+    if (!todo.empty()) {
+      set_single_threaded_rendering();
+      fill_to(jobs - 1);
+      renderers = warm();
+    }
     while (next < todo.size() || !children.empty()) {
       fill();
       int status = 0;
@@ -328,9 +362,9 @@ int sweep_command(const SweepOptions& options, const std::string& nodsim_executa
     if (slurm.chunk == 0) slurm.chunk = plan.slurm.chunk;
     run_on_slurm(plan, runs, slurm, out, nodsim_executable, todo, records, progress);
   } else {
-    Pool pool{plan, runs, options, out, records, progress, meshes, warm_renderers(plan, options, meshes, todo.empty()), worker};
+    Pool pool{plan, runs, options, out, records, progress, meshes, nullptr, worker};
     pool.write_results();
-    pool.run_all(todo);
+    pool.run_all(todo, [&] { return warm_renderers(plan, options, meshes, todo.empty()); });
   }
   if (worker) return count_outcome(records, "error") > 0 ? kInternalError : kPassed;
   print_success_rates(plan, runs, records);

@@ -24,10 +24,14 @@ class RendererPool {
   std::map<std::pair<int, int>, std::unique_ptr<render::Renderer>> renderers_;
 };
 
-// Prepares `pool` for the runs a process will fork: llvmpipe told to draw on
-// the calling thread and Mesa's shader disk cache off (threads do not
-// survive a fork, and a lock one held would never be released), then the default-size
-// renderer made and one frame of `scenario`'s world drawn with every kind of
+// llvmpipe told to draw on the calling thread and Mesa's shader disk cache
+// off, for this process and the runs it forks (threads do not survive a
+// fork, and a lock one held would never be released). Call before any OSMesa
+// use in the process.
+void set_single_threaded_rendering();
+
+// Prepares `pool` for the runs a process will fork: set_single_threaded_rendering(),
+// then the default-size renderer made and one frame of `scenario`'s world drawn with every kind of
 // overlay and the object-ID pass, which compiles the shaders runs use.
 // Call before any other OSMesa use in the process.
 void warm_up_for_forks(RendererPool* pool, const sim::Scenario& scenario);
