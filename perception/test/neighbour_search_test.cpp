@@ -86,3 +86,59 @@ TEST(OrganizedSor, KeepsWhatTheOneAtATimeStatisticsKeep) {
 
 }  // namespace
 }  // namespace perception::detail
+
+namespace perception::detail {
+namespace {
+
+// Points on a 1 cm lattice (many at exactly the same distance from a query
+// on it: ties) and scattered ones, some duplicated.
+PointCloud lattice_and_scatter(unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<float> u(-0.3f, 0.3f);
+  PointCloud c;
+  for (int i = 0; i < 12; ++i) {
+    for (int j = 0; j < 12; ++j) {
+      Point p;
+      p.x = 0.01f * static_cast<float>(i), p.y = 0.01f * static_cast<float>(j), p.z = 0.0f;
+      c.push_back(p);
+    }
+  }
+  for (int i = 0; i < 3000; ++i) {
+    Point p;
+    p.x = u(rng), p.y = u(rng), p.z = 0.2f * u(rng);
+    c.push_back(p);
+    if (i % 7 == 0) c.push_back(p);  // a duplicate: the lower index wins
+  }
+  return c;
+}
+
+TEST(RadiusGrid, NearestAndAnyWithinAreTheBruteForceAnswersBitForBit) {
+  const PointCloud cloud = lattice_and_scatter(5);
+  const float radius = 0.1f;
+  const RadiusGrid grid(cloud, radius);
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<float> u(-0.4f, 0.4f);
+  for (int q = 0; q < 4000; ++q) {
+    // Every fourth query on a lattice point or on a cloud point.
+    Point query;
+    if (q % 4 == 0) query = cloud[static_cast<std::size_t>(q) % cloud.size()];
+    else query.x = u(rng), query.y = u(rng), query.z = 0.25f * u(rng);
+    std::int64_t want = -1;
+    float want_d2 = std::numeric_limits<float>::infinity();
+    bool want_any = false;
+    for (std::size_t i = 0; i < cloud.size(); ++i) {
+      const float dx = cloud[i].x - query.x, dy = cloud[i].y - query.y, dz = cloud[i].z - query.z;
+      const float d2 = dx * dx + dy * dy + dz * dz;
+      if (d2 > radius * radius) continue;
+      want_any = want_any || d2 <= (0.5f * radius) * (0.5f * radius);
+      if (d2 < want_d2) want = static_cast<std::int64_t>(i), want_d2 = d2;  // the first of equals: the lower index
+    }
+    float d2 = 0.0f;
+    ASSERT_EQ(grid.nearest(query.x, query.y, query.z, &d2), want) << "query " << q;
+    ASSERT_EQ(std::memcmp(&d2, &want_d2, sizeof d2), 0) << "query " << q;
+    ASSERT_EQ(grid.any_within(query.x, query.y, query.z, 0.5f * radius), want_any) << "query " << q;
+  }
+}
+
+}  // namespace
+}  // namespace perception::detail
