@@ -221,7 +221,7 @@ struct Pool {
   }
   // `warm` makes the renderers the runs fork with. It takes a core for about
   // a quarter of a second (OSMesa's context, llvmpipe compiling the shaders),
-  // which in a 40-run sweep at -j 2 was a tenth of the whole: so with more
+  // which in a 40-run sweep at -j 2 was 7 % of the whole: so with more
   // than one job the first jobs - 1 runs start before it, on the cores it
   // leaves, with renderers of their own made on first use as `nodsim run`
   // makes them (the same pixels; rendered on the run's one thread, like the
