@@ -114,11 +114,11 @@ void warm_meshes(const SweepPlan& plan, const SweepOptions& options, const std::
 }
 
 // The renderers the runs will fork with, made and warmed up on the first
-// scenario's world; none when nothing is to run or the scenario does not
-// load (its runs will say why).
+// scenario's world (run_all asks only when a run is to do); none when the
+// scenario does not load (its runs will say why).
 std::shared_ptr<RendererPool> warm_renderers(const SweepPlan& plan, const SweepOptions& options,
-                                             const std::shared_ptr<sim::MeshCache>& meshes, bool nothing_to_run) {
-  if (nothing_to_run || plan.scenarios.empty()) return nullptr;
+                                             const std::shared_ptr<sim::MeshCache>& meshes) {
+  if (plan.scenarios.empty()) return nullptr;
   const sim::PackageResolver resolver = make_resolver(options.package_path, plan.scenarios.front(), meshes);
   try {
     const sim::Scenario scenario = sim::load_scenario(plan.scenarios.front(), resolver, {});
@@ -364,7 +364,7 @@ int sweep_command(const SweepOptions& options, const std::string& nodsim_executa
   } else {
     Pool pool{plan, runs, options, out, records, progress, meshes, nullptr, worker};
     pool.write_results();
-    pool.run_all(todo, [&] { return warm_renderers(plan, options, meshes, todo.empty()); });
+    pool.run_all(todo, [&] { return warm_renderers(plan, options, meshes); });
   }
   if (worker) return count_outcome(records, "error") > 0 ? kInternalError : kPassed;
   print_success_rates(plan, runs, records);

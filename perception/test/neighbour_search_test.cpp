@@ -84,12 +84,6 @@ TEST(OrganizedSor, KeepsWhatTheOneAtATimeStatisticsKeep) {
   EXPECT_LT(kept.size(), all.size());  // the speckles went
 }
 
-}  // namespace
-}  // namespace perception::detail
-
-namespace perception::detail {
-namespace {
-
 // Points on a 1 cm lattice (many at exactly the same distance from a query
 // on it: ties) and scattered ones, some duplicated.
 PointCloud lattice_and_scatter(unsigned seed) {

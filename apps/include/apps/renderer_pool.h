@@ -30,9 +30,10 @@ class RendererPool {
 // use in the process.
 void set_single_threaded_rendering();
 
-// Prepares `pool` for the runs a process will fork: set_single_threaded_rendering(),
-// then the default-size renderer made and one frame of `scenario`'s world drawn with every kind of
-// overlay and the object-ID pass, which compiles the shaders runs use.
+// Prepares `pool` for the runs a process will fork:
+// set_single_threaded_rendering(), then the default-size renderer made and
+// one frame of `scenario`'s world drawn with every kind of overlay and the
+// object-ID pass, which compiles the shaders runs use.
 // Call before any other OSMesa use in the process.
 void warm_up_for_forks(RendererPool* pool, const sim::Scenario& scenario);
 
