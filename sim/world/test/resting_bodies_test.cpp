@@ -126,5 +126,29 @@ TEST(RestingBodies, TheRobotWakesAndPushesADormantCan) {
   EXPECT_GT(world.body_state("can").pose.translation().x(), 2.3);
 }
 
+// Bullet's collision pools hold 256 manifolds (world.cpp); a pile with
+// more contacts than that takes the rest from the heap. 400 boxes side by
+// side, dropped 5 mm onto the floor, make ~1,100 touching pairs: they all
+// land and stay in their places.
+TEST(RestingBodies, MoreContactsThanTheCollisionPoolsHoldAreStillContacts) {
+  std::vector<BodyModel> boxes;
+  for (int i = 0; i < 20; ++i) {
+    for (int j = 0; j < 20; ++j) {
+      boxes.push_back(resting_box("box_" + std::to_string(i) + "_" + std::to_string(j), {0.1 * i, 0.1 * j, 0.055}, {0.1, 0.1, 0.1}, 0.5));
+    }
+  }
+  const WorldModel model = floor_with(std::move(boxes));
+  World world(model, nullptr, {});
+  advance(&world, 0.3);
+  for (int i = 0; i < 20; i += 3) {
+    for (int j = 0; j < 20; j += 3) {
+      const Eigen::Vector3d p = world.body_state("box_" + std::to_string(i) + "_" + std::to_string(j)).pose.translation();
+      EXPECT_NEAR(p.z(), 0.05, 0.003) << i << ", " << j;
+      EXPECT_NEAR(p.x(), 0.1 * i, 0.01) << i << ", " << j;
+      EXPECT_NEAR(p.y(), 0.1 * j, 0.01) << i << ", " << j;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace sim
