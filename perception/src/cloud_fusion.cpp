@@ -14,6 +14,8 @@
 #include <pcl/filters/statistical_outlier_removal.h>
 #include <pcl/filters/voxel_grid.h>
 #include <pcl/registration/icp.h>
+
+#include <optional>
 #include <pcl/registration/transformation_estimation_2D.h>
 
 #include <algorithm>
@@ -54,7 +56,7 @@ Eigen::Isometry3d pioneer_stereo_left_optical_in_base() {
 FusionConfig load_fusion_config(const config::YamlNode& n) {
   n.allow_only({"k", "voxel_leaf", "voxel_laser_priority", "speckle_size", "speckle_range", "sor_enabled", "sor_mean_k", "sor_stddev", "near_cut", "far_cut",
                 "laser_priority_radius", "icp_max_iterations", "icp_max_correspondence", "icp_planar", "icp_min_height",
-                "icp_min_points", "icp_max_points", "correspondence_distance",
+                "icp_min_points", "icp_max_points", "icp_every_past", "correspondence_distance",
                 "min_correspondence_fraction"});
   FusionConfig c;
   if (const auto v = n.optional("k")) c.k = static_cast<int>(v->integer(1, 100));
@@ -72,6 +74,7 @@ FusionConfig load_fusion_config(const config::YamlNode& n) {
   if (const auto v = n.optional("icp_max_iterations")) c.icp_max_iterations = static_cast<int>(v->integer(0, 1000));
   c.icp_max_correspondence_m = n.number_or("icp_max_correspondence", c.icp_max_correspondence_m, 0.001, 10.0, "m");
   c.icp_planar = n.boolean_or("icp_planar", c.icp_planar);
+  c.icp_every_past = n.boolean_or("icp_every_past", c.icp_every_past);
   c.icp_min_height_m = n.number_or("icp_min_height", c.icp_min_height_m, -10.0, 10.0, "m");
   if (const auto v = n.optional("icp_min_points")) c.icp_min_points = static_cast<int>(v->integer(3, 1000000));
   if (const auto v = n.optional("icp_max_points")) c.icp_max_points = static_cast<int>(v->integer(3, 10000000));
@@ -351,6 +354,13 @@ Registration CloudFusion::register_past(const Cloud& past_voxels, const Eigen::I
     r.icp_run = true;  // what PCL's ICP would report: run, not converged, the guess stands
   }
 
+  r.correspondence_fraction = correspondence_fraction(past_voxels, r.past_in_current, target);
+  r.accepted = r.correspondence_fraction >= config_.min_correspondence_fraction;
+  return r;
+}
+
+double CloudFusion::correspondence_fraction(const Cloud& past_voxels, const Eigen::Isometry3d& past_in_current,
+                                            const RegistrationTarget& target) const {
   // "points are associated using the PCL implementation of kd-tree ... If the
   // number of points that have a corresponding element in the other point
   // cloud exceeds a certain threshold then the two point clouds will be
@@ -358,16 +368,15 @@ Registration CloudFusion::register_past(const Cloud& past_voxels, const Eigen::I
   // count here, the floor's too. "Has a correspondence" is "has a current
   // voxel within correspondence_distance", which detail::RadiusGrid answers
   // exactly as a kd-tree would, without FLANN's per-query cost.
-  const Eigen::Isometry3f move = r.past_in_current.cast<float>();
+  if (past_voxels.empty() || target.impl_->voxels->empty()) return 0.0;
+  const Eigen::Isometry3f move = past_in_current.cast<float>();
   const auto d = static_cast<float>(config_.correspondence_distance_m);
   std::size_t matched = 0;
   for (const auto& p : past_voxels) {
     const Eigen::Vector3f q = move * p.getVector3fMap();
-    matched += t.voxel_grid->any_within(q.x(), q.y(), q.z(), d);
+    matched += target.impl_->voxel_grid->any_within(q.x(), q.y(), q.z(), d);
   }
-  r.correspondence_fraction = static_cast<double>(matched) / static_cast<double>(past_voxels.size());
-  r.accepted = r.correspondence_fraction >= config_.min_correspondence_fraction;
-  return r;
+  return static_cast<double>(matched) / static_cast<double>(past_voxels.size());
 }
 
 const Cloud& CloudFusion::cycle(const drivers::StereoFrame& frame, const std::vector<TimedScan>& scans,
@@ -387,19 +396,47 @@ const Cloud& CloudFusion::cycle(const drivers::StereoFrame& frame, const std::ve
   if (!fifo_.empty()) {
     const RegistrationTarget target = prepare_target(voxels);
     stats_.structure_voxels = target.structure().size();
+    // The paper's line 16: T_t^{t-1} by ICP between the newest past cloud
+    // and the current one, "and to apply such transformation to all the
+    // clouds stored in V": the correction ICP makes to the newest one's
+    // odometry pose moves every past cloud (an identity when it fails the
+    // correspondence check). With icp_every_past each past cloud is
+    // registered from its own odometry guess instead.
+    Eigen::Isometry3d correction = Eigen::Isometry3d::Identity();  // in odom, applied on the left
+    std::optional<Registration> newest;
+    if (!config_.icp_every_past) {
+      Past& last = fifo_.back();
+      newest = register_past(*last.voxels, current_in_odom.inverse() * last.pose_in_odom, target);
+      if (newest->accepted) correction = current_in_odom * newest->past_in_current * last.pose_in_odom.inverse();
+    }
     Cloud moved;
     for (Past& past : fifo_) {
       const Eigen::Isometry3d guess = current_in_odom.inverse() * past.pose_in_odom;
-      const Registration r = register_past(*past.voxels, guess, target);
+      Registration r;
+      if (config_.icp_every_past) {
+        r = register_past(*past.voxels, guess, target);
+      } else if (&past == &fifo_.back()) {
+        r = *newest;
+      } else {
+        r.past_in_current = current_in_odom.inverse() * correction * past.pose_in_odom;
+        r.correspondence_fraction = correspondence_fraction(*past.voxels, r.past_in_current, target);
+        r.accepted = r.correspondence_fraction >= config_.min_correspondence_fraction;
+      }
       stats_.correspondence_fractions.push_back(r.correspondence_fraction);
       stats_.icp_corrections_m.push_back((guess.inverse() * r.past_in_current).translation().norm());
+      // Keep the correction: next cycle's guess starts from it. A past cloud
+      // the check keeps out stays in V (a later cycle may match it again);
+      // with one registration it moves with the others all the same.
+      if (!config_.icp_every_past) {
+        past.pose_in_odom = correction * past.pose_in_odom;
+      } else if (r.accepted) {
+        past.pose_in_odom = current_in_odom * r.past_in_current;
+      }
       if (!r.accepted) {
-        ++stats_.past_rejected;  // stays in V: a later cycle may match it again
+        ++stats_.past_rejected;
         continue;
       }
       ++stats_.past_accepted;
-      // Keep ICP's correction: next cycle's guess starts from it.
-      past.pose_in_odom = current_in_odom * r.past_in_current;
       pcl::transformPointCloud(*past.points, moved, r.past_in_current.matrix().cast<float>());
       output_ += moved;
     }

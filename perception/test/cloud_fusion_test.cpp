@@ -335,9 +335,10 @@ TEST(CloudFusion, APastCloudOfAnotherSceneFailsTheCorrespondenceCheck) {
   EXPECT_FALSE(r.accepted);
 }
 
-TEST(CloudFusion, CycleAccumulatesTheLastKAlignedCloudsAndSkipsUnrelatedOnes) {
+void accumulates_the_last_k_aligned_clouds(bool icp_every_past) {
   FusionConfig config = no_sor();
   config.k = 3;
+  config.icp_every_past = icp_every_past;
   CloudFusion fusion(config, CameraMount{}, LaserMount{});
   const std::vector<Eigen::Vector3d> world = scene(4);
   // Three frames of the same scene while the robot drives 0.1 m per frame
@@ -371,6 +372,10 @@ TEST(CloudFusion, CycleAccumulatesTheLastKAlignedCloudsAndSkipsUnrelatedOnes) {
     }
   }
   EXPECT_LT(hi - lo, 0.006 + 0.006);  // the wall's own +-3 mm, twice
+  // Every past cloud was moved off its odometry guess (by ~4-6 mm here):
+  // by its own ICP, or by the newest one's correction.
+  ASSERT_EQ(fusion.stats().icp_corrections_m.size(), 2u);
+  for (double c : fusion.stats().icp_corrections_m) EXPECT_GT(c, 0.002);
   // Then a frame of something else entirely: the past clouds stay out.
   Noise noise(5);
   std::vector<Eigen::Vector3d> other;
@@ -383,6 +388,11 @@ TEST(CloudFusion, CycleAccumulatesTheLastKAlignedCloudsAndSkipsUnrelatedOnes) {
   EXPECT_EQ(fusion.stats().past_rejected, 2u);
   EXPECT_EQ(out.size(), fusion.stats().fused);
 }
+
+TEST(CloudFusion, CycleAccumulatesTheLastKAlignedCloudsAndSkipsUnrelatedOnes) { accumulates_the_last_k_aligned_clouds(true); }
+
+// The paper's line 16: one ICP for T_t^{t-1}, its correction moving all of V.
+TEST(CloudFusion, OneRegistrationACycleMovesTheOlderCloudsWithTheNewest) { accumulates_the_last_k_aligned_clouds(false); }
 
 TEST(CloudFusion, TheSameInputsGiveTheSameCloud) {
   const std::vector<Eigen::Vector3d> world = scene(6);

@@ -8,9 +8,10 @@
 // priority to the laser), then adds those of the last k - 1 fused clouds
 // that ICP aligns to it and that pass the correspondence check.
 // Where this departs from the paper, and why (details at the fields):
-// - ICP runs per past cloud from its odometry guess (the paper estimates
-//   T_t^{t-1} once and moves all of V with it), in x, y and yaw on the
-//   voxels above the floor (icp_planar).
+// - ICP registers each past cloud from its odometry guess (the paper
+//   estimates T_t^{t-1} once and moves all of V with it: icp_every_past
+//   false, which the viewpoint family passes less often), in x, y and yaw
+//   on the voxels above the floor (icp_planar).
 // - The filters run in the optical frame and the near cut before SOR's
 //   statistics (the rigid move commutes with them; SOR still sees every
 //   valid point as a neighbour).
@@ -97,6 +98,16 @@ struct FusionConfig {
   double icp_min_height_m = 0.05;         // voxels at or below this height in base_link are floor, not used by ICP (m)
   int icp_min_points = 10;                // fewer voxels above the floor in either cloud: the odometry guess stands (points)
   int icp_max_points = 1000;              // ICP's source: at most this many voxels above the floor, evenly picked (points)
+  // true: every past cloud is registered from its own odometry guess, k - 1
+  // ICPs a cycle. false: line 16 as the paper has it, ICP estimates T_t^{t-1}
+  // between the newest past cloud and the current one, and its correction of
+  // that cloud's odometry pose moves all of V ("apply such transformation to
+  // all the clouds stored in V"). The paper's way is 11 % faster
+  // (box_against_wall: 4.9 -> 4.3 s) but each cycle's registration error
+  // carries into every older cloud: over the viewpoint family x 10 seeds it
+  // passed 140 of 160 against 148 (table_overhang 9 -> 4/10, two_boxes
+  // 9 -> 6/10; docs/architecture.md).
+  bool icp_every_past = true;
   double correspondence_distance_m = 0.05;   // a past point "has a correspondence" within this (m)
   double min_correspondence_fraction = 0.5;  // a past cloud joins when at least this fraction of it does (1)
 };
@@ -197,6 +208,10 @@ class CloudFusion {
   // then the correspondence check (section 3.2's "kd-tree" association).
   Registration register_past(const Cloud& past_voxels, const Eigen::Isometry3d& guess,
                              const RegistrationTarget& target) const;
+  // The correspondence check alone: the share of the past voxels, moved by
+  // past_in_current, with a current voxel within correspondence_distance_m.
+  double correspondence_fraction(const Cloud& past_voxels, const Eigen::Isometry3d& past_in_current,
+                                 const RegistrationTarget& target) const;
 
  private:
   struct Past {
