@@ -14,11 +14,10 @@
 #include <pcl/filters/statistical_outlier_removal.h>
 #include <pcl/filters/voxel_grid.h>
 #include <pcl/registration/icp.h>
-
-#include <optional>
 #include <pcl/registration/transformation_estimation_2D.h>
 
 #include <algorithm>
+#include <optional>
 #include <cmath>
 #include <limits>
 #include <cstdint>
@@ -396,12 +395,12 @@ const Cloud& CloudFusion::cycle(const drivers::StereoFrame& frame, const std::ve
   if (!fifo_.empty()) {
     const RegistrationTarget target = prepare_target(voxels);
     stats_.structure_voxels = target.structure().size();
-    // The paper's line 16: T_t^{t-1} by ICP between the newest past cloud
-    // and the current one, "and to apply such transformation to all the
-    // clouds stored in V": the correction ICP makes to the newest one's
-    // odometry pose moves every past cloud (an identity when it fails the
-    // correspondence check). With icp_every_past each past cloud is
-    // registered from its own odometry guess instead.
+    // Line 16. With icp_every_past (the default) each past cloud is
+    // registered from its own odometry guess. Without it, as the paper has
+    // it: T_t^{t-1} by ICP between the newest past cloud and the current one,
+    // "and to apply such transformation to all the clouds stored in V": the
+    // correction ICP makes to the newest one's odometry pose moves every
+    // past cloud (an identity when it fails the correspondence check).
     Eigen::Isometry3d correction = Eigen::Isometry3d::Identity();  // in odom, applied on the left
     std::optional<Registration> newest;
     if (!config_.icp_every_past) {
