@@ -326,16 +326,15 @@ class WindowKnn {
  public:
   explicit WindowKnn(const PointCloud& organized)
       : width_(static_cast<std::int64_t>(organized.width)), height_(static_cast<std::int64_t>(organized.height)) {
-    // Packed x, y, z (12 bytes, not PCL's 32 per point): the windows overlap,
-    // so the image stays in cache.
-    xyz_.resize(organized.size());
-    for (std::size_t i = 0; i < organized.size(); ++i) xyz_[i] = {organized[i].x, organized[i].y, organized[i].z};
-    // The same, as planes, and which pixels have depth: mean_distance4's.
+    // x, y and z as planes (12 bytes a pixel, not PCL's 32): the windows
+    // overlap, so the image stays in cache, and mean_distance4 loads four
+    // neighbouring pixels' coordinates at once. And which pixels have depth.
     for (int c = 0; c < 3; ++c) plane_[c].resize(organized.size());
     finite_.resize(organized.size());
     for (std::size_t i = 0; i < organized.size(); ++i) {
-      for (int c = 0; c < 3; ++c) plane_[c][i] = xyz_[i][static_cast<std::size_t>(c)];
-      finite_[i] = std::isfinite(xyz_[i][0]) && std::isfinite(xyz_[i][1]) && std::isfinite(xyz_[i][2]);
+      const Point& p = organized[i];
+      plane_[0][i] = p.x, plane_[1][i] = p.y, plane_[2][i] = p.z;
+      finite_[i] = std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
     }
   }
 
@@ -399,16 +398,17 @@ class WindowKnn {
   double mean_distance(std::size_t index, int k) {
     const auto i = static_cast<std::int64_t>(index);
     const std::int64_t u0 = i % width_, v0 = i / width_;
-    const auto q = xyz_[index];
+    const float qx = plane_[0][index], qy = plane_[1][index], qz = plane_[2][index];
     const auto want = static_cast<std::size_t>(k) + 1;  // the query itself comes first, at 0
     std::size_t n = 0;
     for (const std::int64_t half : {2, 3, 5, 8}) {
       n = 0;
       const std::int64_t u_lo = std::max<std::int64_t>(0, u0 - half), u_hi = std::min(width_ - 1, u0 + half);
       for (std::int64_t v = std::max<std::int64_t>(0, v0 - half); v <= std::min(height_ - 1, v0 + half); ++v) {
-        const auto* row = &xyz_[static_cast<std::size_t>(v * width_)];
+        const auto row = static_cast<std::size_t>(v * width_);
+        const float *xs = &plane_[0][row], *ys = &plane_[1][row], *zs = &plane_[2][row];
         for (std::int64_t u = u_lo; u <= u_hi; ++u) {
-          const float dx = row[u][0] - q[0], dy = row[u][1] - q[1], dz = row[u][2] - q[2];
+          const float dx = xs[u] - qx, dy = ys[u] - qy, dz = zs[u] - qz;
           const float d2 = dx * dx + dy * dy + dz * dz;
           d_[n] = d2;
           n += std::isfinite(d2);  // missing depth is NaN
@@ -447,8 +447,7 @@ class WindowKnn {
 
  private:
   std::int64_t width_, height_;
-  std::vector<std::array<float, 3>> xyz_;
-  std::array<std::vector<float>, 3> plane_;  // x, y, z
+  std::array<std::vector<float>, 3> plane_;  // x, y, z per pixel
   std::vector<std::uint8_t> finite_;         // per pixel: has depth
   std::array<float, 17 * 17> d_{};  // the largest window
 };
