@@ -15,8 +15,17 @@ find_package(TBB REQUIRED)                         # libtbb-dev
 # carries its own GL entry points, and mixing in libGL would split dispatch.
 find_package(PkgConfig REQUIRED)                   # pkg-config
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)  # libosmesa6-dev
+# Headers only: render/src/osmesa_library.cpp opens the library on the
+# first picture (dlopen), by the soname its development link points to.
 add_library(nodsim_osmesa INTERFACE)
-target_link_libraries(nodsim_osmesa INTERFACE PkgConfig::OSMESA)
+target_include_directories(nodsim_osmesa INTERFACE ${OSMESA_INCLUDE_DIRS})
+target_link_libraries(nodsim_osmesa INTERFACE ${CMAKE_DL_LIBS})
+file(READ_SYMLINK "${pkgcfg_lib_OSMESA_OSMesa}" NODSIM_OSMESA_SONAME)
+get_filename_component(NODSIM_OSMESA_SONAME "${NODSIM_OSMESA_SONAME}" NAME)
+if(NOT NODSIM_OSMESA_SONAME MATCHES "^libOSMesa\\.so\\.[0-9]+$")
+  message(FATAL_ERROR "OSMesa: ${pkgcfg_lib_OSMESA_OSMesa} should link to libOSMesa.so.N, found '${NODSIM_OSMESA_SONAME}'")
+endif()
+target_compile_definitions(nodsim_osmesa INTERFACE NODSIM_OSMESA_SONAME="${NODSIM_OSMESA_SONAME}")
 # PCL (libpcl-dev): Debian's PCLConfig.cmake drags in VTK, whose exported
 # targets need MPI and Qt even for PCL's non-visual modules and then fail to
 # configure. The modules used here are found directly instead.

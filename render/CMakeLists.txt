@@ -8,6 +8,7 @@ add_library(nodsim_render
   src/mesh_cache.cpp
   src/overlay_draw.cpp
   src/renderer.cpp
+  src/osmesa_library.cpp
   src/png_io.cpp
   src/golden.cpp)
 target_include_directories(nodsim_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -217,6 +217,10 @@ add_test(NAME cli.render_same_png_bytes_1_and_2_threads
          COMMAND ${CMAKE_COMMAND} -DNODSIM=$<TARGET_FILE:nodsim> -DSCENARIO=${PROJECT_SOURCE_DIR}/scenarios/demo.yaml
                  -DAT=2.0 -DCAMERA=world -DOUT=${render_out}/same_bytes -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/same_png_twice.cmake)
 set_tests_properties(cli.render_same_png_bytes_1_and_2_threads PROPERTIES LABELS "cli;determinism;render")
+add_test(NAME cli.opens_osmesa_only_to_draw
+         COMMAND ${CMAKE_COMMAND} -DNODSIM=$<TARGET_FILE:nodsim> -DSCENARIO=${PROJECT_SOURCE_DIR}/scenarios/demo.yaml
+                 -DOUT=${render_out}/lazy_osmesa -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/opens_osmesa_to_draw.cmake)
+set_tests_properties(cli.opens_osmesa_only_to_draw PROPERTIES LABELS "cli;render")
 
 # Issue 13: a stack on a robot without a sensor it reads is bad configuration
 # (exit 2, naming the fields), not an internal error (exit 3).

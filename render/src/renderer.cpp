@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "mesh_cache.h"
+#include "osmesa_library.h"
 #include "overlay_draw.h"
 
 namespace render {
@@ -197,6 +198,7 @@ Renderer::Renderer(int width, int height) : impl_(std::make_unique<Impl>()) {
   impl_->buffer.assign(4 * static_cast<std::size_t>(width) * static_cast<std::size_t>(height), 0);
   const int attributes[] = {OSMESA_FORMAT,  OSMESA_RGBA, OSMESA_DEPTH_BITS, 24, OSMESA_STENCIL_BITS, 0, OSMESA_ACCUM_BITS,
                             0,              OSMESA_PROFILE, OSMESA_COMPAT_PROFILE, 0};
+  load_osmesa();
   impl_->context = OSMesaCreateContextAttribs(attributes, nullptr);
   if (impl_->context == nullptr) {
     throw std::runtime_error("OSMesa: cannot create an RGBA context with a 24-bit depth buffer (is libosmesa6 installed?)");
