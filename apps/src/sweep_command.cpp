@@ -211,8 +211,19 @@ struct Pool {
 
   fs::path dir(std::size_t i) const { return out / "runs" / runs[i].id; }
   bool worker = false;  // an array task's: the sweep that submitted it keeps the results
-  void write_results() const {
-    if (!worker) write_sweep_results(plan, out, records);
+  // The aggregates hold every finished run; rewriting them after each run
+  // cost 4 ms of the sweep's core per run with 40 rows (nlohmann's dump of
+  // all of them), and grows with the sweep: so at most once a second, and
+  // when the last run is in. Nothing is lost by the wait: run.json, written
+  // first, is what a resumed sweep reads.
+  Clock::time_point results_written{};
+  void write_results() {
+    if (worker) return;
+    write_sweep_results(plan, out, records);
+    results_written = Clock::now();
+  }
+  void write_results_now_and_then(bool last) {
+    if (last || Clock::now() - results_written >= std::chrono::seconds(1)) write_results();
   }
   pid_t start(std::size_t i) const {
     fs::remove_all(dir(i));  // what a killed attempt left
@@ -262,7 +273,7 @@ struct Pool {
       fill();  // the next run first: the records below need not keep a core idle
       records[c.run] = run_record(plan, runs[c.run], code, sig, c.attempt, wall, dir(c.run));
       write_file(dir(c.run) / "run.json", records[c.run].dump(2) + "\n");
-      write_results();
+      write_results_now_and_then(next == todo.size() && children.empty());
       progress.finished(records[c.run]["outcome"].get<std::string>());
     }
   }
