@@ -1,6 +1,9 @@
 #include "apps/renderer_pool.h"
 
 #include <cstdlib>
+#include <cstring>
+
+#include <cstdlib>
 
 #include "render/camera.h"
 #include "render/overlays.h"
@@ -18,9 +21,15 @@ void set_single_threaded_rendering() {
   // llvmpipe's rasterizer threads would not exist in a forked child, which
   // would wait for them forever; on the calling thread it draws the same
   // pixels (each tile is rasterized alike whichever thread takes it).
-  setenv("LP_NUM_THREADS", "0", 1);
+  // Set only when not set so: the sweep warms its renderers while another
+  // thread validates, and setenv must not race that thread's getenv.
+  const auto set = [](const char* name, const char* value) {
+    const char* now = std::getenv(name);
+    if (now == nullptr || std::strcmp(now, value) != 0) setenv(name, value, 1);
+  };
+  set("LP_NUM_THREADS", "0");
   // Likewise Mesa's shader disk cache, which writes from a thread of its own.
-  setenv("MESA_SHADER_CACHE_DISABLE", "true", 1);
+  set("MESA_SHADER_CACHE_DISABLE", "true");
 }
 
 void warm_up_for_forks(RendererPool* pool, const sim::Scenario& scenario) {

@@ -17,6 +17,7 @@
 #include <fcntl.h>
 #include <fstream>
 #include <iostream>
+#include <exception>
 #include <functional>
 #include <map>
 #include <thread>
@@ -114,8 +115,8 @@ void warm_meshes(const SweepPlan& plan, const SweepOptions& options, const std::
 }
 
 // The renderers the runs will fork with, made and warmed up on the first
-// scenario's world (run_all asks only when a run is to do); none when the
-// scenario does not load (its runs will say why).
+// scenario's world; none when that scenario does not load or nothing can
+// render here (libOSMesa missing): the runs that need pictures will say why.
 std::shared_ptr<RendererPool> warm_renderers(const SweepPlan& plan, const SweepOptions& options,
                                              const std::shared_ptr<sim::MeshCache>& meshes) {
   if (plan.scenarios.empty()) return nullptr;
@@ -125,9 +126,47 @@ std::shared_ptr<RendererPool> warm_renderers(const SweepPlan& plan, const SweepO
     auto pool = std::make_shared<RendererPool>();
     warm_up_for_forks(pool.get(), scenario);
     return pool;
-  } catch (const config::LoadError&) {
+  } catch (const std::exception&) {
     return nullptr;
   }
+}
+
+// What must come before the first run, at once: the checks (`check`:
+// validation, or an array task's mesh loading) on a second thread, and on
+// this one the renderers the runs fork with (`warm`: about a quarter of a
+// second of OSMesa's context and llvmpipe's shaders). Before, the first
+// jobs - 1 runs started ahead of the warm-up with renderers of their own,
+// which made each of them twice as slow as the rest (what a report's
+// slowest runs then showed) for the same sweep time; now every run forks
+// with the warmed renderers. The renderers load the first scenario into
+// meshes of their own (MeshCache is not shared across threads); the runs
+// inherit the checks' cache. Both threads are joined before anything forks:
+// the sweep's process forks with no thread running.
+std::shared_ptr<RendererPool> check_while_warming(const std::function<void()>& check, bool warm, const SweepPlan& plan,
+                                                  const SweepOptions& options) {
+  if (!warm) {
+    check();
+    return nullptr;
+  }
+  set_single_threaded_rendering();  // before the thread: setenv must not race it
+  std::exception_ptr failed;
+  std::thread checking([&] {
+    try {
+      check();
+    } catch (...) {
+      failed = std::current_exception();
+    }
+  });
+  std::shared_ptr<RendererPool> renderers;
+  try {
+    renderers = warm_renderers(plan, options, std::make_shared<sim::MeshCache>());
+  } catch (...) {
+    checking.join();
+    throw;
+  }
+  checking.join();
+  if (failed) std::rethrow_exception(failed);
+  return renderers;
 }
 
 // A run in a forked child of the sweep, without exec: the sweep's process
@@ -207,7 +246,7 @@ struct Pool {
   std::vector<nlohmann::json>& records;  // by run index; null: not done
   Progress& progress;
   std::shared_ptr<sim::MeshCache> meshes;  // filled before the first fork: every run inherits it
-  std::shared_ptr<RendererPool> renderers;  // made and warmed up by run_all; null for the runs started before
+  std::shared_ptr<RendererPool> renderers;  // warmed up before the first fork; null when the first scenario does not load
 
   fs::path dir(std::size_t i) const { return out / "runs" / runs[i].id; }
   bool worker = false;  // an array task's: the sweep that submitted it keeps the results
@@ -230,29 +269,16 @@ struct Pool {
     fs::create_directories(dir(i));
     return spawn(run_options(plan, runs[i], dir(i), options, meshes, renderers), dir(i) / "run.log");
   }
-  // `warm` makes the renderers the runs fork with. It takes a core for about
-  // a quarter of a second (OSMesa's context, llvmpipe compiling the shaders),
-  // which in a 40-run sweep at -j 2 was 7 % of the whole: so with more
-  // than one job the first jobs - 1 runs start before it, on the cores it
-  // leaves, with renderers of their own made on first use as `nodsim run`
-  // makes them (the same pixels; rendered on the run's one thread, like the
-  // warmed ones). At most `jobs` things run at once either way.
-  void run_all(std::vector<std::size_t> todo, const std::function<std::shared_ptr<RendererPool>()>& warm) {
+  void run_all(const std::vector<std::size_t>& todo) {
     const std::size_t jobs = static_cast<std::size_t>(options.jobs > 0 ? options.jobs : std::max(1u, std::thread::hardware_concurrency()));
     std::map<pid_t, Child> children;
     std::size_t next = 0;
-    const auto fill_to = [&](std::size_t limit) {
-      while (next < todo.size() && children.size() < limit) {
+    const auto fill = [&] {
+      while (next < todo.size() && children.size() < jobs) {
         const std::size_t i = todo[next++];
         children[start(i)] = {i, 1, Clock::now()};
       }
     };
-    const auto fill = [&] { fill_to(jobs); };
-    if (!todo.empty()) {
-      set_single_threaded_rendering();
-      fill_to(jobs - 1);
-      renderers = warm();
-    }
     while (next < todo.size() || !children.empty()) {
       fill();
       int status = 0;
@@ -346,12 +372,8 @@ int sweep_command(const SweepOptions& options, const std::string& nodsim_executa
     std::cout << "nodsim: sweep " << plan.name << ": " << runs.size() << " runs (dry run: nothing run)\n";
     return kPassed;
   }
-  if (!worker) {  // an array task's sweep was checked by the one that submitted it
-    validate_overrides(plan, options, meshes);
-    claim_out_dir(plan, out, options.force, runs.size());
-  } else {
-    warm_meshes(plan, options, meshes);
-  }
+  // What is done already (run.json files, only read here: the folder is
+  // claimed once the sweep file is checked).
   std::vector<nlohmann::json> records = load_run_records(plan, runs, out);
   std::vector<std::size_t> mine;  // an array task's share, or every run
   if (worker) {
@@ -360,6 +382,17 @@ int sweep_command(const SweepOptions& options, const std::string& nodsim_executa
     for (std::size_t i = 0; i < runs.size(); ++i) mine.push_back(i);
   }
   const std::vector<std::size_t> todo = still_to_do(mine, records);
+  const bool local = options.executor == "local" || worker;
+  const std::shared_ptr<RendererPool> renderers = check_while_warming(
+      [&] {
+        if (!worker) {
+          validate_overrides(plan, options, meshes);
+        } else {  // an array task's sweep was checked by the one that submitted it
+          warm_meshes(plan, options, meshes);
+        }
+      },
+      local && !todo.empty(), plan, options);
+  if (!worker) claim_out_dir(plan, out, options.force, runs.size());
   const std::size_t done = runs.size() - todo.size();
   std::cout << "nodsim: sweep " << plan.name << ": " << runs.size() << " runs, " << (worker ? todo.size() : done) << (worker ? " in this task" : " already done") << ", "
             << todo.size() << " to run\n"
@@ -373,9 +406,9 @@ int sweep_command(const SweepOptions& options, const std::string& nodsim_executa
     if (slurm.chunk == 0) slurm.chunk = plan.slurm.chunk;
     run_on_slurm(plan, runs, slurm, out, nodsim_executable, todo, records, progress);
   } else {
-    Pool pool{plan, runs, options, out, records, progress, meshes, nullptr, worker};
+    Pool pool{plan, runs, options, out, records, progress, meshes, renderers, worker};
     pool.write_results();
-    pool.run_all(todo, [&] { return warm_renderers(plan, options, meshes); });
+    pool.run_all(todo);
   }
   if (worker) return count_outcome(records, "error") > 0 ? kInternalError : kPassed;
   print_success_rates(plan, runs, records);
