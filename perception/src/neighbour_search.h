@@ -39,6 +39,15 @@
 
 namespace perception::detail {
 
+// std::floor(v) as an integer, without libm's floor (a call through the PLT
+// per coordinate: the baseline x86-64 the project builds for has no SSE4.1
+// roundsd). The same value for every finite v in int64's range, which is
+// std::floor's domain here too.
+inline std::int64_t floor_to_int(double v) {
+  const auto t = static_cast<std::int64_t>(v);  // toward zero
+  return t - static_cast<std::int64_t>(static_cast<double>(t) > v);
+}
+
 using Point = pcl::PointXYZRGB;
 using PointCloud = pcl::PointCloud<Point>;
 
@@ -209,8 +218,8 @@ class RadiusGrid {
   bool walk_cells(float qx, float qy, float qz, float r, Visit&& visit) const {
     if (points_.empty()) return false;
     const double rr = static_cast<double>(r);
-    const auto lo = [&](float q) { return static_cast<std::int64_t>(std::floor((static_cast<double>(q) - rr) * inv_cell_)); };
-    const auto hi = [&](float q) { return static_cast<std::int64_t>(std::floor((static_cast<double>(q) + rr) * inv_cell_)); };
+    const auto lo = [&](float q) { return floor_to_int((static_cast<double>(q) - rr) * inv_cell_); };
+    const auto hi = [&](float q) { return floor_to_int((static_cast<double>(q) + rr) * inv_cell_); };
     const std::int64_t x0 = lo(qx), x1 = hi(qx), y0 = lo(qy), y1 = hi(qy), z0 = lo(qz), z1 = hi(qz);
     for (std::int64_t cx = x0; cx <= x1; ++cx) {
       for (std::int64_t cy = y0; cy <= y1; ++cy) {
@@ -230,8 +239,7 @@ class RadiusGrid {
   static constexpr std::uint64_t kEmpty = ~std::uint64_t{0};
 
   std::array<std::int64_t, 3> cell(float x, float y, float z) const {
-    return {static_cast<std::int64_t>(std::floor(x * inv_cell_)), static_cast<std::int64_t>(std::floor(y * inv_cell_)),
-            static_cast<std::int64_t>(std::floor(z * inv_cell_))};
+    return {floor_to_int(x * inv_cell_), floor_to_int(y * inv_cell_), floor_to_int(z * inv_cell_)};
   }
   // 21 bits per axis: +-10^6 cells, +-100 km at r = 5 cm. Never kEmpty.
   static std::uint64_t key(std::int64_t x, std::int64_t y, std::int64_t z) {
@@ -526,7 +534,7 @@ class SparseVoxels {
       constexpr std::int64_t kOffset = 1 << 20;
       constexpr std::uint64_t kMask = (std::uint64_t{1} << 21) - 1;
       const auto axis = [&](float c) {
-        return static_cast<std::uint64_t>(static_cast<std::int64_t>(std::floor(static_cast<double>(c) * inv)) + kOffset) & kMask;
+        return static_cast<std::uint64_t>(floor_to_int(static_cast<double>(c) * inv) + kOffset) & kMask;
       };
       const std::uint64_t key = (axis(p.x) << 42) | (axis(p.y) << 21) | axis(p.z);
       std::size_t s = static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ULL) >> shift);
