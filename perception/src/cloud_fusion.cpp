@@ -54,7 +54,7 @@ Eigen::Isometry3d pioneer_stereo_left_optical_in_base() {
 
 FusionConfig load_fusion_config(const config::YamlNode& n) {
   n.allow_only({"k", "voxel_leaf", "voxel_laser_priority", "speckle_size", "speckle_range", "sor_enabled", "sor_mean_k", "sor_stddev", "near_cut", "far_cut",
-                "laser_priority_radius", "icp_max_iterations", "icp_max_correspondence", "icp_planar", "icp_min_height",
+                "laser_priority_radius", "icp_max_iterations", "icp_step_tolerance", "icp_max_correspondence", "icp_planar", "icp_min_height",
                 "icp_min_points", "icp_max_points", "icp_every_past", "correspondence_distance",
                 "min_correspondence_fraction"});
   FusionConfig c;
@@ -71,6 +71,7 @@ FusionConfig load_fusion_config(const config::YamlNode& n) {
   if (c.far_cut_m <= c.near_cut_m) n["far_cut"].fail("a value larger than near_cut (" + std::to_string(c.near_cut_m) + " m)");
   c.laser_priority_radius_m = n.number_or("laser_priority_radius", c.laser_priority_radius_m, 0.0, 1.0, "m");
   if (const auto v = n.optional("icp_max_iterations")) c.icp_max_iterations = static_cast<int>(v->integer(0, 1000));
+  c.icp_step_tolerance_m = n.number_or("icp_step_tolerance", c.icp_step_tolerance_m, 1e-6, 0.1, "m");
   c.icp_max_correspondence_m = n.number_or("icp_max_correspondence", c.icp_max_correspondence_m, 0.001, 10.0, "m");
   c.icp_planar = n.boolean_or("icp_planar", c.icp_planar);
   c.icp_every_past = n.boolean_or("icp_every_past", c.icp_every_past);
@@ -339,7 +340,7 @@ Registration CloudFusion::register_past(const Cloud& past_voxels, const Eigen::I
     icp.setSearchMethodTarget(t.structure_grid, true);  // built once per cycle
     icp.setMaximumIterations(config_.icp_max_iterations);
     icp.setMaxCorrespondenceDistance(config_.icp_max_correspondence_m);
-    icp.setTransformationEpsilon(1e-8);  // (m^2): stop once a step moves less than 0.1 mm
+    icp.setTransformationEpsilon(config_.icp_step_tolerance_m * config_.icp_step_tolerance_m);  // PCL's is squared (m^2)
     Cloud aligned;
     icp.align(aligned, guess.matrix().cast<float>());
     r.icp_run = true;

@@ -87,6 +87,9 @@ struct FusionConfig {
   double far_cut_m = 5.0;                 // and beyond this (m)
   double laser_priority_radius_m = 0.05;  // stereo points this close to a laser point are dropped (m)
   int icp_max_iterations = 20;            // ICP iterations per past cloud (iterations)
+  // ICP stops once an iteration moves the cloud less than this (and turns it
+  // less than PCL's default 0.26 degrees).
+  double icp_step_tolerance_m = 1e-4;
   double icp_max_correspondence_m = 0.1;  // ICP ignores pairs farther apart (m)
   // The robot drives on the floor: between two clouds only x, y and yaw
   // change, and the floor itself says nothing about them, while point-to-point
