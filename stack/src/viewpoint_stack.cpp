@@ -10,7 +10,8 @@
 namespace stack {
 
 ViewpointStackConfig load_viewpoint_stack_config(const config::YamlNode& n) {
-  n.allow_only({"fusion", "detector", "costmap", "dwa", "viewpoint", "tracker", "goal", "control_rate_hz", "latency", "compute"});
+  n.allow_only({"fusion", "detector", "costmap", "dwa", "viewpoint", "tracker", "goal", "control_rate_hz", "latency", "compute",
+                "idle_when_done"});
   ViewpointStackConfig c;
   if (const auto f = n.optional("fusion")) c.fusion = perception::load_fusion_config(*f);
   if (const auto d = n.optional("detector")) c.detector = perception::load_detector_config(*d);
@@ -25,6 +26,7 @@ ViewpointStackConfig load_viewpoint_stack_config(const config::YamlNode& n) {
   if (const auto r = n.optional("control_rate_hz")) c.control_period_ns = drivers::seconds_to_ns(1.0 / r->number(1.0, 100.0, "Hz"));
   if (const auto l = n.optional("latency")) c.latency_ns = drivers::seconds_to_ns(l->number(0.0, 10.0, "s"));
   if (const auto m = n.optional("compute")) c.compute = load_compute_model_config(*m);
+  c.idle_when_done = n.boolean_or("idle_when_done", c.idle_when_done);
   return c;
 }
 
@@ -59,6 +61,11 @@ void ViewpointStack::on_frame(const drivers::StereoFrame& frame, std::vector<per
   tracker_.update(objects_, odom, frame.stamp_ns, base_->odometry().angular_radps);
   if (!first_frame_ns_) first_frame_ns_ = frame.stamp_ns;
   if (!config_.goal) plan_target(odom, frame.stamp_ns);
+}
+
+bool ViewpointStack::idle() const {
+  const bool done = state_ == State::kReached || state_ == State::kUnreachable || state_ == State::kNothingFound;
+  return done && config_.idle_when_done;
 }
 
 std::string_view ViewpointStack::status() const {
@@ -263,6 +270,20 @@ void ViewpointStack::tick(drivers::TimeNs now) {
     laser_->send(nav::horizontal_scanner());
     servo_sent_ = true;
   }
+  if (idle()) {
+    drop_sensor_data();
+  } else {
+    take_sensor_data(now);
+  }
+  if (config_.compute.enabled) run_compute(now);
+  else if (now >= next_control_ns_) control_step(now);
+  while (!pending_.empty() && pending_.front().first <= now) {
+    base_->send(pending_.front().second);
+    pending_.pop_front();
+  }
+}
+
+void ViewpointStack::take_sensor_data(drivers::TimeNs now) {
   drivers::LaserScan scan;
   while (laser_->next_scan(&scan)) {
     // The pose at the scan's centre beam, as the reactive stack takes it.
@@ -281,12 +302,22 @@ void ViewpointStack::tick(drivers::TimeNs now) {
       waiting_since_ns_ = now;
     }
   }
-  if (config_.compute.enabled) run_compute(now);
-  else if (now >= next_control_ns_) control_step(now);
-  while (!pending_.empty() && pending_.front().first <= now) {
-    base_->send(pending_.front().second);
-    pending_.pop_front();
+}
+
+void ViewpointStack::drop_sensor_data() {
+  // The task has ended: no decision is left that a frame could change
+  // (plan_target and drive act only while searching or driving), so the
+  // sensors' data are read and dropped, and the robot stands, commanded to
+  // at every control step. The maps and the cloud stay as they were when
+  // the task ended, which is what the snapshots then show.
+  drivers::LaserScan scan;
+  while (laser_->next_scan(&scan)) {
   }
+  drivers::StereoFrame frame;
+  while (stereo_->next_frame(&frame)) {
+  }
+  scans_.clear();
+  waiting_frame_.reset();
 }
 
 void ViewpointStack::control_step(drivers::TimeNs now) {

@@ -129,6 +129,34 @@ TEST(Goal, AnUnreachableGoalIsReportedAndTheRobotStops) {
   EXPECT_TRUE(loop.touched().empty());
 }
 
+// Once the task has ended the stack drops its frames (idle_when_done, the
+// default): the robot stands where it was, and the cycles stop; with
+// idle_when_done false the stack keeps processing them to the end.
+std::size_t cycles_after_reaching(bool idle_when_done, drivers::Pose2D* still_at) {
+  stack::ViewpointStackConfig config;
+  config.goal = drivers::Pose2D{1.0, 0.0, 0.0};
+  config.idle_when_done = idle_when_done;
+  ViewpointLoop loop(sim::test::empty_room(), config);
+  EXPECT_TRUE(loop.run_until_done(20.0));
+  EXPECT_EQ(loop.stack->state(), stack::ViewpointStack::State::kReached);
+  const std::size_t at_the_end = loop.stack->cycles();
+  const drivers::Pose2D reached = loop.pose();
+  loop.loop.run_for(5.0);
+  *still_at = loop.pose();
+  EXPECT_NEAR(still_at->x_m, reached.x_m, 0.02);  // what braking from the last command leaves
+  EXPECT_NEAR(still_at->y_m, reached.y_m, 0.02);
+  EXPECT_EQ(loop.stack->state(), stack::ViewpointStack::State::kReached);
+  return loop.stack->cycles() - at_the_end;
+}
+
+TEST(Goal, AfterTheTaskEndsTheStackDropsItsFramesAndTheRobotStands) {
+  drivers::Pose2D idle_pose, busy_pose;
+  EXPECT_EQ(cycles_after_reaching(true, &idle_pose), 0u);
+  EXPECT_GE(cycles_after_reaching(false, &busy_pose), 20u);  // 5 s of 5 Hz frames
+  EXPECT_EQ(idle_pose.x_m, busy_pose.x_m);  // the same commands either way: the same run
+  EXPECT_EQ(idle_pose.yaw_rad, busy_pose.yaw_rad);
+}
+
 // Issue 13, class 5: a goal that is unreachable for a moment (a box across
 // the corridor, carried away at 1.5 s) is reached after re-planning; with
 // max_retries 0 (the old behaviour: the first "unreachable" ends the task)

@@ -35,6 +35,12 @@ struct ViewpointStackConfig {
   drivers::TimeNs control_period_ns = 100'000'000;      // DWA at 10 Hz (ns)
   drivers::TimeNs latency_ns = 0;                       // compute time charged to each command (ns)
   ComputeModelConfig compute;                           // the processing time on the paper's hardware (Table 3)
+  // Once the task has ended (reached, unreachable, nothing found) the
+  // stack's frames are dropped unprocessed: nothing is left to decide, and
+  // a robot standing at its viewpoint for the rest of a run cost as much as
+  // one driving (half of viewpoint_box_against_wall's 40 s). false: the
+  // maps and the cloud keep updating to the end (for the snapshots).
+  bool idle_when_done = true;
 };
 ViewpointStackConfig load_viewpoint_stack_config(const config::YamlNode& node);
 
@@ -83,6 +89,9 @@ class ViewpointStack {
   std::size_t cycles() const { return cycles_; }
 
  private:
+  bool idle() const;  // the task has ended and idle_when_done
+  void take_sensor_data(drivers::TimeNs now);
+  void drop_sensor_data();
   void on_frame(const drivers::StereoFrame& frame, std::vector<perception::TimedScan>& scans, const drivers::Pose2D& odom);
   void run_compute(drivers::TimeNs now);
   void start_frame_job(drivers::TimeNs now);
