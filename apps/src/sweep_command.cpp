@@ -19,7 +19,9 @@
 #include <iostream>
 #include <exception>
 #include <functional>
+#include <future>
 #include <map>
+#include <optional>
 #include <thread>
 
 #include "apps/commands.h"
@@ -114,15 +116,24 @@ void warm_meshes(const SweepPlan& plan, const SweepOptions& options, const std::
   }
 }
 
-// The renderers the runs will fork with, made and warmed up on the first
-// scenario's world; none when that scenario does not load or nothing can
-// render here (libOSMesa missing): the runs that need pictures will say why.
-std::shared_ptr<RendererPool> warm_renderers(const SweepPlan& plan, const SweepOptions& options,
-                                             const std::shared_ptr<sim::MeshCache>& meshes) {
-  if (plan.scenarios.empty()) return nullptr;
+// The first scenario, loaded into the meshes the runs inherit; none when it
+// does not load (its runs will say why).
+std::optional<sim::Scenario> first_scenario(const SweepPlan& plan, const SweepOptions& options,
+                                            const std::shared_ptr<sim::MeshCache>& meshes) {
+  if (plan.scenarios.empty()) return std::nullopt;
   const sim::PackageResolver resolver = make_resolver(options.package_path, plan.scenarios.front(), meshes);
   try {
-    const sim::Scenario scenario = sim::load_scenario(plan.scenarios.front(), resolver, {});
+    return sim::load_scenario(plan.scenarios.front(), resolver, {});
+  } catch (const config::LoadError&) {
+    return std::nullopt;
+  }
+}
+
+// The renderers the runs will fork with, made and warmed up on `scenario`'s
+// world; none when nothing can render here (libOSMesa missing): the runs
+// that need pictures will say why.
+std::shared_ptr<RendererPool> warm_renderers(const sim::Scenario& scenario) {
+  try {
     auto pool = std::make_shared<RendererPool>();
     warm_up_for_forks(pool.get(), scenario);
     return pool;
@@ -133,24 +144,41 @@ std::shared_ptr<RendererPool> warm_renderers(const SweepPlan& plan, const SweepO
 
 // What must come before the first run, at once: the checks (`check`:
 // validation, or an array task's mesh loading) on a second thread, and on
-// this one the renderers the runs fork with (`warm`: about a quarter of a
-// second of OSMesa's context and llvmpipe's shaders). Before, the first
-// jobs - 1 runs started ahead of the warm-up with renderers of their own,
-// which made each of them twice as slow as the rest (what a report's
-// slowest runs then showed) for the same sweep time; now every run forks
-// with the warmed renderers. The renderers load the first scenario into
-// meshes of their own (MeshCache is not shared across threads); the runs
-// inherit the checks' cache. Both threads are joined before anything forks:
-// the sweep's process forks with no thread running.
+// this one the renderers the runs fork with (about a quarter of a second of
+// OSMesa's context and llvmpipe's shaders). Before, the first jobs - 1 runs
+// started ahead of the warm-up with renderers of their own, which made each
+// of them twice as slow as the rest (what a report's slowest runs then
+// showed) for the same sweep time; now every run forks with the warmed
+// renderers. The first scenario is loaded before the checks start, into
+// the mesh cache they then go on filling (MeshCache is not shared across
+// threads: the warm-up only uses the loaded scenario). Both threads are
+// joined before anything forks: the sweep's process forks with no thread
+// running.
 std::shared_ptr<RendererPool> check_while_warming(const std::function<void()>& check, bool warm, const SweepPlan& plan,
-                                                  const SweepOptions& options) {
+                                                  const SweepOptions& options, const std::shared_ptr<sim::MeshCache>& meshes) {
   if (!warm) {
     check();
     return nullptr;
   }
   set_single_threaded_rendering();  // before the thread: setenv must not race it
+  // The thread opens libOSMesa (~50 ms of symbol relocation) while this one
+  // loads the first scenario; once that is loaded it checks the rest,
+  // while this one warms the renderers up.
+  std::promise<void> loaded;
+  std::future<void> first_loaded = loaded.get_future();
+  bool signalled = false;
+  const auto signal = [&] {
+    if (!signalled) loaded.set_value();
+    signalled = true;
+  };
   std::exception_ptr failed;
   std::thread checking([&] {
+    try {
+      render::load_renderer_library();
+    } catch (const std::exception&) {
+      // The warm-up finds it missing too, and the runs that draw say why.
+    }
+    first_loaded.wait();
     try {
       check();
     } catch (...) {
@@ -159,8 +187,11 @@ std::shared_ptr<RendererPool> check_while_warming(const std::function<void()>& c
   });
   std::shared_ptr<RendererPool> renderers;
   try {
-    renderers = warm_renderers(plan, options, std::make_shared<sim::MeshCache>());
+    const std::optional<sim::Scenario> scenario = first_scenario(plan, options, meshes);
+    signal();
+    if (scenario) renderers = warm_renderers(*scenario);
   } catch (...) {
+    signal();
     checking.join();
     throw;
   }
@@ -391,7 +422,7 @@ int sweep_command(const SweepOptions& options, const std::string& nodsim_executa
           warm_meshes(plan, options, meshes);
         }
       },
-      local && !todo.empty(), plan, options);
+      local && !todo.empty(), plan, options, meshes);
   if (!worker) claim_out_dir(plan, out, options.force, runs.size());
   const std::size_t done = runs.size() - todo.size();
   std::cout << "nodsim: sweep " << plan.name << ": " << runs.size() << " runs, " << (worker ? todo.size() : done) << (worker ? " in this task" : " already done") << ", "

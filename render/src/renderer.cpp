@@ -188,6 +188,8 @@ struct Renderer::Impl {
   }
 };
 
+void load_renderer_library() { load_osmesa(); }
+
 Renderer::Renderer(int width, int height) : impl_(std::make_unique<Impl>()) {
   if (width < 1 || height < 1 || width > kMaxSize || height > kMaxSize) {
     throw std::invalid_argument("Renderer: width and height must be in [1, " + std::to_string(kMaxSize) + "], got " +

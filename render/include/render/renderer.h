@@ -9,6 +9,12 @@
 
 namespace render {
 
+// Opens libOSMesa now: the first Renderer does otherwise (it is not loaded
+// at start-up, render/src/osmesa_library.h). Thread-safe; a Renderer made
+// meanwhile waits for it. Throws std::runtime_error as the constructor does
+// when the library cannot be opened.
+void load_renderer_library();
+
 // Off-screen rendering of a World's visuals with OSMesa (Mesa's software
 // rasterizer): needs no display and no GPU. Each Renderer owns its own GL
 // context and makes it current on the calling thread for each call, so
