@@ -24,7 +24,12 @@
 #   viewpoint, to the side and beyond it. With the wheels' scale errors at 0
 #   it ends within 0.3 m but the target estimate is 0.12-0.19 m off (views
 #   from the side, merged as boxes, widen it): both the odometry's systematic
-#   drift over the drive around it and the estimate.
+#   drift over the drive around it and the estimate. Seed 2: the goal lies
+#   0.35 m beyond the formula's (extent x [2.04, 3.04] m for the true
+#   [2.31, 2.89]) and the odometry has drifted 0.23 m sideways at the end.
+#   tracker: {merge_outlines: true} makes it 8/10 but small_box_3m5 2/10 and
+#   table_overhang 0/10 (whose committed target starts as the table's side
+#   and reaches the box only through the inflated merge).
 # (viewpoint_two_boxes, 9/10, and viewpoint_box_against_wall, 10/10, pass
 # since the laser-priority voxels and the wall removal are the default.)
 set(known_failures viewpoint_cabinet_2m6)
