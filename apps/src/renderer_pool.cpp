@@ -3,8 +3,6 @@
 #include <cstdlib>
 #include <cstring>
 
-#include <cstdlib>
-
 #include "render/camera.h"
 #include "render/overlays.h"
 #include "sim/world.h"

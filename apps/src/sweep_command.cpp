@@ -277,7 +277,7 @@ struct Pool {
   std::vector<nlohmann::json>& records;  // by run index; null: not done
   Progress& progress;
   std::shared_ptr<sim::MeshCache> meshes;  // filled before the first fork: every run inherits it
-  std::shared_ptr<RendererPool> renderers;  // warmed up before the first fork; null when the first scenario does not load
+  std::shared_ptr<RendererPool> renderers;  // warmed up before the first fork; null when none could be (nothing to run, no first scenario, no libOSMesa)
 
   fs::path dir(std::size_t i) const { return out / "runs" / runs[i].id; }
   bool worker = false;  // an array task's: the sweep that submitted it keeps the results

@@ -195,12 +195,12 @@ Renderer::Renderer(int width, int height) : impl_(std::make_unique<Impl>()) {
     throw std::invalid_argument("Renderer: width and height must be in [1, " + std::to_string(kMaxSize) + "], got " +
                                 std::to_string(width) + "x" + std::to_string(height));
   }
+  load_osmesa();  // before the buffers are allocated: a missing library is the error to report
   impl_->width = width;
   impl_->height = height;
   impl_->buffer.assign(4 * static_cast<std::size_t>(width) * static_cast<std::size_t>(height), 0);
   const int attributes[] = {OSMESA_FORMAT,  OSMESA_RGBA, OSMESA_DEPTH_BITS, 24, OSMESA_STENCIL_BITS, 0, OSMESA_ACCUM_BITS,
                             0,              OSMESA_PROFILE, OSMESA_COMPAT_PROFILE, 0};
-  load_osmesa();
   impl_->context = OSMesaCreateContextAttribs(attributes, nullptr);
   if (impl_->context == nullptr) {
     throw std::runtime_error("OSMesa: cannot create an RGBA context with a 24-bit depth buffer (is libosmesa6 installed?)");

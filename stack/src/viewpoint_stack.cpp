@@ -63,10 +63,11 @@ void ViewpointStack::on_frame(const drivers::StereoFrame& frame, std::vector<per
   if (!config_.goal) plan_target(odom, frame.stamp_ns);
 }
 
-bool ViewpointStack::idle() const {
-  const bool done = state_ == State::kReached || state_ == State::kUnreachable || state_ == State::kNothingFound;
-  return done && config_.idle_when_done;
+bool ViewpointStack::task_ended() const {
+  return state_ == State::kReached || state_ == State::kUnreachable || state_ == State::kNothingFound;
 }
+
+bool ViewpointStack::idle() const { return task_ended() && config_.idle_when_done; }
 
 std::string_view ViewpointStack::status() const {
   switch (state_) {
@@ -91,7 +92,7 @@ void ViewpointStack::commit(int track_id, const drivers::Pose2D& frame, drivers:
 }
 
 void ViewpointStack::plan_target(const drivers::Pose2D& odom, drivers::TimeNs now) {
-  if (state_ == State::kReached || state_ == State::kUnreachable || state_ == State::kNothingFound) return;
+  if (task_ended()) return;
   // Sec. 5: the nearest object of the right size, over all that was seen.
   const std::optional<int> best = nav::choose_target_track(tracker_, odom, config_.viewpoint);
   const drivers::TimeNs window = drivers::seconds_to_ns(config_.viewpoint.switch_window_s);

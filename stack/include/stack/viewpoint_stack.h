@@ -89,7 +89,8 @@ class ViewpointStack {
   std::size_t cycles() const { return cycles_; }
 
  private:
-  bool idle() const;  // the task has ended and idle_when_done
+  bool task_ended() const;  // reached, unreachable or nothing found: nothing is left to decide
+  bool idle() const;        // the task has ended and idle_when_done
   void take_sensor_data(drivers::TimeNs now);
   void drop_sensor_data();
   void on_frame(const drivers::StereoFrame& frame, std::vector<perception::TimedScan>& scans, const drivers::Pose2D& odom);
