@@ -2,8 +2,9 @@
 """Closed-loop speed (issue 14): how fast runs go inside a sweep, one core,
 and where their time goes. Runs the example sweep
 scenarios/sweeps/speed_and_seed.yaml (reactive: the cans and the
-descending stairs) and a viewpoint sweep (paper_figure5_viewpoint, three
-seeds) with -j 1 --profile, then prints per scenario the median real-time
+descending stairs) and a viewpoint sweep (paper_figure5_viewpoint and the
+viewpoint family's slowest file, viewpoint_box_against_wall, three seeds
+each) with -j 1 --profile, then prints per scenario the median real-time
 factor of the whole run as the sweep timed it (fork to exit: loading,
 building, simulating, writing), the median share of each phase and
 scheduler client (profile.json), and the physics ceiling measured in the
@@ -20,7 +21,7 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 VIEWPOINT = """name: viewpoint_speed
-scenarios: [{scenario}]
+scenarios: [{figure5}, {against_wall}]
 seeds: [1, 2, 3]
 parameters:
   - path: end_on_goal
@@ -53,7 +54,7 @@ def report(out, runs):
             for k, v in parts.items():
                 shares.setdefault(k, []).append(v / whole)
             ceilings.append(p["sim_time_s"] / max(clients.get("physics", 0.0), 1e-9))
-        print(f"{name}: {len(rs)} runs, median {statistics.median(rtf):.1f}x real time; "
+        print(f"{name}: {len(rs)} runs, median {statistics.median(rtf):.1f}x real time (min {min(rtf):.1f}x); "
               f"physics ceiling {statistics.median(ceilings):.0f}x, so {statistics.median(rtf) / statistics.median(ceilings):.2f} of it")
         for k, v in sorted(shares.items(), key=lambda kv: -statistics.median(kv[1])):
             m = statistics.median(v)
@@ -70,7 +71,8 @@ def main():
         out = work / "reactive"
         report(out, sweep(a.nodsim, ROOT / "scenarios" / "sweeps" / "speed_and_seed.yaml", out))
         vp = work / "viewpoint.yaml"
-        vp.write_text(VIEWPOINT.format(scenario=ROOT / "scenarios" / "paper_figure5_viewpoint.yaml"))
+        vp.write_text(VIEWPOINT.format(figure5=ROOT / "scenarios" / "paper_figure5_viewpoint.yaml",
+                                       against_wall=ROOT / "scenarios" / "families" / "viewpoint_box_against_wall.yaml"))
         out = work / "viewpoint"
         report(out, sweep(a.nodsim, vp, out))
 
