@@ -266,7 +266,8 @@ nodsim_cli_test(sweep_example 0 "sweep speed_and_seed: 18 runs, 0 already done, 
 add_test(NAME cli.sweep_example_clean COMMAND ${CMAKE_COMMAND} -E rm -rf ${CMAKE_BINARY_DIR}/cli_out/sweep_example)
 set_tests_properties(cli.sweep_example_clean PROPERTIES LABELS "cli;sweep" FIXTURES_SETUP sweep_example_fresh)
 set_tests_properties(cli.sweep_example PROPERTIES LABELS "cli;sweep" FIXTURES_REQUIRED sweep_example_fresh)
-foreach(case resume_after_kill crashed_run_retried crash_without_retries same_results_any_jobs changed_sweep_refused)
+foreach(case resume_after_kill crashed_run_retried crash_without_retries same_results_any_jobs workers_same_as_process_per_run
+             changed_sweep_refused)
   add_test(NAME cli.sweep_${case}
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/sweep/sweep_test.py $<TARGET_FILE:nodsim>
                    ${CMAKE_BINARY_DIR}/test_out/sweep/${case} ${case})

@@ -55,6 +55,9 @@ int main(int argc, char** argv) {
   sweep_cmd->add_option("--mem", sweep.memory, "Slurm: each array task's memory, as sbatch --mem takes it");
   sweep_cmd->add_option("--chunk", sweep.chunk, "Slurm: runs per array task (default 10)")->check(CLI::Range(1, 100000));
   sweep_cmd->add_flag("--profile", sweep.profile, "Each run also writes profile.json (nodsim run --profile)");
+  sweep_cmd->add_flag("--process-per-run", sweep.process_per_run,
+                      "Each run in a fresh fork of the sweep instead of -j workers that run one run after another: the same results, "
+                      "slower by a fork, a heap copy and an exit per run, and nothing a run leaves in its process reaches another");
   sweep_cmd->add_option("--only-runs", sweep.only_runs, "Internal: an array task's runs (indices), run here")->group("");
 
   apps::ReportOptions report;

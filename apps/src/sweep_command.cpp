@@ -1,10 +1,12 @@
-// `nodsim sweep`: every run of a sweep file, each a `nodsim run` process of
-// its own (a crash takes one run, not the sweep), a pool of -j at a time.
-// Resumable: a run is done when its run.json exists (written last, through
+// `nodsim sweep`: every run of a sweep file, as `nodsim run` would run it,
+// in -j worker processes forked from the sweep that run one run after
+// another (a crash takes one run and its worker, not the sweep), or with
+// --process-per-run each in a fork of its own. Resumable: a run is done when its run.json exists (written last, through
 // a rename), so a sweep killed at any moment and started again with the
 // same command runs only what is missing.
 #include <sys/mman.h>
 #include <sys/prctl.h>
+#include <poll.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -13,6 +15,7 @@
 #include <cerrno>
 #include <csignal>
 #include <cstring>
+#include <deque>
 #include <cstdio>
 #include <fcntl.h>
 #include <fstream>
@@ -269,6 +272,31 @@ RunOptions run_options(const SweepPlan& plan, const SweepRun& run, const fs::pat
   return r;
 }
 
+
+// Whole reads and writes on a pipe (a signal may cut a call short).
+bool read_all(int fd, void* data, std::size_t n) {
+  auto* p = static_cast<char*>(data);
+  while (n > 0) {
+    const ssize_t r = read(fd, p, n);
+    if (r < 0 && errno == EINTR) continue;
+    if (r <= 0) return false;
+    p += r;
+    n -= static_cast<std::size_t>(r);
+  }
+  return true;
+}
+bool write_all(int fd, const void* data, std::size_t n) {
+  const auto* p = static_cast<const char*>(data);
+  while (n > 0) {
+    const ssize_t w = write(fd, p, n);
+    if (w < 0 && errno == EINTR) continue;
+    if (w <= 0) return false;
+    p += w;
+    n -= static_cast<std::size_t>(w);
+  }
+  return true;
+}
+
 struct Pool {
   const SweepPlan& plan;
   const std::vector<SweepRun>& runs;
@@ -300,7 +328,157 @@ struct Pool {
     fs::create_directories(dir(i));
     return spawn(run_options(plan, runs[i], dir(i), options, meshes, renderers), dir(i) / "run.log");
   }
+  // A worker: a fork of the sweep that runs runs one after another, each
+  // as run_in_child would, told which by the sweep over a pipe and
+  // answering with the exit code. A fork per run cost each run its fork,
+  // the break of the inherited heap (17 ms), its page faults and its exit:
+  // a 40-run sweep of 5 s runs took 6.8 s at -j 1 that way and 4.9 s in one
+  // worker, the same state hashes and pictures byte for byte
+  // (cli.sweep_workers_same_as_process_per_run). What a run leaves in the
+  // process (caches, the renderers' GL state) reaches the next run in its
+  // worker, so that test holds every output to a fresh fork's; a run that
+  // exits 3 ends its worker, and one that crashes takes it down with it:
+  // both are recorded (and retried) as before, and a new worker takes the
+  // next run.
+  struct Worker {
+    pid_t pid = -1;
+    int to = -1, from = -1;        // the sweep's ends of the two pipes
+    std::optional<Child> job;      // the run it is running
+    int runs = 0;                  // runs given to it
+  };
+  // A worker's memory grows by ~0.25 MB a run (what the libraries keep,
+  // fragmentation): after this many it is replaced by a fresh fork.
+  static constexpr int kRunsPerWorker = 100;
+  [[noreturn]] void worker_loop(int in, int out_fd) const {
+    populate_heap();
+    const int null_fd = open("/dev/null", O_WRONLY);
+    for (;;) {
+      std::uint64_t i = 0;
+      if (!read_all(in, &i, sizeof i)) _exit(0);  // the sweep has no more runs for it
+      const int fd = open((dir(i) / "run.log").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+      if (fd >= 0) {
+        dup2(fd, STDOUT_FILENO);
+        dup2(fd, STDERR_FILENO);
+        close(fd);
+      }
+      const RunOptions run = run_options(plan, runs[i], dir(i), options, meshes, renderers);
+      const std::int32_t code = exit_code_of([&run] { return run_command(run); });
+      std::cout.flush();
+      std::cerr.flush();
+      std::fflush(nullptr);
+      dup2(null_fd, STDOUT_FILENO);  // between runs it writes to no run's log
+      dup2(null_fd, STDERR_FILENO);
+      if (!write_all(out_fd, &code, sizeof code)) _exit(0);
+      if (code != kPassed && code != kFailed) _exit(code);  // after an internal error, a fresh worker
+    }
+  }
+  // `others`: the workers already running, whose pipe ends the new one
+  // must not hold (a worker sees its pipe's end only when no process holds
+  // the sweep's side open).
+  Worker spawn_worker(const std::vector<Worker>& others) const {
+    int down[2], up[2];
+    if (pipe(down) != 0 || pipe(up) != 0) throw std::runtime_error("cannot start a worker: pipe failed (" + std::string(std::strerror(errno)) + ")");
+    const pid_t parent = getpid();
+    std::cout.flush();
+    const pid_t pid = fork();
+    if (pid < 0) throw std::runtime_error("cannot start a worker: fork failed (" + std::string(std::strerror(errno)) + ")");
+    if (pid == 0) {
+      prctl(PR_SET_PDEATHSIG, SIGKILL);
+      if (getppid() != parent) _exit(127);
+      close(down[1]);
+      close(up[0]);
+      for (const Worker& o : others) {
+        close(o.to);
+        close(o.from);
+      }
+      worker_loop(down[0], up[1]);
+    }
+    close(down[0]);
+    close(up[1]);
+    return Worker{pid, down[1], up[0], std::nullopt};
+  }
+  void run_all_in_workers(const std::vector<std::size_t>& todo) {
+    const std::size_t jobs = static_cast<std::size_t>(options.jobs > 0 ? options.jobs : std::max(1u, std::thread::hardware_concurrency()));
+    std::signal(SIGPIPE, SIG_IGN);  // a worker that died: its pipe says so as an error, not a signal
+    std::vector<Worker> workers;
+    std::deque<Child> pending;
+    for (const std::size_t i : todo) pending.push_back({i, 1, {}});
+    const auto busy = [&] {
+      return std::any_of(workers.begin(), workers.end(), [](const Worker& w) { return w.job.has_value(); });
+    };
+    const auto assign = [&](Worker& w) {
+      Child c = pending.front();
+      pending.pop_front();
+      fs::remove_all(dir(c.run));  // what a killed attempt left
+      fs::create_directories(dir(c.run));
+      c.started = Clock::now();
+      const std::uint64_t i = c.run;
+      w.job = c;
+      ++w.runs;
+      if (!write_all(w.to, &i, sizeof i)) pending.push_front(*w.job), w.job.reset();  // it died: reaped below
+    };
+    const auto retire = [&](std::size_t k, int* code, int* sig) {
+      close(workers[k].to);
+      close(workers[k].from);
+      int status = 0;
+      waitpid(workers[k].pid, &status, 0);
+      if (code != nullptr) {
+        *code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+        *sig = WIFSIGNALED(status) ? WTERMSIG(status) : 0;
+      }
+      workers.erase(workers.begin() + static_cast<std::ptrdiff_t>(k));
+    };
+    while (!pending.empty() || busy()) {
+      for (Worker& w : workers) {
+        if (!w.job && !pending.empty()) assign(w);
+      }
+      while (workers.size() < jobs && !pending.empty()) {
+        workers.push_back(spawn_worker(workers));
+        assign(workers.back());
+      }
+      std::vector<pollfd> fds;
+      for (const Worker& w : workers) fds.push_back({w.from, POLLIN, 0});
+      if (poll(fds.data(), fds.size(), -1) < 0) {
+        if (errno == EINTR) continue;
+        throw std::runtime_error("poll failed while running the sweep");
+      }
+      for (std::size_t k = fds.size(); k-- > 0;) {
+        if (fds[k].revents == 0) continue;
+        std::int32_t reported = 0;
+        int code = 0, sig = 0;
+        const std::optional<Child> job = workers[k].job;
+        if (read_all(workers[k].from, &reported, sizeof reported)) {
+          code = reported;
+          workers[k].job.reset();
+          if (code != kPassed && code != kFailed) {
+            retire(k, nullptr, nullptr);  // it exits after an internal error
+          } else if (workers[k].runs >= kRunsPerWorker) {
+            retire(k, nullptr, nullptr);  // it exits when its pipe closes; a fresh one takes the next run
+          } else if (!pending.empty()) {
+            assign(workers[k]);  // the next run first: the records below need not keep a core idle
+          }
+        } else {
+          retire(k, &code, &sig);  // it died (a crash kills the worker with its run)
+          if (sig == 0 && (code == kPassed || code == kFailed)) code = kInternalError;  // it left without answering
+        }
+        if (!job) continue;
+        const Child c = *job;
+        const bool crashed = sig != 0 || code == kInternalError || code > kInternalError;
+        if (crashed && c.attempt <= options.retries) {
+          pending.push_front({c.run, c.attempt + 1, {}});
+          continue;
+        }
+        const double wall = std::chrono::duration<double>(Clock::now() - c.started).count();
+        records[c.run] = run_record(plan, runs[c.run], code, sig, c.attempt, wall, dir(c.run));
+        write_file(dir(c.run) / "run.json", records[c.run].dump(2) + "\n");
+        write_results_now_and_then(pending.empty() && !busy());
+        progress.finished(records[c.run]["outcome"].get<std::string>());
+      }
+    }
+    while (!workers.empty()) retire(workers.size() - 1, nullptr, nullptr);  // each exits on its pipe's end
+  }
   void run_all(const std::vector<std::size_t>& todo) {
+    if (!options.process_per_run) return run_all_in_workers(todo);
     const std::size_t jobs = static_cast<std::size_t>(options.jobs > 0 ? options.jobs : std::max(1u, std::thread::hardware_concurrency()));
     std::map<pid_t, Child> children;
     std::size_t next = 0;

@@ -5,7 +5,7 @@ file refused.
 
   sweep_test.py NODSIM OUT_DIR CASE
 CASE: resume_after_kill, crashed_run_retried, crash_without_retries,
-same_results_any_jobs, changed_sweep_refused; slurm_same_as_local,
+same_results_any_jobs, workers_same_as_process_per_run, changed_sweep_refused; slurm_same_as_local,
 slurm_scancel_then_resume, slurm_settings_from_the_file (these need SLURM_CONF: scripts/slurm-local).
 """
 import csv
@@ -152,6 +152,23 @@ def same_results_any_jobs(nodsim, out):
     for png in ("can_crossing.png", "snapshot_plan.png"):
         mine, theirs = (one / "runs" / k / png).read_bytes(), (direct / png).read_bytes()
         expect(mine == theirs, f"{k}/{png} differs between the sweep and nodsim run")
+
+
+def workers_same_as_process_per_run(nodsim, out):
+    """The default -j workers run one run after another in a process; each
+    run must come out as it does alone in a fresh fork: state hashes, and
+    every picture byte for byte (a worker's renderer carries GL state from
+    one run to the next)."""
+    fresh, workers = out / "fresh", out / "workers"
+    expect(sweep(nodsim, fresh, "-j", "2", "--process-per-run").returncode == 0, "--process-per-run failed")
+    expect(sweep(nodsim, workers, "-j", "1").returncode == 0, "-j 1 with one worker failed")
+    a, b = records(fresh), records(workers)
+    expect(len(a) == RUNS and {k: v["state_hash"] for k, v in a.items()} == {k: v["state_hash"] for k, v in b.items()},
+           "the worker's runs differ from fresh forks")
+    pictures = sorted(p.relative_to(fresh) for p in fresh.glob("runs/*/*/*.png"))
+    expect(len(pictures) >= RUNS, f"{len(pictures)} pictures")
+    for png in pictures:
+        expect((fresh / png).read_bytes() == (workers / png).read_bytes(), f"{png} differs between a worker and a fresh fork")
 
 
 def changed_sweep_refused(nodsim, out):

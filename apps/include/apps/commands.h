@@ -64,6 +64,7 @@ struct SweepOptions {
   int chunk = 0;              // Slurm: runs per array task (0: about 4 tasks a CPU... see docs/sweeps.md)
   bool dry_run = false;       // check the sweep and list its runs, run nothing
   bool profile = false;       // each run writes profile.json
+  bool process_per_run = false;  // each run in a fresh fork of the sweep, not in a worker that runs one after another
   std::string only_runs;      // internal: an array task's runs (indices, comma-separated), run here with -j 1
 };
 // nodsim report DIR --out FILE (docs/reports.md): one self-contained HTML
