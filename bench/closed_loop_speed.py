@@ -50,7 +50,7 @@ def report(out, runs):
             clients = {k: v["s"] for k, v in p["clients"].items()}
             parts.update({"sim: " + k: v for k, v in clients.items()})
             parts["sim: scheduler and the rest"] = sim - sum(clients.values())
-            parts["process (fork, exit, untimed)"] = whole - p["total_s"]
+            parts["outside the run (worker, untimed)"] = whole - p["total_s"]
             for k, v in parts.items():
                 shares.setdefault(k, []).append(v / whole)
             ceilings.append(p["sim_time_s"] / max(clients.get("physics", 0.0), 1e-9))
