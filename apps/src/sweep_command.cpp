@@ -1,9 +1,10 @@
 // `nodsim sweep`: every run of a sweep file, as `nodsim run` would run it,
 // in -j worker processes forked from the sweep that run one run after
 // another (a crash takes one run and its worker, not the sweep), or with
-// --process-per-run each in a fork of its own. Resumable: a run is done when its run.json exists (written last, through
-// a rename), so a sweep killed at any moment and started again with the
-// same command runs only what is missing.
+// --process-per-run each in a fork of its own. Resumable: a run is done
+// when its run.json exists (written last, through a rename), so a sweep
+// killed at any moment and started again with the same command runs only
+// what is missing.
 #include <sys/mman.h>
 #include <sys/prctl.h>
 #include <poll.h>
@@ -228,13 +229,28 @@ void populate_heap() {
   }
 }
 
-[[noreturn]] void run_in_child(const RunOptions& run) {
-  populate_heap();
+// Standard output and error to `log` (a run's run.log).
+void output_to(const fs::path& log) {
+  const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  if (fd >= 0) {
+    dup2(fd, STDOUT_FILENO);
+    dup2(fd, STDERR_FILENO);
+    close(fd);
+  }
+}
+
+// One run as `nodsim run` would end it: its exit code, everything it printed flushed.
+int run_one(const RunOptions& run) {
   const int code = exit_code_of([&run] { return run_command(run); });
   std::cout.flush();
   std::cerr.flush();
   std::fflush(nullptr);
-  _exit(code);
+  return code;
+}
+
+[[noreturn]] void run_in_child(const RunOptions& run) {
+  populate_heap();
+  _exit(run_one(run));
 }
 
 // The child dies with the sweep (a killed sweep leaves no orphan writing
@@ -247,12 +263,7 @@ pid_t spawn(const RunOptions& run, const fs::path& log) {
   if (pid != 0) return pid;
   prctl(PR_SET_PDEATHSIG, SIGKILL);
   if (getppid() != parent) _exit(127);
-  const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  if (fd >= 0) {
-    dup2(fd, STDOUT_FILENO);
-    dup2(fd, STDERR_FILENO);
-    close(fd);
-  }
+  output_to(log);
   run_in_child(run);
 }
 
@@ -355,17 +366,8 @@ struct Pool {
     for (;;) {
       std::uint64_t i = 0;
       if (!read_all(in, &i, sizeof i)) _exit(0);  // the sweep has no more runs for it
-      const int fd = open((dir(i) / "run.log").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-      if (fd >= 0) {
-        dup2(fd, STDOUT_FILENO);
-        dup2(fd, STDERR_FILENO);
-        close(fd);
-      }
-      const RunOptions run = run_options(plan, runs[i], dir(i), options, meshes, renderers);
-      const std::int32_t code = exit_code_of([&run] { return run_command(run); });
-      std::cout.flush();
-      std::cerr.flush();
-      std::fflush(nullptr);
+      output_to(dir(i) / "run.log");
+      const std::int32_t code = run_one(run_options(plan, runs[i], dir(i), options, meshes, renderers));
       dup2(null_fd, STDOUT_FILENO);  // between runs it writes to no run's log
       dup2(null_fd, STDERR_FILENO);
       if (!write_all(out_fd, &code, sizeof code)) _exit(0);
