@@ -284,28 +284,26 @@ RunOptions run_options(const SweepPlan& plan, const SweepRun& run, const fs::pat
 }
 
 
-// Whole reads and writes on a pipe (a signal may cut a call short).
-bool read_all(int fd, void* data, std::size_t n) {
-  auto* p = static_cast<char*>(data);
+// The whole of n bytes through `io` (read or write) on a pipe: a signal
+// may cut a call short, and a call may move only part of them.
+template <class Io, class Byte>
+bool whole(Io io, int fd, Byte* p, std::size_t n) {
   while (n > 0) {
-    const ssize_t r = read(fd, p, n);
-    if (r < 0 && errno == EINTR) continue;
-    if (r <= 0) return false;
-    p += r;
-    n -= static_cast<std::size_t>(r);
+    const ssize_t moved = io(fd, p, n);
+    if (moved < 0 && errno == EINTR) continue;
+    if (moved <= 0) return false;
+    p += moved;
+    n -= static_cast<std::size_t>(moved);
   }
   return true;
 }
-bool write_all(int fd, const void* data, std::size_t n) {
-  const auto* p = static_cast<const char*>(data);
-  while (n > 0) {
-    const ssize_t w = write(fd, p, n);
-    if (w < 0 && errno == EINTR) continue;
-    if (w <= 0) return false;
-    p += w;
-    n -= static_cast<std::size_t>(w);
-  }
-  return true;
+bool read_all(int fd, void* data, std::size_t n) { return whole(::read, fd, static_cast<char*>(data), n); }
+bool write_all(int fd, const void* data, std::size_t n) { return whole(::write, fd, static_cast<const char*>(data), n); }
+
+// A waited-for process's exit code (-1 when a signal ended it) and signal (0 if none).
+void exit_of(int status, int* code, int* sig) {
+  *code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  *sig = WIFSIGNALED(status) ? WTERMSIG(status) : 0;
 }
 
 struct Pool {
@@ -333,6 +331,20 @@ struct Pool {
   }
   void write_results_now_and_then(bool last) {
     if (last || Clock::now() - results_written >= std::chrono::seconds(1)) write_results();
+  }
+  // A crash or an exit 3 (or worse) with attempts left: the run runs again.
+  bool runs_again(const Child& c, int code, int sig) const {
+    const bool crashed = sig != 0 || code == kInternalError || code > kInternalError;
+    return crashed && c.attempt <= options.retries;
+  }
+  static double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+  // A run that is done: its record, run.json, the aggregates now and then,
+  // the progress. `last`: no run is left to finish.
+  void record(const Child& c, int code, int sig, double wall_s, bool last) {
+    records[c.run] = run_record(plan, runs[c.run], code, sig, c.attempt, wall_s, dir(c.run));
+    write_file(dir(c.run) / "run.json", records[c.run].dump(2) + "\n");
+    write_results_now_and_then(last);
+    progress.finished(records[c.run]["outcome"].get<std::string>());
   }
   pid_t start(std::size_t i) const {
     fs::remove_all(dir(i));  // what a killed attempt left
@@ -424,10 +436,7 @@ struct Pool {
       close(workers[k].from);
       int status = 0;
       waitpid(workers[k].pid, &status, 0);
-      if (code != nullptr) {
-        *code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-        *sig = WIFSIGNALED(status) ? WTERMSIG(status) : 0;
-      }
+      if (code != nullptr) exit_of(status, code, sig);
       workers.erase(workers.begin() + static_cast<std::ptrdiff_t>(k));
     };
     while (!pending.empty() || busy()) {
@@ -464,17 +473,11 @@ struct Pool {
           if (sig == 0 && (code == kPassed || code == kFailed)) code = kInternalError;  // it left without answering
         }
         if (!job) continue;
-        const Child c = *job;
-        const bool crashed = sig != 0 || code == kInternalError || code > kInternalError;
-        if (crashed && c.attempt <= options.retries) {
-          pending.push_front({c.run, c.attempt + 1, {}});
+        if (runs_again(*job, code, sig)) {
+          pending.push_front({job->run, job->attempt + 1, {}});
           continue;
         }
-        const double wall = std::chrono::duration<double>(Clock::now() - c.started).count();
-        records[c.run] = run_record(plan, runs[c.run], code, sig, c.attempt, wall, dir(c.run));
-        write_file(dir(c.run) / "run.json", records[c.run].dump(2) + "\n");
-        write_results_now_and_then(pending.empty() && !busy());
-        progress.finished(records[c.run]["outcome"].get<std::string>());
+        record(*job, code, sig, seconds_since(job->started), pending.empty() && !busy());
       }
     }
     while (!workers.empty()) retire(workers.size() - 1, nullptr, nullptr);  // each exits on its pipe's end
@@ -499,19 +502,15 @@ struct Pool {
       if (it == children.end()) continue;
       Child c = it->second;
       children.erase(it);
-      const int code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-      const int sig = WIFSIGNALED(status) ? WTERMSIG(status) : 0;
-      const bool crashed = sig != 0 || code == kInternalError || code > kInternalError;
-      if (crashed && c.attempt <= options.retries) {
+      int code = 0, sig = 0;
+      exit_of(status, &code, &sig);
+      if (runs_again(c, code, sig)) {
         children[start(c.run)] = {c.run, c.attempt + 1, Clock::now()};
         continue;
       }
-      const double wall = std::chrono::duration<double>(Clock::now() - c.started).count();
+      const double wall = seconds_since(c.started);
       fill();  // the next run first: the records below need not keep a core idle
-      records[c.run] = run_record(plan, runs[c.run], code, sig, c.attempt, wall, dir(c.run));
-      write_file(dir(c.run) / "run.json", records[c.run].dump(2) + "\n");
-      write_results_now_and_then(next == todo.size() && children.empty());
-      progress.finished(records[c.run]["outcome"].get<std::string>());
+      record(c, code, sig, wall, next == todo.size() && children.empty());
     }
   }
 };
