@@ -31,7 +31,9 @@ target_compile_definitions(nodsim_osmesa INTERFACE NODSIM_OSMESA_SONAME="${NODSI
 # configure. The modules used here are found directly instead.
 find_path(PCL_INCLUDE_DIR pcl/point_types.h PATH_SUFFIXES pcl-1.13 pcl-1.12 REQUIRED)
 set(PCL_LIBRARIES "")
-foreach(module common octree kdtree search filters sample_consensus features segmentation registration)
+# Not segmentation (and the features and ml it needs): its two templates are
+# built from PCL's headers in perception/src/object_detector.cpp.
+foreach(module common octree kdtree search filters sample_consensus registration)
   find_library(PCL_${module}_LIBRARY pcl_${module} REQUIRED)
   list(APPEND PCL_LIBRARIES ${PCL_${module}_LIBRARY})
 endforeach()
