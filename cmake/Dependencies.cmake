@@ -30,18 +30,23 @@ target_compile_definitions(nodsim_osmesa INTERFACE NODSIM_OSMESA_SONAME="${NODSI
 # targets need MPI and Qt even for PCL's non-visual modules and then fail to
 # configure. The modules used here are found directly instead.
 find_path(PCL_INCLUDE_DIR pcl/point_types.h PATH_SUFFIXES pcl-1.13 pcl-1.12 REQUIRED)
-set(PCL_LIBRARIES "")
-# Not segmentation (and the features and ml it needs): its two templates are
-# built from PCL's headers in perception/src/object_detector.cpp.
-foreach(module common octree kdtree search filters sample_consensus registration)
-  find_library(PCL_${module}_LIBRARY pcl_${module} REQUIRED)
-  list(APPEND PCL_LIBRARIES ${PCL_${module}_LIBRARY})
-endforeach()
-find_library(FLANN_LIBRARY flann_cpp REQUIRED)
+# Only pcl_common is linked: PCL_NO_PRECOMPILE makes every PCL header bring
+# its template implementations, so the filters, sample consensus, kd-tree,
+# registration and segmentation used here are compiled with nodsim instead
+# of taken from PCL's libraries. Those libraries instantiate every template
+# for every point type, and their ~120,000 symbol bindings (libpcl_features
+# alone 57,000, pulled in by libpcl_segmentation) were most of the start-up
+# of every nodsim process: `nodsim --help` 0.11 -> 0.04 s, a cost paid by
+# each run of a sweep's first start and by each of the suite's ~800 test
+# processes. Same source, same results: the behaviour hashes and the
+# viewpoint family's 160 state hashes are unchanged.
+find_library(PCL_common_LIBRARY pcl_common REQUIRED)
 find_package(Boost REQUIRED)
 set(PCL_INCLUDE_DIRS ${PCL_INCLUDE_DIR} ${Boost_INCLUDE_DIRS})
-list(APPEND PCL_LIBRARIES ${FLANN_LIBRARY})
-set(PCL_DEFINITIONS "")
+# FLANN's headers (PCL's kd-tree, built from headers) compress with LZ4.
+find_library(LZ4_LIBRARY lz4 REQUIRED)
+set(PCL_LIBRARIES ${PCL_common_LIBRARY} ${LZ4_LIBRARY})
+set(PCL_DEFINITIONS PCL_NO_PRECOMPILE)
 if(NODSIM_BUILD_BENCH)
   find_package(benchmark REQUIRED)                 # libbenchmark-dev
   find_package(mujoco REQUIRED)                    # libmujoco-dev

@@ -29,6 +29,9 @@ nodsim_target_settings(nodsim_perception)
 # the library call, which also keeps SOR's and the maps' loops scalar. The
 # results are the same: sqrt is correctly rounded either way.
 target_compile_options(nodsim_perception PRIVATE -fno-math-errno)
+# PCL's sample-consensus models, now compiled here (cmake/Dependencies.cmake),
+# give GCC a false "may be used uninitialized" on a covariance matrix.
+set_source_files_properties(src/object_detector.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
 
 nodsim_gtest(perception_test
   SOURCES

@@ -7,14 +7,7 @@
 #include <pcl/sample_consensus/model_types.h>
 #include <pcl/sample_consensus/ransac.h>
 #include <pcl/sample_consensus/sac_model_circle.h>
-// The two segmentation templates are instantiated here from PCL's own
-// implementation headers rather than taken from libpcl_segmentation: that
-// library needs libpcl_features and libpcl_ml, whose ~90,000 symbol
-// bindings were most of every nodsim process's start-up (ld.so, about
-// 50 ms of `nodsim --help`), and nothing else here uses them.
 #include <pcl/segmentation/extract_clusters.h>
-#include <pcl/segmentation/impl/extract_clusters.hpp>
-#include <pcl/segmentation/impl/sac_segmentation.hpp>
 #include <pcl/segmentation/sac_segmentation.h>
 
 #include <Eigen/Geometry>
