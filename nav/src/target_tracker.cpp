@@ -89,7 +89,8 @@ void thin_older_half(std::deque<TrackObservation>* observations) {
 TrackerConfig load_tracker_config(const config::YamlNode& node) {
   node.allow_only({"association_distance", "confirm_observations", "forget_unconfirmed", "max_observations",
                    "depth_view_change", "trim_fraction", "max_assumed_depth", "floor_tolerance", "still_turn_rate",
-                   "thin_when_full", "merge_outlines", "min_laser_coverage", "by_majority"});
+                   "thin_when_full", "merge_outlines", "min_laser_coverage", "by_majority",
+                   "far_side_from_depth_views"});
   TrackerConfig c;
   c.association_distance_m = node.number_or("association_distance", c.association_distance_m, 0.0, 5.0, "m");
   if (const auto n = node.optional("confirm_observations")) c.confirm_observations = static_cast<int>(n->integer(1, 1000));
@@ -104,6 +105,7 @@ TrackerConfig load_tracker_config(const config::YamlNode& node) {
   c.merge_outlines = node.boolean_or("merge_outlines", c.merge_outlines);
   c.min_laser_coverage = node.number_or("min_laser_coverage", c.min_laser_coverage, 0.0, 1.0, "1");
   c.by_majority = node.boolean_or("by_majority", c.by_majority);
+  c.far_side_from_depth_views = node.boolean_or("far_side_from_depth_views", c.far_side_from_depth_views);
   return c;
 }
 
@@ -137,7 +139,17 @@ TrackExtent track_extent(const Track& track, const drivers::Pose2D& frame, const
     if (still_only && o.turning) continue;
     any_front = any_front || drivers::apply_inverse(frame, o.seen_from).x() < back;
   }
-  std::vector<double> x0, x1, y0, y1, z0, z1;
+  // From the frame's origin the object lies at `bearing` (the middle of
+  // every observation's box, before any trimming).
+  Box2 all;
+  for (const Box2& b : local) all.add(b.min), all.add(b.max);
+  const Eigen::Vector2d middle = drivers::apply(frame, 0.5 * (all.min + all.max));
+  const double middle_bearing = std::atan2(middle.y() - frame.y_m, middle.x() - frame.x_m);
+  const auto shows_depth = [&](const TrackObservation& o) {
+    const double b = std::atan2(middle.y() - o.seen_from.y(), middle.x() - o.seen_from.x());
+    return !o.depth_is_lower_bound || std::fabs(drivers::angle_diff(b, middle_bearing)) > config.depth_view_change_rad;
+  };
+  std::vector<double> x0, x1, x1_seen, y0, y1, z0, z1;
   for (std::size_t i = 0; i < local.size(); ++i) {
     const TrackObservation& o = track.observations[i];
     if (still_only && o.turning) continue;
@@ -145,6 +157,7 @@ TrackExtent track_extent(const Track& track, const drivers::Pose2D& frame, const
     const Box2& b = local[i];
     x0.push_back(b.min.x());
     x1.push_back(b.max.x());
+    if (shows_depth(o)) x1_seen.push_back(b.max.x());
     y0.push_back(b.min.y());
     y1.push_back(b.max.y());
     z0.push_back(o.min_z_m);
@@ -152,7 +165,12 @@ TrackExtent track_extent(const Track& track, const drivers::Pose2D& frame, const
   }
   const double f = config.trim_fraction;
   e.min = {trimmed_low(x0, f), trimmed_low(y0, f)};
-  e.max = {std::max(trimmed_high(x1, f), e.min.x()), std::max(trimmed_high(y1, f), e.min.y())};
+  // The far side from the views that saw it: a view of the front alone
+  // bounds the depth only from below, and when most views were of the
+  // front, trimming over all of them dropped the few that saw the back
+  // (a small box's depth collapsed to its front face).
+  const double far = config.far_side_from_depth_views && !x1_seen.empty() ? trimmed_high(x1_seen, f) : trimmed_high(x1, f);
+  e.max = {std::max(far, e.min.x()), std::max(trimmed_high(y1, f), e.min.y())};
   e.min_z_m = trimmed_low(z0, f);
   e.max_z_m = std::max(trimmed_high(z1, f), e.min_z_m);
 

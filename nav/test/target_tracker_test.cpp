@@ -79,6 +79,27 @@ TEST(TargetTracker, AFaceOnlyObjectGetsItsWidthAsDepthUntilASideIsSeen) {
   EXPECT_NEAR(e.max.x(), 1.75, 1e-9);
 }
 
+TEST(TargetTracker, FarSideFromDepthViewsKeepsTheOneSideViewTheTrimWouldDrop) {
+  // A 0.3 m box seen nine times from the front (its front face only, the
+  // depth a lower bound) and once from the side, where its back shows.
+  for (const bool from_depth_views : {false, true}) {
+    TrackerConfig config;
+    config.far_side_from_depth_views = from_depth_views;
+    TargetTracker tracker(config);
+    auto face = tracked_box({3.0, -0.15, 0.0}, {3.03, 0.15, 0.45});
+    face.depth_is_lower_bound = true;
+    for (int i = 0; i < 9; ++i) tracker.update({face}, Pose2D{}, at_s(0.2 * i));
+    const Pose2D side{3.15, -1.5, std::numbers::pi / 2};  // looking at +y, the box 1.5 m ahead
+    auto seen = tracked_box({1.35, -0.15, 0.0}, {1.65, 0.15, 0.45});
+    seen.depth_is_lower_bound = true;
+    tracker.update({seen}, side, at_s(2.0));
+    const TrackExtent e = track_extent(tracker.tracks()[0], Pose2D{}, tracker.config());
+    EXPECT_FALSE(e.depth_assumed);
+    // All ten vote: the trim drops the one that saw the back.
+    EXPECT_NEAR(e.max.x(), from_depth_views ? 3.3 : 3.03, 1e-9) << from_depth_views;
+  }
+}
+
 // A 0.8 x 0.4 m footprint turned by `yaw` about `centre` (base_link), as
 // the detector's outline holds it: its corners are its extreme points.
 perception::DetectedObject turned_box(const Eigen::Vector2d& centre, double yaw) {

@@ -76,6 +76,10 @@ struct TrackerConfig {
   // leg's detection, associated once with the table corner's track, made
   // the corner "whole" and "grounded" for good.
   bool by_majority = false;
+  // The far side (x max in the frame) from the observations that saw the
+  // depth (a side view, or a measured depth) when there are any (true), or
+  // from all of them (false, the default until the family passes with it).
+  bool far_side_from_depth_views = false;
   double depth_view_change_rad = 0.45;  // a view this far off the first bearing shows a side (rad)
   double trim_fraction = 0.1;           // each side of the estimate leaves out this share of observations (1)
   double max_assumed_depth_m = 0.5;     // an unseen depth is taken as the width, at most this (m)
