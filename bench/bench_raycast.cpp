@@ -220,7 +220,7 @@ sim::WorldModel load_kitchen() {
 struct Fixture {
   sim::WorldModel model = load_kitchen();
   sim::World world{model, nullptr, {}};
-  sim::RayCaster caster{world, {}};
+  mutable sim::RayCaster caster{world, {}};  // casting may hand moved bodies to Embree (none move here)
   sim::BulletTriangleReference bullet_triangles{world, {}};
   MuJoCoScene mujoco{world};
   std::vector<sim::Ray> rays = make_rays();

@@ -26,7 +26,7 @@ TEST(Depth, LeftStereoCameraMatchesTheRayCasterInTheKitchen) {
   quiet.disparity_sigma_px = 0.0;
   quiet.speckle_rate = 0.0;
   quiet.subpixel_steps = 1 << 16;  // disparity steps far below the 1 cm this checks
-  const sim::RayCaster caster(s.w(), {s.w().robot_body_name()});
+  sim::RayCaster caster(s.w(), {s.w().robot_body_name()});
   sim::StereoCamera sensor(quiet, s.w(), sim::RandomStream(7));
   const drivers::StereoFrame frame = sensor.capture(s.w(), caster, 1);
 

@@ -81,7 +81,7 @@ void LmsScanner::start_scan(drivers::TimeNs start_ns) {
   next_beam_ = 0;
 }
 
-void LmsScanner::update(const World& world, const RayCaster& caster) {
+void LmsScanner::update(const World& world, RayCaster& caster) {
   const drivers::TimeNs now = world.time_ns();
   const Eigen::Isometry3d base = world.robot_state().pose;
   if (last_ns_ < 0) {  // first call: the first scan starts now
@@ -106,7 +106,7 @@ void LmsScanner::update(const World& world, const RayCaster& caster) {
   last_base_ = base;
 }
 
-void LmsScanner::cast_beam(int beam, drivers::TimeNs t_ns, const Eigen::Isometry3d& base, const RayCaster& caster) {
+void LmsScanner::cast_beam(int beam, drivers::TimeNs t_ns, const Eigen::Isometry3d& base, RayCaster& caster) {
   servo_.advance_to(t_ns);
   // The encoder reading of the scan is taken with the centre beam.
   if (beam == config_.beams() / 2) scan_.pitch_rad = servo_.encoder_rad();

@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <limits>
 #include <map>
 #include <cmath>
 #include <stdexcept>
@@ -23,17 +24,63 @@ struct SceneShapes {
   std::vector<int> bodies;                 // per geomID (static scene mixes bodies)
 };
 
+// An axis-aligned box in the world (m).
+struct Bounds {
+  Eigen::Vector3f lo = Eigen::Vector3f::Constant(std::numeric_limits<float>::infinity());
+  Eigen::Vector3f hi = Eigen::Vector3f::Constant(-std::numeric_limits<float>::infinity());
+};
+
 struct Instance {
   RTCGeometry geometry = nullptr;  // the instance in the top scene
   RTCScene scene = nullptr;        // what it instances
   int body = -1;                   // world body index (-1: the static scene)
   Eigen::Matrix3f rotation = Eigen::Matrix3f::Identity();  // instance to world, for normals
   Eigen::Matrix4f transform = Eigen::Matrix4f::Zero();      // as last given to Embree (instance to world)
+  Bounds bounds;                                            // its world box there
+  bool pending = false;                                     // moved since: `next` is not in Embree yet
+  Eigen::Matrix4f next = Eigen::Matrix4f::Zero();
+  Bounds next_bounds;
   bool awake = true;                                        // at the last sync
   SceneShapes shapes;
 };
 
 Eigen::Matrix4f to_matrix(const Eigen::Isometry3d& t) { return t.matrix().cast<float>(); }
+
+// The world box of `scene` (its own frame) placed by `m`, padded by 1 mm for
+// the float rounding of the transform and of Embree's own bounds.
+Bounds placed_bounds(RTCScene scene, const Eigen::Matrix4f& m) {
+  RTCBounds b;
+  rtcGetSceneBounds(scene, &b);
+  Bounds out;
+  for (int corner = 0; corner < 8; ++corner) {
+    const Eigen::Vector4f p((corner & 1) ? b.upper_x : b.lower_x, (corner & 2) ? b.upper_y : b.lower_y,
+                            (corner & 4) ? b.upper_z : b.lower_z, 1.0f);
+    const Eigen::Vector3f w = (m * p).head<3>();
+    out.lo = out.lo.cwiseMin(w);
+    out.hi = out.hi.cwiseMax(w);
+  }
+  out.lo.array() -= 1e-3f;
+  out.hi.array() += 1e-3f;
+  return out;
+}
+
+// Whether the ray's segment can meet the box (slabs; conservative).
+bool meets(const Ray& r, const Bounds& b) {
+  float t0 = 0.0f, t1 = r.max_range_m;
+  for (int a = 0; a < 3; ++a) {
+    const float o = r.origin[a], d = r.direction[a];
+    if (d == 0.0f) {
+      if (o < b.lo[a] || o > b.hi[a]) return false;
+      continue;
+    }
+    float near = (b.lo[a] - o) / d, far = (b.hi[a] - o) / d;
+    if (near > far) std::swap(near, far);
+    t0 = std::max(t0, near);
+    t1 = std::min(t1, far);
+    if (t0 > t1) return false;
+  }
+  return true;
+}
 
 }  // namespace
 
@@ -43,6 +90,7 @@ struct RayCaster::Impl {
   std::vector<std::unique_ptr<Instance>> instances;  // by instID in the top scene
   std::vector<std::size_t> dynamic;                  // instances that follow a moving body
   std::map<std::vector<std::uint32_t>, RTCScene> shared_scenes;  // body scenes by their triangles' bits
+  std::vector<Instance*> pending;                    // moved, not yet given to Embree
 
   ~Impl() {
     for (auto& inst : instances) {
@@ -130,30 +178,64 @@ struct RayCaster::Impl {
   }
 
   // Embree builds on the calling TBB arena: one thread keeps builds identical.
-  static void commit(RTCScene scene) {
-    tbb::task_arena one(1);
-    one.execute([scene] { rtcCommitScene(scene); });
+  // One arena for every build: a moving body rebuilds the top scene each
+  // step, and making and tearing down an arena each time was a third of
+  // that rebuild (perf of cans_crossing_the_path).
+  tbb::task_arena one_thread{1};
+  void commit(RTCScene scene) {
+    one_thread.execute([scene] { rtcCommitScene(scene); });
   }
 
   void attach(Instance* inst, const Eigen::Isometry3d& pose) {
     inst->geometry = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_INSTANCE);
     rtcSetGeometryInstancedScene(inst->geometry, inst->scene);
-    set_pose(inst, pose);
+    give(inst, to_matrix(pose));
     const unsigned id = rtcAttachGeometry(top, inst->geometry);
     rtcReleaseGeometry(inst->geometry);
     if (id + 1 != instances.size()) throw std::logic_error("RayCaster: unexpected instance id");
   }
 
-  // Whether the pose changed what Embree holds: a resting body (Bullet keeps
-  // it asleep, its transform exactly still) costs no commit.
-  static bool set_pose(Instance* inst, const Eigen::Isometry3d& pose) {
-    const Eigen::Matrix4f m = to_matrix(pose);
-    if (m == inst->transform) return false;
+  // Embree's copy of the instance's transform.
+  static void give(Instance* inst, const Eigen::Matrix4f& m) {
     inst->transform = m;
+    inst->bounds = placed_bounds(inst->scene, m);
     rtcSetGeometryTransform(inst->geometry, 0, RTC_FORMAT_FLOAT4X4_COLUMN_MAJOR, m.data());
     rtcCommitGeometry(inst->geometry);
     inst->rotation = m.topLeftCorner<3, 3>();
-    return true;
+  }
+
+  // The body's pose now, held back from Embree until a ray may need it
+  // (apply_pending): a resting body (Bullet keeps it asleep, its transform
+  // exactly still) is never pending.
+  void record_pose(Instance* inst, const Eigen::Isometry3d& pose) {
+    const Eigen::Matrix4f m = to_matrix(pose);
+    if (m == (inst->pending ? inst->next : inst->transform)) return;
+    if (!inst->pending) pending.push_back(inst);
+    inst->pending = true;
+    inst->next = m;
+    inst->next_bounds = placed_bounds(inst->scene, m);
+  }
+
+  // Whether a ray could tell the held-back poses from Embree's: it meets a
+  // pending body's box where Embree has it or where it is now. One that
+  // meets neither hits the same surface either way (the static scene and
+  // the other bodies are as they were), so it needs no rebuild.
+  bool needs_pending(const Ray& r) const {
+    for (const Instance* inst : pending) {
+      if (meets(r, inst->bounds) || meets(r, inst->next_bounds)) return true;
+    }
+    return false;
+  }
+
+  // Every held-back pose into Embree, and the top scene rebuilt once.
+  void apply_pending() {
+    if (pending.empty()) return;
+    for (Instance* inst : pending) {
+      give(inst, inst->next);
+      inst->pending = false;
+    }
+    pending.clear();
+    commit(top);
   }
 
   void fill(RayHit* out, const RTCRayHit& rh) const {
@@ -189,7 +271,7 @@ RayCaster::RayCaster(const World& world, const std::vector<std::string>& exclude
     if (std::find(excluded.begin(), excluded.end(), body.name) != excluded.end() || !body.is_static) continue;
     for (const auto& g : body.shapes) s.add_shape(statics->scene, &statics->shapes, g, body.pose, static_cast<int>(b));
   }
-  Impl::commit(statics->scene);
+  s.commit(statics->scene);
   s.attach(statics, Eigen::Isometry3d::Identity());
   for (std::size_t b = 0; b < bodies.size(); ++b) {
     const BodyView& body = bodies[b];
@@ -199,13 +281,12 @@ RayCaster::RayCaster(const World& world, const std::vector<std::string>& exclude
     s.attach(inst, body.pose);
     s.dynamic.push_back(s.instances.size() - 1);
   }
-  Impl::commit(s.top);
+  s.commit(s.top);
 }
 
 RayCaster::~RayCaster() = default;
 
 void RayCaster::sync(const World& world) {
-  bool moved = false;
   for (std::size_t i : impl_->dynamic) {
     Instance* inst = impl_->instances[i].get();
     const auto body = static_cast<std::size_t>(inst->body);
@@ -215,14 +296,15 @@ void RayCaster::sync(const World& world) {
     const bool awake = world.body_awake(body);
     if (!awake && !inst->awake) continue;
     inst->awake = awake;
-    moved = Impl::set_pose(inst, world.body_pose(body)) || moved;
+    impl_->record_pose(inst, world.body_pose(body));
   }
-  // Nothing moved: the top scene Embree built is the one these poses give
-  // (builds are deterministic, commit()), so the rebuild is skipped.
-  if (moved) Impl::commit(impl_->top);
 }
 
-RayHit RayCaster::cast(const Ray& ray) const {
+RayHit RayCaster::cast(const Ray& ray) {
+  // A moving body rebuilt Embree's top scene at every step, a third of the
+  // laser's time with one can rolling (callgrind of cans_crossing_the_path);
+  // a step's few beams seldom pass near it.
+  if (!impl_->pending.empty() && impl_->needs_pending(ray)) impl_->apply_pending();
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
   RTCRayHit rh = make_rayhit(ray);
@@ -232,8 +314,9 @@ RayHit RayCaster::cast(const Ray& ray) const {
   return out;
 }
 
-void RayCaster::cast(std::span<const Ray> rays, std::span<RayHit> hits, int threads) const {
+void RayCaster::cast(std::span<const Ray> rays, std::span<RayHit> hits, int threads) {
   if (hits.size() < rays.size()) throw std::invalid_argument("RayCaster::cast: fewer hits than rays");
+  impl_->apply_pending();  // a camera's rays cover its whole view
   constexpr std::size_t kChunk = 256;  // rays per Embree stream call
   const std::size_t chunks = (rays.size() + kChunk - 1) / kChunk;
   const auto run_chunks = [&](std::size_t begin, std::size_t end) {

@@ -49,7 +49,7 @@ StereoCamera::StereoCamera(const StereoConfig& config, const World& world, Rando
   }
 }
 
-drivers::StereoFrame StereoCamera::capture(const World& world, const RayCaster& caster, int threads) {
+drivers::StereoFrame StereoCamera::capture(const World& world, RayCaster& caster, int threads) {
   const Eigen::Isometry3d base = world.robot_state().pose;
   const Eigen::Isometry3d left = base * left_optical_in_base_;
   const Eigen::Isometry3d right = base * right_optical_in_base_;
@@ -60,7 +60,7 @@ drivers::StereoFrame StereoCamera::capture(const World& world, const RayCaster& 
   return frame;
 }
 
-void StereoCamera::cast_left_pixels(const Eigen::Isometry3d& left, const RayCaster& caster, int threads) {
+void StereoCamera::cast_left_pixels(const Eigen::Isometry3d& left, RayCaster& caster, int threads) {
   const auto w = static_cast<std::size_t>(config_.width), h = static_cast<std::size_t>(config_.height);
   const float max_range = static_cast<float>(fx_ * baseline_ / config_.min_disparity_px) * 1.5f;
   rays_.resize(w * h);
@@ -74,7 +74,7 @@ void StereoCamera::cast_left_pixels(const Eigen::Isometry3d& left, const RayCast
 // Visibility from the right camera: cast back toward each point the left
 // camera hit (rays_ still holds the left rays).
 void StereoCamera::cast_back_from_right(const Eigen::Isometry3d& right, const std::vector<RayHit>& left_hits,
-                                        const RayCaster& caster, int threads) {
+                                        RayCaster& caster, int threads) {
   const Eigen::Vector3f right_origin = right.translation().cast<float>();
   for (std::size_t i = 0; i < rays_.size(); ++i) {
     const RayHit& hit = left_hits[i];

@@ -41,7 +41,7 @@ std::vector<Ray> kitchen_rays() {
 TEST(RayCaster, AgreesWithBulletWithin1mmOnEveryRayInTheKitchen) {
   const Kitchen k;
   const World world(k.world, nullptr, {});
-  const RayCaster caster(world, {});
+  RayCaster caster(world, {});
   const BulletTriangleReference bullet(world, {});
   const auto rays = kitchen_rays();
   std::vector<RayHit> hits(rays.size());
@@ -75,7 +75,7 @@ TEST(RayCaster, RangesToBoxesCylindersAndSpheresMatchTheAnalyticShapes) {
   ball.shapes.push_back({Eigen::Isometry3d::Identity(), Sphere{0.2}, "default"});
   w.bodies = {wall, post, ball};
   const World world(w, nullptr, {});
-  const RayCaster caster(world, {});
+  RayCaster caster(world, {});
   const RayHit h_wall = caster.cast({Eigen::Vector3f(0, 0, 0.5f), Eigen::Vector3f::UnitX(), 10});
   EXPECT_NEAR(h_wall.range_m, 3.0f, 1e-5f);
   EXPECT_NEAR(h_wall.normal.x(), -1.0f, 1e-5f);
@@ -109,10 +109,46 @@ TEST(RayCaster, FollowsMovingBodiesAfterSync) {
               1.0f - 0.033f, 2e-3f);
 }
 
+TEST(RayCaster, AMovedBodyIsWhereItIsNowForEveryRayWhetherOrNotTheRayPassedNearItBefore) {
+  // sync() holds a moved body back from Embree until a ray may pass near
+  // it, where it was or where it is: each ray must still see it where it is.
+  const Kitchen k;
+  World world(k.world, nullptr, {});
+  RayCaster caster(world, {});
+  const Eigen::Vector3d was = world.body_state("can_1").pose.translation();
+  const auto along_x_through = [](const Eigen::Vector3d& p) {
+    return Ray{Eigen::Vector3f(static_cast<float>(p.x()) - 0.5f, static_cast<float>(p.y()), 0.06f), Eigen::Vector3f::UnitX(), 0.6f};
+  };
+  const auto hits_can = [&](const Ray& r) {
+    const RayHit h = caster.cast(r);
+    return h.hit() && world.bodies()[static_cast<std::size_t>(h.body)].name == "can_1";
+  };
+  ASSERT_TRUE(hits_can(along_x_through(was)));
+  Eigen::Isometry3d moved = world.body_state("can_1").pose;
+  moved.translation() += Eigen::Vector3d(0.0, 0.4, 0.0);
+  for (int i = 0; i < 2; ++i) {
+    world.set_body_pose("can_1", moved);
+    world.step();
+    caster.sync(world);
+    // A ray far from both places first: it hands nothing over.
+    (void)caster.cast({Eigen::Vector3f(0, 0, 2.0f), Eigen::Vector3f::UnitZ(), 1.0f});
+    moved.translation() += Eigen::Vector3d(0.0, 0.4, 0.0);
+  }
+  const Eigen::Vector3d now = world.body_state("can_1").pose.translation();
+  ASSERT_GT((now - was).norm(), 0.7);
+  EXPECT_FALSE(hits_can(along_x_through(was)));  // where Embree last had it: gone
+  EXPECT_TRUE(hits_can(along_x_through(now)));
+  // And a ray only where it is now, after it moved again.
+  world.set_body_pose("can_1", Eigen::Translation3d(0.0, -0.4, 0.0) * world.body_state("can_1").pose);
+  world.step();
+  caster.sync(world);
+  EXPECT_TRUE(hits_can(along_x_through(world.body_state("can_1").pose.translation())));
+}
+
 TEST(RayCaster, SameHitsForOneAndTwoThreads) {
   const Kitchen k;
   const World world(k.world, nullptr, {});
-  const RayCaster caster(world, {});
+  RayCaster caster(world, {});
   const auto rays = kitchen_rays();
   std::vector<RayHit> one(rays.size()), two(rays.size());
   caster.cast(rays, one, 1);
@@ -129,7 +165,7 @@ TEST(RayCaster, LeavesEveryCoreToTheCasts) {
   // which silently serialised the two-thread casts.
   const Kitchen k;
   const World world(k.world, nullptr, {});
-  const RayCaster caster(world, {});
+  RayCaster caster(world, {});
   EXPECT_EQ(tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism),
             static_cast<std::size_t>(tbb::this_task_arena::max_concurrency()));
 }

@@ -23,7 +23,7 @@ StereoConfig quiet() {
 drivers::StereoFrame capture(const WorldModel& w, const StereoConfig& c, std::uint64_t seed = 1, int threads = 1) {
   const RobotModel robot = test::pioneer();
   const World world(w, &robot, {});
-  const RayCaster caster(world, {world.robot_body_name()});
+  RayCaster caster(world, {world.robot_body_name()});
   StereoCamera camera(c, world, RandomStream(seed));
   return camera.capture(world, caster, threads);
 }

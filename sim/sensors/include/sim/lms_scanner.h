@@ -49,14 +49,14 @@ class LmsScanner {
 
   // Casts the beams due in (previous call, world.time_ns()]; `caster` must be
   // synced to `world`. Completed scans queue up for next_scan().
-  void update(const World& world, const RayCaster& caster);
+  void update(const World& world, RayCaster& caster);
   bool next_scan(drivers::LaserScan* out);
   void command(const drivers::ServoCommand& command) { servo_.command(command); }
   const NoddingServo& servo() const { return servo_; }
   const LmsConfig& config() const { return config_; }
 
  private:
-  void cast_beam(int beam, drivers::TimeNs t_ns, const Eigen::Isometry3d& base, const RayCaster& caster);
+  void cast_beam(int beam, drivers::TimeNs t_ns, const Eigen::Isometry3d& base, RayCaster& caster);
   void start_scan(drivers::TimeNs start_ns);
 
   LmsConfig config_;

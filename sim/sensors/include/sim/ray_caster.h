@@ -29,8 +29,11 @@ struct RayHit {
 // triangles (tessellate(): boxes and meshes exact, cylinders and spheres
 // within 0.05 mm). Static bodies share one scene; each dynamic body is an
 // instance whose transform sync() copies from the world.
-// Casting is const and thread-safe; batches split over threads write only
-// their own results, so the output is the same for any thread count.
+// Batches split over threads write only their own results, so the output is
+// the same for any thread count. sync() only records the bodies' poses; a
+// cast hands them to Embree (a rebuild of its top-level BVH) when its rays
+// may pass near a body that moved, so casts are not const and one caster
+// casts from one thread at a time.
 class RayCaster {
  public:
   // Mirrors every body of `world` except those named in `excluded` (the
@@ -41,12 +44,12 @@ class RayCaster {
   RayCaster& operator=(const RayCaster&) = delete;
 
   // Moves the dynamic bodies to their current poses in `world` (the same
-  // World the caster was built from).
+  // World the caster was built from), as every cast after it sees them.
   void sync(const World& world);
 
-  RayHit cast(const Ray& ray) const;
+  RayHit cast(const Ray& ray);
   // Casts rays[i] into hits[i], using up to `threads` threads.
-  void cast(std::span<const Ray> rays, std::span<RayHit> hits, int threads = 1) const;
+  void cast(std::span<const Ray> rays, std::span<RayHit> hits, int threads = 1);
 
  private:
   struct Impl;

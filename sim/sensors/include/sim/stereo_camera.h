@@ -32,15 +32,15 @@ class StereoCamera {
   StereoCamera(const StereoConfig& config, const World& world, RandomStream noise);
 
   // Renders a frame of `world` as it is now; `caster` must be synced to it.
-  drivers::StereoFrame capture(const World& world, const RayCaster& caster, int threads);
+  drivers::StereoFrame capture(const World& world, RayCaster& caster, int threads);
 
   double fx() const { return fx_; }
   double baseline_m() const { return baseline_; }
   const StereoConfig& config() const { return config_; }
 
  private:
-  void cast_left_pixels(const Eigen::Isometry3d& left, const RayCaster& caster, int threads);  // into left_hits_
-  void cast_back_from_right(const Eigen::Isometry3d& right, const std::vector<RayHit>& left_hits, const RayCaster& caster,
+  void cast_left_pixels(const Eigen::Isometry3d& left, RayCaster& caster, int threads);  // into left_hits_
+  void cast_back_from_right(const Eigen::Isometry3d& right, const std::vector<RayHit>& left_hits, RayCaster& caster,
                             int threads);
   drivers::StereoFrame empty_frame(drivers::TimeNs stamp_ns) const;
   void match(const Eigen::Isometry3d& right_from_left, const std::vector<RayHit>& left_hits, drivers::StereoFrame* frame);
