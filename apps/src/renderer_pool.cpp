@@ -1,5 +1,6 @@
 #include "apps/renderer_pool.h"
 
+#include <algorithm>
 #include <cstdlib>
 #include <cstring>
 
@@ -45,11 +46,16 @@ void warm_up_for_forks(RendererPool* pool, const sim::Scenario& scenario) {
   o.polylines.push_back({{Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1, 0, 0)}, {1, 1, 0, 1}, 2.0f});
   o.boxes.push_back({Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1, 1, 1), {0, 1, 1, 1}});
   o.goal = render::GoalPose{1.0, 1.0, 0.0};
+  // The object-ID pass (a fifth of the warm-up) only for a scenario that
+  // judges visibility: the others never draw it, and a worker that does
+  // compiles it on its first use, beside the other workers.
+  const bool ids = std::any_of(scenario.assertions.begin(), scenario.assertions.end(),
+                               [](const sim::Assertion& a) { return a.kind == "visible" || a.kind == "not_visible"; });
   for (const char* name : {"top", "world"}) {
     const render::CameraSpec camera = render::resolve_camera(name, world);
     o.always_on_top = camera.projection == render::Projection::kOrthographic;
     (void)r.render(world, camera, o);
-    if (!world.bodies().empty()) (void)r.visible_pixels(world, camera, world.bodies().front().name);
+    if (ids && !world.bodies().empty()) (void)r.visible_pixels(world, camera, world.bodies().front().name);
   }
 }
 
