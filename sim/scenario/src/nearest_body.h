@@ -24,7 +24,7 @@ class NearestBody {
 
  private:
   const World& world_;
-  std::vector<std::string> candidates_;
+  std::vector<std::size_t> candidates_;  // indices into world.bodies(): a search by name per body was O(bodies^2) per sample
 };
 
 }  // namespace sim

@@ -58,11 +58,15 @@ std::optional<BodyExit> OutOfWorldWatch::check() const {
     if (z < limit) return BodyExit{world_.robot_body_name(), true, z};
   }
   if (moving_.empty()) return std::nullopt;
-  const std::vector<Eigen::Isometry3d> poses = world_.body_poses();
+  // After the first check only awake bodies: an asleep one has not moved
+  // since (whatever moves a body wakes it), and all poses each 10 ms was
+  // 31 us a check with 800 resting cans.
   for (std::size_t k = 0; k < moving_.size(); ++k) {
-    const double z = poses[moving_[k]].translation().z();
+    if (checked_ && !world_.body_awake(moving_[k])) continue;
+    const double z = world_.body_pose(moving_[k]).translation().z();
     if (z < limit) return BodyExit{names_[k], false, z};
   }
+  checked_ = true;
   return std::nullopt;
 }
 

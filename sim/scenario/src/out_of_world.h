@@ -40,6 +40,7 @@ class OutOfWorldWatch {
   double depth_m_;
   std::vector<std::size_t> moving_;  // indices into body_poses() of the bodies with mass, the robot excluded
   std::vector<std::string> names_;   // their names, in the same order
+  mutable bool checked_ = false;     // every body checked once: from then on only awake ones
 };
 
 }  // namespace sim

@@ -30,6 +30,41 @@ double convex_distance(const btConvexShape* a, const btTransform& ta, const btCo
   return out.m_hasResult ? static_cast<double>(out.m_distance) : 0.0;
 }
 
+Eigen::AlignedBox3d bounds_of(const Body& b) {
+  btVector3 lo, hi;
+  b.rigid->getCollisionShape()->getAabb(b.rigid->getWorldTransform(), lo, hi);
+  return {eig(lo), eig(hi)};
+}
+
+// The closest distance between the robot's collision shapes and `other`'s.
+double clearance_between(const Body& robot, const Body& other) {
+  const btCompoundShape& ra = *robot.compound;
+  const btCompoundShape& ob = *other.compound;
+  const btTransform& wa = robot.rigid->getWorldTransform();
+  const btTransform& wb = other.rigid->getWorldTransform();
+  double best = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < ra.getNumChildShapes(); ++i) {
+    const auto* ca = dynamic_cast<const btConvexShape*>(ra.getChildShape(i));
+    if (ca == nullptr) continue;  // the robot's shapes are primitives and hulls
+    const btTransform ta = wa * ra.getChildTransform(i);
+    for (int j = 0; j < ob.getNumChildShapes(); ++j) {
+      const btTransform tb = wb * ob.getChildTransform(j);
+      if (const auto* cb = dynamic_cast<const btConvexShape*>(ob.getChildShape(j))) {
+        best = std::min(best, convex_distance(ca, ta, cb, tb));
+      } else {
+        // A static triangle mesh: its bounding box stands in (a lower bound).
+        btVector3 lo, hi;
+        ob.getChildShape(j)->getAabb(tb, lo, hi);
+        const btBoxShape box((hi - lo) / 2);
+        btTransform centre = btTransform::getIdentity();
+        centre.setOrigin((lo + hi) / 2);
+        best = std::min(best, convex_distance(ca, ta, &box, centre));
+      }
+    }
+  }
+  return std::max(0.0, best);
+}
+
 }  // namespace
 
 std::vector<std::string> World::body_names() const {
@@ -128,42 +163,21 @@ std::vector<std::string> World::robot_contacts() const {
   return out;
 }
 
-Eigen::AlignedBox3d World::body_bounds(const std::string& name) const {
-  const Body* b = impl_->find_body(name);
-  btVector3 lo, hi;
-  b->rigid->getCollisionShape()->getAabb(b->rigid->getWorldTransform(), lo, hi);
-  return {eig(lo), eig(hi)};
-}
+Eigen::AlignedBox3d World::body_bounds(const std::string& name) const { return bounds_of(*impl_->find_body(name)); }
+
+Eigen::AlignedBox3d World::body_bounds(std::size_t index) const { return bounds_of(*impl_->bodies.at(index)); }
+
 
 double World::robot_clearance(const std::string& body) const {
   if (!has_robot()) throw std::logic_error("World has no robot");
-  const Body* other = impl_->find_body(body);
-  const btCompoundShape& ra = *impl_->robot_body->compound;
-  const btCompoundShape& ob = *other->compound;
-  const btTransform& wa = impl_->robot_body->rigid->getWorldTransform();
-  const btTransform& wb = other->rigid->getWorldTransform();
-  double best = std::numeric_limits<double>::infinity();
-  for (int i = 0; i < ra.getNumChildShapes(); ++i) {
-    const auto* ca = dynamic_cast<const btConvexShape*>(ra.getChildShape(i));
-    if (ca == nullptr) continue;  // the robot's shapes are primitives and hulls
-    const btTransform ta = wa * ra.getChildTransform(i);
-    for (int j = 0; j < ob.getNumChildShapes(); ++j) {
-      const btTransform tb = wb * ob.getChildTransform(j);
-      if (const auto* cb = dynamic_cast<const btConvexShape*>(ob.getChildShape(j))) {
-        best = std::min(best, convex_distance(ca, ta, cb, tb));
-      } else {
-        // A static triangle mesh: its bounding box stands in (a lower bound).
-        btVector3 lo, hi;
-        ob.getChildShape(j)->getAabb(tb, lo, hi);
-        const btBoxShape box((hi - lo) / 2);
-        btTransform centre = btTransform::getIdentity();
-        centre.setOrigin((lo + hi) / 2);
-        best = std::min(best, convex_distance(ca, ta, &box, centre));
-      }
-    }
-  }
-  return std::max(0.0, best);
+  return clearance_between(*impl_->robot_body, *impl_->find_body(body));
 }
+
+double World::robot_clearance(std::size_t index) const {
+  if (!has_robot()) throw std::logic_error("World has no robot");
+  return clearance_between(*impl_->robot_body, *impl_->bodies.at(index));
+}
+
 
 std::array<Eigen::Vector2d, 4> World::robot_footprint() const {
   if (!has_robot()) throw std::logic_error("World has no robot");

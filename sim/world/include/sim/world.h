@@ -144,9 +144,11 @@ class World {
   void set_body_velocity(const std::string& name, const Eigen::Vector3d& linear, const Eigen::Vector3d& angular);
   // World-axis bounds of a body's collision shapes where it is now (m).
   Eigen::AlignedBox3d body_bounds(const std::string& name) const;
+  Eigen::AlignedBox3d body_bounds(std::size_t index) const;  // index into bodies(): no search by name
   // Closest distance between the robot's collision shapes and a body's (m),
   // by GJK on each convex pair; 0 when they touch or overlap.
   double robot_clearance(const std::string& body) const;
+  double robot_clearance(std::size_t index) const;  // index into bodies()
   // The robot's footprint: the corners of its collision shapes' bounding box
   // in base_link, projected to the floor, where the robot is now (world, m).
   // Counter-clockwise from front left.
