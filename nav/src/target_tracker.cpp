@@ -49,6 +49,17 @@ double trimmed_high(std::vector<double> v, double fraction) {
   return v[v.size() - 1 - trim_count(v.size(), fraction)];
 }
 
+// Whether `o` shows the depth of an object at `centre` (odom) that the
+// frame's origin sees at `bearing`: its depth was measured, or it looks at
+// the object from another bearing (a side).
+bool shows_depth(const TrackObservation& o, const Eigen::Vector2d& centre, double bearing, const TrackerConfig& config) {
+  const double b = std::atan2(centre.y() - o.seen_from.y(), centre.x() - o.seen_from.x());
+  return !o.depth_is_lower_bound || std::fabs(drivers::angle_diff(b, bearing)) > config.depth_view_change_rad;
+}
+
+// The bearing of `p` (odom) from the frame's origin.
+double bearing_from(const drivers::Pose2D& frame, const Eigen::Vector2d& p) { return std::atan2(p.y() - frame.y_m, p.x() - frame.x_m); }
+
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   return v[v.size() / 2];
@@ -139,16 +150,16 @@ TrackExtent track_extent(const Track& track, const drivers::Pose2D& frame, const
     if (still_only && o.turning) continue;
     any_front = any_front || drivers::apply_inverse(frame, o.seen_from).x() < back;
   }
-  // From the frame's origin the object lies at `bearing` (the middle of
-  // every observation's box, before any trimming).
-  Box2 all;
-  for (const Box2& b : local) all.add(b.min), all.add(b.max);
-  const Eigen::Vector2d middle = drivers::apply(frame, 0.5 * (all.min + all.max));
-  const double middle_bearing = std::atan2(middle.y() - frame.y_m, middle.x() - frame.x_m);
-  const auto shows_depth = [&](const TrackObservation& o) {
-    const double b = std::atan2(middle.y() - o.seen_from.y(), middle.x() - o.seen_from.x());
-    return !o.depth_is_lower_bound || std::fabs(drivers::angle_diff(b, middle_bearing)) > config.depth_view_change_rad;
-  };
+  // With far_side_from_depth_views, the views that show the depth of the
+  // object at the middle of every observation's box (before any trimming).
+  Eigen::Vector2d middle = Eigen::Vector2d::Zero();
+  double middle_bearing = 0.0;
+  if (config.far_side_from_depth_views) {
+    Box2 all;
+    for (const Box2& b : local) all.add(b.min), all.add(b.max);
+    middle = drivers::apply(frame, 0.5 * (all.min + all.max));
+    middle_bearing = bearing_from(frame, middle);
+  }
   std::vector<double> x0, x1, x1_seen, y0, y1, z0, z1;
   for (std::size_t i = 0; i < local.size(); ++i) {
     const TrackObservation& o = track.observations[i];
@@ -157,7 +168,7 @@ TrackExtent track_extent(const Track& track, const drivers::Pose2D& frame, const
     const Box2& b = local[i];
     x0.push_back(b.min.x());
     x1.push_back(b.max.x());
-    if (shows_depth(o)) x1_seen.push_back(b.max.x());
+    if (config.far_side_from_depth_views && shows_depth(o, middle, middle_bearing, config)) x1_seen.push_back(b.max.x());
     y0.push_back(b.min.y());
     y1.push_back(b.max.y());
     z0.push_back(o.min_z_m);
@@ -169,7 +180,7 @@ TrackExtent track_extent(const Track& track, const drivers::Pose2D& frame, const
   // bounds the depth only from below, and when most views were of the
   // front, trimming over all of them dropped the few that saw the back
   // (a small box's depth collapsed to its front face).
-  const double far = config.far_side_from_depth_views && !x1_seen.empty() ? trimmed_high(x1_seen, f) : trimmed_high(x1, f);
+  const double far = !x1_seen.empty() ? trimmed_high(x1_seen, f) : trimmed_high(x1, f);
   e.max = {std::max(far, e.min.x()), std::max(trimmed_high(y1, f), e.min.y())};
   e.min_z_m = trimmed_low(z0, f);
   e.max_z_m = std::max(trimmed_high(z1, f), e.min_z_m);
@@ -178,14 +189,9 @@ TrackExtent track_extent(const Track& track, const drivers::Pose2D& frame, const
   // `bearing`; a view from elsewhere that looks at it from another bearing,
   // or a detection whose depth was measured, shows its depth.
   const Eigen::Vector2d centre = drivers::apply(frame, e.centre());
-  const Eigen::Vector2d origin{frame.x_m, frame.y_m};
-  const double bearing = std::atan2(centre.y() - origin.y(), centre.x() - origin.x());
+  const double bearing = bearing_from(frame, centre);
   bool depth_seen = false;
-  for (const TrackObservation& o : track.observations) {
-    const double b = std::atan2(centre.y() - o.seen_from.y(), centre.x() - o.seen_from.x());
-    depth_seen = depth_seen || !o.depth_is_lower_bound ||
-                 std::fabs(drivers::angle_diff(b, bearing)) > config.depth_view_change_rad;
-  }
+  for (const TrackObservation& o : track.observations) depth_seen = depth_seen || shows_depth(o, centre, bearing, config);
   const double width = e.max.y() - e.min.y();
   const double assumed = std::min(width, config.max_assumed_depth_m);
   if (!depth_seen && e.max.x() - e.min.x() < assumed) {

@@ -51,7 +51,7 @@ OutOfWorldWatch::OutOfWorldWatch(const World& world, double lowest_floor_z_m, do
   }
 }
 
-std::optional<BodyExit> OutOfWorldWatch::check() const {
+std::optional<BodyExit> OutOfWorldWatch::check() {
   const double limit = floor_z_m_ - depth_m_;
   if (world_.has_robot()) {
     const double z = world_.robot_state().pose.translation().z();

@@ -30,7 +30,7 @@ class OutOfWorldWatch {
   OutOfWorldWatch(const World& world, double lowest_floor_z_m, double depth_m);
   // The first body below the limit now (the robot before the others, the
   // others in creation order); nothing when none is.
-  std::optional<BodyExit> check() const;
+  std::optional<BodyExit> check();
   // "the robot fell out of the world at t = 3.210 s, z = -1.020 m (more than 1.000 m below the lowest floor, z = 0.000 m)"
   std::string describe(const BodyExit& exit, drivers::TimeNs now_ns) const;
 
@@ -40,7 +40,7 @@ class OutOfWorldWatch {
   double depth_m_;
   std::vector<std::size_t> moving_;  // indices into body_poses() of the bodies with mass, the robot excluded
   std::vector<std::string> names_;   // their names, in the same order
-  mutable bool checked_ = false;     // every body checked once: from then on only awake ones
+  bool checked_ = false;             // every body checked once: from then on only awake ones
 };
 
 }  // namespace sim
