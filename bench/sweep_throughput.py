@@ -5,11 +5,15 @@ baseline) and -j 2, and on a single-node Slurm (scripts/slurm-local) with
 chunks of 10; wall time of the whole command, ratio to the baseline, and
 Slurm's overhead per run against the local executor on as many CPUs.
 Whole processes, so start-up and loading count as they do in a sweep.
+Also the CPU time (user + system) of each local command: when -j 2 uses
+what -j 1 does, what keeps the ratio below 2 is time a core waits (the
+sweep's start, before the first fork) and cores slowing each other.
 
   bench/sweep_throughput.py [--nodsim build/bin/nodsim] [--no-slurm]
 """
 import argparse
 import os
+import resource
 import shutil
 import subprocess
 import tempfile
@@ -28,11 +32,18 @@ parameters:
 """
 
 
-def timed(cmd, env=None):
-    t = time.monotonic()
+def children_cpu():
+    u = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return u.ru_utime + u.ru_stime
+
+
+def timed(cmd, env=None, cpu=None):
+    t, c = time.monotonic(), children_cpu()
     r = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, env=env)
     if r.returncode != 0:
         raise SystemExit(f"{' '.join(cmd)} exited {r.returncode}: {r.stdout}{r.stderr}")
+    if cpu is not None:
+        cpu.append(children_cpu() - c)
     return time.monotonic() - t
 
 
@@ -45,9 +56,11 @@ def main():
     sweep = work / "throughput.yaml"
     sweep.write_text(SWEEP.format(scenario=ROOT / "scenarios" / "cans_crossing_the_path.yaml"))
     runs = 40
-    results = {}
+    results, cpu = {}, {}
     for jobs in (1, 2):
-        results[f"local -j {jobs}"] = timed([a.nodsim, "sweep", str(sweep), "--out", str(work / f"j{jobs}"), "-j", str(jobs)])
+        used = []
+        results[f"local -j {jobs}"] = timed([a.nodsim, "sweep", str(sweep), "--out", str(work / f"j{jobs}"), "-j", str(jobs)], cpu=used)
+        cpu[f"local -j {jobs}"] = used[0]
     if not a.no_slurm:
         cluster = work / "slurm"
         subprocess.run([str(ROOT / "scripts" / "slurm-local"), "start", str(cluster)], check=True, capture_output=True)
@@ -60,7 +73,8 @@ def main():
     base = results["local -j 1"]
     print(f"{runs} runs of 5 s; baseline: local -j 1")
     for name, t in results.items():
-        print(f"  {name:18s} {t:7.2f} s  {base / t:5.2f}x the baseline")
+        used = f"  CPU {cpu[name]:.2f} s" if name in cpu else ""
+        print(f"  {name:18s} {t:7.2f} s  {base / t:5.2f}x the baseline{used}")
     if "slurm, chunk 10" in results:
         cpus = os.cpu_count() or 1
         local = results[f"local -j {min(cpus, 2)}"]
