@@ -48,6 +48,7 @@ OutOfWorldWatch::OutOfWorldWatch(const World& world, double lowest_floor_z_m, do
     if (bodies[i].is_static || (world.has_robot() && bodies[i].name == world.robot_body_name())) continue;
     moving_.push_back(i);
     names_.push_back(bodies[i].name);
+    awake_.push_back(true);  // so that the first check reads every pose
   }
 }
 
@@ -58,15 +59,17 @@ std::optional<BodyExit> OutOfWorldWatch::check() {
     if (z < limit) return BodyExit{world_.robot_body_name(), true, z};
   }
   if (moving_.empty()) return std::nullopt;
-  // After the first check only awake bodies: an asleep one has not moved
-  // since (whatever moves a body wakes it), and all poses each 10 ms was
-  // 31 us a check with 800 resting cans.
+  // Asleep now and at the last check: it has not moved since (whatever
+  // moves a body wakes it), so its pose is not read (all poses each 10 ms
+  // was 31 us a check with 800 resting cans); the rule RayCaster::sync
+  // follows. Asleep now but awake then: its last pose is still to check.
   for (std::size_t k = 0; k < moving_.size(); ++k) {
-    if (checked_ && !world_.body_awake(moving_[k])) continue;
+    const bool awake = world_.body_awake(moving_[k]);
+    if (!awake && !awake_[k]) continue;
+    awake_[k] = awake;
     const double z = world_.body_pose(moving_[k]).translation().z();
     if (z < limit) return BodyExit{names_[k], false, z};
   }
-  checked_ = true;
   return std::nullopt;
 }
 

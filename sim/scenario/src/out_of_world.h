@@ -38,9 +38,9 @@ class OutOfWorldWatch {
   const World& world_;
   double floor_z_m_;
   double depth_m_;
-  std::vector<std::size_t> moving_;  // indices into body_poses() of the bodies with mass, the robot excluded
+  std::vector<std::size_t> moving_;  // indices into world.bodies() of the bodies with mass, the robot excluded
   std::vector<std::string> names_;   // their names, in the same order
-  bool checked_ = false;             // every body checked once: from then on only awake ones
+  std::vector<bool> awake_;          // and whether each was awake at the last check
 };
 
 }  // namespace sim

@@ -167,7 +167,6 @@ Eigen::AlignedBox3d World::body_bounds(const std::string& name) const { return b
 
 Eigen::AlignedBox3d World::body_bounds(std::size_t index) const { return bounds_of(*impl_->bodies.at(index)); }
 
-
 double World::robot_clearance(const std::string& body) const {
   if (!has_robot()) throw std::logic_error("World has no robot");
   return clearance_between(*impl_->robot_body, *impl_->find_body(body));
@@ -177,7 +176,6 @@ double World::robot_clearance(std::size_t index) const {
   if (!has_robot()) throw std::logic_error("World has no robot");
   return clearance_between(*impl_->robot_body, *impl_->bodies.at(index));
 }
-
 
 std::array<Eigen::Vector2d, 4> World::robot_footprint() const {
   if (!has_robot()) throw std::logic_error("World has no robot");
