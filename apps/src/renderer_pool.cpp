@@ -16,23 +16,35 @@ render::Renderer& RendererPool::get(int width, int height) {
   return *r;
 }
 
+namespace {
+
+// Set only when not set so: the sweep warms its renderers while another
+// thread validates, and setenv must not race that thread's getenv.
+void set_env_once(const char* name, const char* value) {
+  const char* now = std::getenv(name);
+  if (now == nullptr || std::strcmp(now, value) != 0) setenv(name, value, 1);
+}
+
+}  // namespace
+
+void draw_on_calling_thread() {
+  // On the calling thread llvmpipe draws the same pixels (each tile is
+  // rasterized alike whichever thread takes it); in a forked child its
+  // rasterizer threads would not exist, and it would wait for them forever.
+  set_env_once("LP_NUM_THREADS", "0");
+}
+
 void set_single_threaded_rendering() {
-  // llvmpipe's rasterizer threads would not exist in a forked child, which
-  // would wait for them forever; on the calling thread it draws the same
-  // pixels (each tile is rasterized alike whichever thread takes it).
-  // Set only when not set so: the sweep warms its renderers while another
-  // thread validates, and setenv must not race that thread's getenv.
-  const auto set = [](const char* name, const char* value) {
-    const char* now = std::getenv(name);
-    if (now == nullptr || std::strcmp(now, value) != 0) setenv(name, value, 1);
-  };
-  set("LP_NUM_THREADS", "0");
-  // Likewise Mesa's shader disk cache, which writes from a thread of its own.
-  set("MESA_SHADER_CACHE_DISABLE", "true");
+  draw_on_calling_thread();
+  set_env_once("MESA_SHADER_CACHE_DISABLE", "true");
 }
 
 void warm_up_for_forks(RendererPool* pool, const sim::Scenario& scenario) {
   set_single_threaded_rendering();
+  warm_up(pool, scenario);
+}
+
+void warm_up(RendererPool* pool, const sim::Scenario& scenario) {
   render::Renderer& r = pool->get(kSnapshotWidthPx, kSnapshotHeightPx);
   const sim::World world(*scenario.world, scenario.robot.get(), sim::RobotPlacement{scenario.start, scenario.start_floor_z_m},
                          sim::WorldOptions{scenario.step_ns});

@@ -146,28 +146,43 @@ std::shared_ptr<RendererPool> warm_renderers(const sim::Scenario& scenario) {
   }
 }
 
+// What the sweep's process prepares for its runs before the first fork.
+struct Prepared {
+  // --process-per-run: warmed up here, before the forks; null when none
+  // could be (nothing to run, no first scenario, no libOSMesa) or when
+  // each worker warms up its own.
+  std::shared_ptr<RendererPool> renderers;
+  // What each worker warms its renderers up on: the first scenario, loaded.
+  std::optional<sim::Scenario> first;
+};
+
 // What must come before the first run, at once: the checks (`check`:
 // validation, or an array task's mesh loading) on a second thread, and on
-// this one the renderers the runs fork with (about a quarter of a second of
-// OSMesa's context and llvmpipe's shaders). Before, the first jobs - 1 runs
-// started ahead of the warm-up with renderers of their own, which made each
-// of them twice as slow as the rest (what a report's slowest runs then
-// showed) for the same sweep time; now every run forks with the warmed
-// renderers. The first scenario is loaded before the checks start, into
-// the mesh cache they then go on filling (MeshCache is not shared across
-// threads: the warm-up only uses the loaded scenario). Both threads are
-// joined before anything forks: the sweep's process forks with no thread
-// running.
-std::shared_ptr<RendererPool> check_while_warming(const std::function<void()>& check, bool warm, const SweepPlan& plan,
-                                                  const SweepOptions& options, const std::shared_ptr<sim::MeshCache>& meshes) {
+// this one the first scenario loaded and, for runs forked one by one
+// (--process-per-run), the renderers they fork with (about a quarter of a
+// second of OSMesa's context and llvmpipe's shaders, Mesa's shader cache
+// being off in a process that forks after drawing). Workers warm up their
+// own renderers, at once, with the cache: 0.2 s less of the sweep's start
+// in which all cores but one would wait (issue 14). The first scenario is
+// loaded before the checks start, into the mesh cache they then go on
+// filling (MeshCache is not shared across threads: the warm-up only uses
+// the loaded scenario). Both threads are joined before anything forks: the
+// sweep's process forks with no thread running.
+Prepared check_while_warming(const std::function<void()>& check, bool warm, bool forks_per_run, const SweepPlan& plan,
+                             const SweepOptions& options, const std::shared_ptr<sim::MeshCache>& meshes) {
   if (!warm) {
     check();
-    return nullptr;
+    return {};
   }
-  set_single_threaded_rendering();  // before the thread: setenv must not race it
-  // The thread opens libOSMesa (~50 ms of symbol relocation) while this one
-  // loads the first scenario; once that is loaded it checks the rest,
-  // while this one warms the renderers up.
+  // Before the thread: setenv must not race it.
+  if (forks_per_run) {
+    set_single_threaded_rendering();
+  } else {
+    draw_on_calling_thread();
+  }
+  // The thread opens libOSMesa (~50 ms of symbol relocation, which every
+  // fork then finds done) while this one loads the first scenario; once
+  // that is loaded it checks the rest, while this one warms the renderers up.
   std::promise<void> loaded;
   std::future<void> first_loaded = loaded.get_future();
   bool signalled = false;
@@ -189,11 +204,11 @@ std::shared_ptr<RendererPool> check_while_warming(const std::function<void()>& c
       failed = std::current_exception();
     }
   });
-  std::shared_ptr<RendererPool> renderers;
+  Prepared prepared;
   try {
-    const std::optional<sim::Scenario> scenario = first_scenario(plan, options, meshes);
+    prepared.first = first_scenario(plan, options, meshes);
     signal();
-    if (scenario) renderers = warm_renderers(*scenario);
+    if (prepared.first && forks_per_run) prepared.renderers = warm_renderers(*prepared.first);
   } catch (...) {
     signal();
     checking.join();
@@ -201,7 +216,7 @@ std::shared_ptr<RendererPool> check_while_warming(const std::function<void()>& c
   }
   checking.join();
   if (failed) std::rethrow_exception(failed);
-  return renderers;
+  return prepared;
 }
 
 // A run in a forked child of the sweep, without exec: the sweep's process
@@ -314,7 +329,8 @@ struct Pool {
   std::vector<nlohmann::json>& records;  // by run index; null: not done
   Progress& progress;
   std::shared_ptr<sim::MeshCache> meshes;  // filled before the first fork: every run inherits it
-  std::shared_ptr<RendererPool> renderers;  // warmed up before the first fork; null when none could be (nothing to run, no first scenario, no libOSMesa)
+  std::shared_ptr<RendererPool> renderers;  // --process-per-run's, warmed up before the first fork; otherwise null
+  const std::optional<sim::Scenario>& first;  // what a worker warms its own renderers up on; none: it does not
 
   fs::path dir(std::size_t i) const { return out / "runs" / runs[i].id; }
   bool worker = false;  // an array task's: the sweep that submitted it keeps the results
@@ -368,18 +384,41 @@ struct Pool {
     int to = -1, from = -1;        // the sweep's ends of the two pipes
     std::optional<Child> job;      // the run it is running
     int runs = 0;                  // runs given to it
+    bool ready = false;            // its renderers warmed up: it takes runs
   };
+  // What a worker says once its renderers are warmed up (not an exit code).
+  static constexpr std::int32_t kWorkerReady = -1000;
+  // Each worker warms up its own renderers, with Mesa's shader cache (it
+  // never forks), before it says it is ready: its first run's wall time is
+  // a run's, and the workers warm up side by side rather than the sweep
+  // alone before the first fork (0.19 s of llvmpipe compiling shaders
+  // without the cache, 0.03 s with it). None: nothing can render here,
+  // and the runs that draw say why.
+  std::shared_ptr<RendererPool> own_renderers() const {
+    if (renderers || !first) return renderers;
+    auto pool = std::make_shared<RendererPool>();
+    try {
+      warm_up(pool.get(), *first);
+    } catch (const std::exception&) {
+      return nullptr;
+    }
+    return pool;
+  }
   // A worker's memory grows by ~0.25 MB a run (what the libraries keep,
   // fragmentation): after this many it is replaced by a fresh fork.
   static constexpr int kRunsPerWorker = 100;
   [[noreturn]] void worker_loop(int in, int out_fd) const {
     populate_heap();
     const int null_fd = open("/dev/null", O_WRONLY);
+    dup2(null_fd, STDOUT_FILENO);  // the warm-up writes to no run's log
+    dup2(null_fd, STDERR_FILENO);
+    const std::shared_ptr<RendererPool> mine = own_renderers();
+    if (!write_all(out_fd, &kWorkerReady, sizeof kWorkerReady)) _exit(0);
     for (;;) {
       std::uint64_t i = 0;
       if (!read_all(in, &i, sizeof i)) _exit(0);  // the sweep has no more runs for it
       output_to(dir(i) / "run.log");
-      const std::int32_t code = run_one(run_options(plan, runs[i], dir(i), options, meshes, renderers));
+      const std::int32_t code = run_one(run_options(plan, runs[i], dir(i), options, meshes, mine));
       dup2(null_fd, STDOUT_FILENO);  // between runs it writes to no run's log
       dup2(null_fd, STDERR_FILENO);
       if (!write_all(out_fd, &code, sizeof code)) _exit(0);
@@ -441,11 +480,14 @@ struct Pool {
     };
     while (!pending.empty() || busy()) {
       for (Worker& w : workers) {
-        if (!w.job && !pending.empty()) assign(w);
+        if (w.ready && !w.job && !pending.empty()) assign(w);
       }
-      while (workers.size() < jobs && !pending.empty()) {
+      // A worker for each run no worker has yet, up to `jobs`; one that is
+      // warming up will take one.
+      auto starting = static_cast<std::size_t>(std::count_if(workers.begin(), workers.end(), [](const Worker& w) { return !w.ready; }));
+      while (workers.size() < jobs && pending.size() > starting) {
         workers.push_back(spawn_worker(workers));
-        assign(workers.back());
+        ++starting;
       }
       std::vector<pollfd> fds;
       for (const Worker& w : workers) fds.push_back({w.from, POLLIN, 0});
@@ -457,6 +499,17 @@ struct Pool {
         if (fds[k].revents == 0) continue;
         std::int32_t reported = 0;
         int code = 0, sig = 0;
+        if (!workers[k].ready) {
+          if (read_all(workers[k].from, &reported, sizeof reported) && reported == kWorkerReady) {
+            workers[k].ready = true;
+            if (!pending.empty()) assign(workers[k]);
+            continue;
+          }
+          // No run of its own to blame: what kills a warm-up would kill the next.
+          retire(k, &code, &sig);
+          throw std::runtime_error("a worker died while warming up its renderers (" +
+                                   (sig != 0 ? "signal " + std::to_string(sig) : "exit " + std::to_string(code)) + ")");
+        }
         const std::optional<Child> job = workers[k].job;
         if (read_all(workers[k].from, &reported, sizeof reported)) {
           code = reported;
@@ -480,7 +533,11 @@ struct Pool {
         record(*job, code, sig, seconds_since(job->started), pending.empty() && !busy());
       }
     }
-    while (!workers.empty()) retire(workers.size() - 1, nullptr, nullptr);  // each exits on its pipe's end
+    // Each exits on its pipe's end; one still warming up has nothing to finish.
+    for (const Worker& w : workers) {
+      if (!w.ready) kill(w.pid, SIGKILL);
+    }
+    while (!workers.empty()) retire(workers.size() - 1, nullptr, nullptr);
   }
   void run_all(const std::vector<std::size_t>& todo) {
     if (!options.process_per_run) return run_all_in_workers(todo);
@@ -593,7 +650,7 @@ int sweep_command(const SweepOptions& options, const std::string& nodsim_executa
   }
   const std::vector<std::size_t> todo = still_to_do(mine, records);
   const bool local = options.executor == "local" || worker;
-  const std::shared_ptr<RendererPool> renderers = check_while_warming(
+  const Prepared prepared = check_while_warming(
       [&] {
         if (!worker) {
           validate_overrides(plan, options, meshes);
@@ -601,7 +658,7 @@ int sweep_command(const SweepOptions& options, const std::string& nodsim_executa
           warm_meshes(plan, options, meshes);
         }
       },
-      local && !todo.empty(), plan, options, meshes);
+      local && !todo.empty(), options.process_per_run, plan, options, meshes);
   if (!worker) claim_out_dir(plan, out, options.force, runs.size());
   const std::size_t done = runs.size() - todo.size();
   std::cout << "nodsim: sweep " << plan.name << ": " << runs.size() << " runs, " << (worker ? todo.size() : done) << (worker ? " in this task" : " already done") << ", "
@@ -616,7 +673,7 @@ int sweep_command(const SweepOptions& options, const std::string& nodsim_executa
     if (slurm.chunk == 0) slurm.chunk = plan.slurm.chunk;
     run_on_slurm(plan, runs, slurm, out, nodsim_executable, todo, records, progress);
   } else {
-    Pool pool{plan, runs, options, out, records, progress, meshes, renderers, worker};
+    Pool pool{plan, runs, options, out, records, progress, meshes, prepared.renderers, prepared.first, worker};
     pool.write_results();
     pool.run_all(todo);
   }
