@@ -14,7 +14,8 @@ add_library(nodsim_nav
   src/grid_planner.cpp
   src/dwa_planner.cpp
   src/viewpoint.cpp
-  src/target_tracker.cpp)
+  src/target_tracker.cpp
+  src/scan_localizer.cpp)
 target_include_directories(nodsim_nav PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(nodsim_nav PUBLIC nodsim_drivers nodsim_config nodsim_perception Eigen3::Eigen)
 nodsim_target_settings(nodsim_nav)
@@ -33,5 +34,6 @@ nodsim_gtest(nav_test
     test/dwa_planner_test.cpp
     test/viewpoint_test.cpp
     test/target_tracker_test.cpp
+    test/scan_localizer_test.cpp
   LIBS nodsim_nav
   LABELS unit)
