@@ -20,19 +20,23 @@
 # (docs/scenario_families.md).
 #
 # Known failures of issue 13 (each fails, exit 1; the issue's note has the why):
-# - viewpoint_cabinet_2m6 (2/10): the robot ends 0.3-0.44 m from the
-#   viewpoint, to the side and beyond it. With the wheels' scale errors at 0
-#   it ends within 0.3 m but the target estimate is 0.12-0.19 m off (views
-#   from the side, merged as boxes, widen it): both the odometry's systematic
-#   drift over the drive around it and the estimate. Seed 2: the goal lies
-#   0.35 m beyond the formula's (extent x [2.04, 3.04] m for the true
-#   [2.31, 2.89]) and the odometry has drifted 0.23 m sideways at the end.
-#   tracker: {merge_outlines: true} makes it 8/10 but small_box_3m5 2/10 and
-#   table_overhang 0/10 (whose committed target starts as the table's side
-#   and reaches the box only through the inflated merge).
-# (viewpoint_two_boxes, 9/10, and viewpoint_box_against_wall, 10/10, pass
-# since the laser-priority voxels and the wall removal are the default.)
-set(known_failures viewpoint_cabinet_2m6)
+# - viewpoint_table_overhang (1/10): the committed target is a strip of the
+#   table's top with the leg under its near corner (0.74 x 0.11 x 0.5 m in
+#   the start frame, x [1.82, 2.57], y [-0.29, -0.17]): nearer than the box,
+#   seen whole once the robot has turned, standing on the floor through the
+#   leg, so it qualifies, and the robot goes behind it. Before the viewpoint
+#   stack corrected its odometry by the laser and merged views by outlines,
+#   the strip's track grew into the box's (merged as inflated boxes) and its
+#   centre came within 0.1 m of the box's: 9/10 by that accident. Telling a
+#   piece of a table from an object (the laser's points spread across only
+#   the leg) is issue 13's item 2, still open: requiring the laser's points
+#   to span half the object (and most detections to do so) picks the box,
+#   but its track then takes the strip's detections beside it (1/10 still)
+#   and viewpoint_bin_before_cabinet falls to 5/10.
+# (viewpoint_cabinet_2m6 passes, 9/10, since nav/scan_localizer.h: the
+# odometry had drifted 0.23 m sideways round the cabinet, and the estimate
+# with it.)
+set(known_failures viewpoint_table_overhang)
 # One file per kind of viewpoint task keeps its rerun and motionless control.
 set(viewpoint_controls viewpoint_bin_1m6 viewpoint_search_box_left viewpoint_bar_040_right)
 file(GLOB family_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.yaml)

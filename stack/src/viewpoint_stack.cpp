@@ -10,8 +10,8 @@
 namespace stack {
 
 ViewpointStackConfig load_viewpoint_stack_config(const config::YamlNode& n) {
-  n.allow_only({"fusion", "detector", "costmap", "dwa", "viewpoint", "tracker", "goal", "control_rate_hz", "latency", "compute",
-                "idle_when_done"});
+  n.allow_only({"fusion", "detector", "costmap", "dwa", "viewpoint", "tracker", "localizer", "goal", "control_rate_hz", "latency",
+                "compute", "idle_when_done"});
   ViewpointStackConfig c;
   if (const auto f = n.optional("fusion")) c.fusion = perception::load_fusion_config(*f);
   if (const auto d = n.optional("detector")) c.detector = perception::load_detector_config(*d);
@@ -19,6 +19,7 @@ ViewpointStackConfig load_viewpoint_stack_config(const config::YamlNode& n) {
   if (const auto d = n.optional("dwa")) c.dwa = nav::load_dwa_config(*d);
   if (const auto v = n.optional("viewpoint")) c.viewpoint = nav::load_viewpoint_config(*v);
   if (const auto t = n.optional("tracker")) c.tracker = nav::load_tracker_config(*t);
+  if (const auto l = n.optional("localizer")) c.localizer = nav::load_scan_localizer_config(*l);
   if (const auto g = n.optional("goal")) {
     g->allow_only({"x", "y", "yaw"});
     c.goal = drivers::Pose2D{(*g)["x"].number(-1e3, 1e3, "m"), (*g)["y"].number(-1e3, 1e3, "m"), g->number_or("yaw", 0.0, -10, 10, "rad")};
@@ -40,27 +41,38 @@ ViewpointStack::ViewpointStack(const ViewpointStackConfig& config, drivers::Lase
       costmap_(config.costmap),
       dwa_(config.dwa),
       tracker_(config.tracker),
+      localizer_(config.localizer, config.laser),
       goal_(config.goal) {
   if (goal_) state_ = State::kDriving;
 }
 
 void ViewpointStack::on_frame(const drivers::StereoFrame& frame, std::vector<perception::TimedScan>& scans,
-                              const drivers::Pose2D& odom) {
+                              const drivers::Pose2D& odom_at_frame) {
+  // The scans correct the odometry first; the fusion registers its clouds
+  // by odometry's shifts between them, which the correction leaves alone.
+  for (const perception::TimedScan& s : scans) (void)localizer_.add_scan(s.scan, s.odom);
+  const drivers::Pose2D pose = localizer_.corrected(odom_at_frame);
   // The costmap and the detector work on the registered cloud at the
   // registration's voxel size: the full cloud holds k stereo frames, and
   // clustering it point by point would cost seconds per cycle.
-  const perception::Cloud::Ptr cloud = fusion_.downsample(fusion_.cycle(frame, scans, odom));
+  const perception::Cloud::Ptr cloud = fusion_.downsample(fusion_.cycle(frame, scans, odom_at_frame));
   // Per sensor, with what each observes (issue 13, item 3).
-  costmap_.update(costmap_observations(*cloud, frame, scans, config_), odom, frame.stamp_ns);
+  costmap_.update(costmap_observations(*cloud, frame, scans, config_), pose, frame.stamp_ns);
   scans.clear();
   ++cycles_;
   // What the camera and the laser could see decides which sizes are lower bounds (issue 13).
   objects_ = perception::detect_objects(*cloud, config_.detector,
                                         perception::sensor_view(config_.camera, frame, config_.fusion, config_.laser));
-  objects_pose_ = odom;
-  tracker_.update(objects_, odom, frame.stamp_ns, base_->odometry().angular_radps);
+  objects_pose_ = pose;
+  tracker_.update(objects_, pose, frame.stamp_ns, base_->odometry().angular_radps);
   if (!first_frame_ns_) first_frame_ns_ = frame.stamp_ns;
-  if (!config_.goal) plan_target(odom, frame.stamp_ns);
+  if (!config_.goal) plan_target(pose, frame.stamp_ns);
+}
+
+drivers::Odometry ViewpointStack::odometry() const {
+  drivers::Odometry odom = base_->odometry();
+  odom.pose = localizer_.corrected(odom.pose);
+  return odom;
 }
 
 bool ViewpointStack::task_ended() const {
@@ -132,7 +144,7 @@ void ViewpointStack::plan_target(const drivers::Pose2D& odom, drivers::TimeNs no
 
 drivers::VelocityCommand ViewpointStack::drive(drivers::TimeNs now) {
   drivers::VelocityCommand stop{now, "base_link", 0.0, 0.0};
-  const drivers::Odometry odom = base_->odometry();
+  const drivers::Odometry odom = odometry();
   if (now < retry_until_ns_) return config_.viewpoint.face_goal_while_waiting && !target_ ? face_the_way(odom, now) : stop;
   if (facing_) {  // the wait is over: the plan starts afresh
     facing_ = false;
@@ -229,7 +241,7 @@ drivers::VelocityCommand ViewpointStack::search(drivers::TimeNs now) {
   drivers::VelocityCommand stop{now, "base_link", 0.0, 0.0};
   const drivers::TimeNs delay = drivers::seconds_to_ns(config_.viewpoint.search_delay_s);
   if (!first_frame_ns_ || now - *first_frame_ns_ < delay) return stop;
-  const drivers::Odometry odom = base_->odometry();
+  const drivers::Odometry odom = odometry();
   if (!searching_) {
     searching_ = true;
     search_started_ns_ = now;

@@ -59,8 +59,10 @@ struct TrackerConfig {
   int max_observations = 80;
   bool thin_when_full = false;  // false: the oldest goes instead (the default until the family passes with it)
   // Observations hold the detection's outline (true) or its box's four
-  // corners (false, the default until the family passes with it).
-  bool merge_outlines = false;
+  // corners (false). true since the viewpoint stack corrects its odometry
+  // by the laser (nav/scan_localizer.h): with the drift, the outlines of
+  // views from the sides landed beside the front's, and boxes hid it better.
+  bool merge_outlines = true;
   // A detection cut by the view's side (a piece of something larger, maybe)
   // that reaches the floor and crosses the laser's plane stands on the floor
   // (grounded) only if the laser hits it across at least this much of it

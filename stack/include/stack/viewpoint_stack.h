@@ -10,6 +10,7 @@
 #include "nav/committed_target.h"
 #include "nav/dwa_planner.h"
 #include "nav/local_costmap.h"
+#include "nav/scan_localizer.h"
 #include "nav/target_tracker.h"
 #include "nav/viewpoint.h"
 #include "perception/cloud_fusion.h"
@@ -31,7 +32,8 @@ struct ViewpointStackConfig {
   nav::DwaConfig dwa;
   nav::ViewpointConfig viewpoint;
   nav::TrackerConfig tracker;
-  std::optional<drivers::Pose2D> goal;                  // a fixed goal (odom); none: viewpoint planning
+  nav::ScanLocalizerConfig localizer;                   // odometry corrected by the laser (nav/scan_localizer.h)
+  std::optional<drivers::Pose2D> goal;                  // a fixed goal (map: the corrected odometry's frame); none: viewpoint planning
   drivers::TimeNs control_period_ns = 100'000'000;      // DWA at 10 Hz (ns)
   drivers::TimeNs latency_ns = 0;                       // compute time charged to each command (ns)
   ComputeModelConfig compute;                           // the processing time on the paper's hardware (Table 3)
@@ -79,16 +81,20 @@ class ViewpointStack {
 
   State state() const { return state_; }
   std::string_view status() const;  // searching, driving, reached, unreachable, nothing_found
+  // "odom" below is the corrected odometry's frame (the localizer's map:
+  // it starts at the start pose, as odometry does).
   const std::optional<drivers::Pose2D>& goal() const { return goal_; }  // the fixed goal or the target's (odom)
   const std::optional<nav::CommittedTarget>& target() const { return target_; }
   const nav::TargetTracker& tracker() const { return tracker_; }
+  const nav::ScanLocalizer& localizer() const { return localizer_; }
   const std::vector<perception::DetectedObject>& objects() const { return objects_; }  // in base_link at objects_pose()
-  const drivers::Pose2D& objects_pose() const { return objects_pose_; }                 // odometry when they were detected
+  const drivers::Pose2D& objects_pose() const { return objects_pose_; }                 // the corrected odometry when they were detected
   const nav::LocalCostmap& costmap() const { return costmap_; }
   const nav::DwaPlanner& planner() const { return dwa_; }
   std::size_t cycles() const { return cycles_; }
 
  private:
+  drivers::Odometry odometry() const;  // the base's, its pose corrected by the localizer (map)
   bool task_ended() const;  // reached, unreachable or nothing found: nothing is left to decide
   bool idle() const;        // the task has ended and idle_when_done
   void take_sensor_data(drivers::TimeNs now);
@@ -113,6 +119,7 @@ class ViewpointStack {
   nav::LocalCostmap costmap_;
   nav::DwaPlanner dwa_;
   nav::TargetTracker tracker_;
+  nav::ScanLocalizer localizer_;
   std::vector<perception::TimedScan> scans_;  // since the last stereo frame
   std::vector<perception::DetectedObject> objects_;
   drivers::Pose2D objects_pose_;
