@@ -133,13 +133,17 @@ std::optional<sim::Scenario> first_scenario(const SweepPlan& plan, const SweepOp
   }
 }
 
-// The renderers the runs will fork with, made and warmed up on `scenario`'s
-// world; none when nothing can render here (libOSMesa missing): the runs
-// that need pictures will say why.
-std::shared_ptr<RendererPool> warm_renderers(const sim::Scenario& scenario) {
+// Renderers made and warmed up on `scenario`'s world, for runs forked from
+// this process (`for_forks`) or run in it; none when nothing can render
+// here (libOSMesa missing): the runs that need pictures will say why.
+std::shared_ptr<RendererPool> warm_renderers(const sim::Scenario& scenario, bool for_forks) {
   try {
     auto pool = std::make_shared<RendererPool>();
-    warm_up_for_forks(pool.get(), scenario);
+    if (for_forks) {
+      warm_up_for_forks(pool.get(), scenario);
+    } else {
+      warm_up(pool.get(), scenario);
+    }
     return pool;
   } catch (const std::exception&) {
     return nullptr;
@@ -208,7 +212,7 @@ Prepared check_while_warming(const std::function<void()>& check, bool warm, bool
   try {
     prepared.first = first_scenario(plan, options, meshes);
     signal();
-    if (prepared.first && forks_per_run) prepared.renderers = warm_renderers(*prepared.first);
+    if (prepared.first && forks_per_run) prepared.renderers = warm_renderers(*prepared.first, true);
   } catch (...) {
     signal();
     checking.join();
@@ -392,17 +396,10 @@ struct Pool {
   // never forks), before it says it is ready: its first run's wall time is
   // a run's, and the workers warm up side by side rather than the sweep
   // alone before the first fork (0.19 s of llvmpipe compiling shaders
-  // without the cache, 0.03 s with it). None: nothing can render here,
-  // and the runs that draw say why.
+  // without the cache, about 0.04 s with it).
   std::shared_ptr<RendererPool> own_renderers() const {
     if (renderers || !first) return renderers;
-    auto pool = std::make_shared<RendererPool>();
-    try {
-      warm_up(pool.get(), *first);
-    } catch (const std::exception&) {
-      return nullptr;
-    }
-    return pool;
+    return warm_renderers(*first, false);
   }
   // A worker's memory grows by ~0.25 MB a run (what the libraries keep,
   // fragmentation): after this many it is replaced by a fresh fork.
