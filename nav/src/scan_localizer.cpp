@@ -91,7 +91,7 @@ void ScanLocalizer::scan_points(const drivers::LaserScan& scan, std::vector<Scan
   }
 }
 
-const ScanLocalizer::OutlinePoint* ScanLocalizer::nearest(const Eigen::Vector2d& x, double within_m) const {
+const ScanLocalizer::OutlinePoint* ScanLocalizer::nearest(const Eigen::Vector2d& x, double within_m, std::size_t among) const {
   const OutlinePoint* best = nullptr;
   double best_d2 = within_m * within_m;
   const double b = config_.max_correspondence_m;
@@ -100,6 +100,7 @@ const ScanLocalizer::OutlinePoint* ScanLocalizer::nearest(const Eigen::Vector2d&
       const auto it = buckets_.find(bucket_of(x + Eigen::Vector2d(dx * b, dy * b)));
       if (it == buckets_.end()) continue;
       for (const std::uint32_t k : it->second) {
+        if (k >= among) break;  // indices grow along a bucket
         const double d2 = (outline_[k].p - x).squaredNorm();
         if (d2 < best_d2) {
           best_d2 = d2;
@@ -165,11 +166,12 @@ ScanMatch ScanLocalizer::match(const std::vector<ScanPoint2>& points, drivers::P
 
 std::size_t ScanLocalizer::draw(const std::vector<ScanPoint2>& points, const drivers::Pose2D& pose, double apart_m) {
   std::size_t added = 0;
+  const std::size_t before = outline_.size();  // `apart_m` from these; the scan's own points only a cell apart
   for (const ScanPoint2& s : points) {
     if (outline_.size() >= config_.max_outline_points) break;
     if (s.n.isZero()) continue;  // an outline point is matched along its normal
     const Eigen::Vector2d x = drivers::apply(pose, s.p);
-    if (nearest(x, apart_m) != nullptr) continue;
+    if (nearest(x, apart_m, before) != nullptr || nearest(x, config_.cell_m) != nullptr) continue;
     const double c = std::cos(pose.yaw_rad), sn = std::sin(pose.yaw_rad);
     outline_.push_back({x, Eigen::Vector2d(c * s.n.x() - sn * s.n.y(), sn * s.n.x() + c * s.n.y())});
     buckets_[bucket_of(x)].push_back(static_cast<std::uint32_t>(outline_.size() - 1));

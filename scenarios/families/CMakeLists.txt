@@ -20,7 +20,7 @@
 # (docs/scenario_families.md).
 #
 # Known failures of issue 13 (each fails, exit 1; the issue's note has the why):
-# - viewpoint_table_overhang (1/10): the committed target is a strip of the
+# - viewpoint_table_overhang (0/10): the committed target is a strip of the
 #   table's top with the leg under its near corner (0.74 x 0.11 x 0.5 m in
 #   the start frame, x [1.82, 2.57], y [-0.29, -0.17]): nearer than the box,
 #   seen whole once the robot has turned, standing on the floor through the
@@ -31,9 +31,9 @@
 #   piece of a table from an object (the laser's points spread across only
 #   the leg) is issue 13's item 2, still open: requiring the laser's points
 #   to span half the object (and most detections to do so) picks the box,
-#   but its track then takes the strip's detections beside it (1/10 still)
+#   but its track then takes the strip's detections beside it (1/10)
 #   and viewpoint_bin_before_cabinet falls to 5/10.
-# (viewpoint_cabinet_2m6 passes, 9/10, since nav/scan_localizer.h: the
+# (viewpoint_cabinet_2m6 passes, 10/10, since nav/scan_localizer.h: the
 # odometry had drifted 0.23 m sideways round the cabinet, and the estimate
 # with it.)
 set(known_failures viewpoint_table_overhang)

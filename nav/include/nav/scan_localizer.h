@@ -92,7 +92,8 @@ class ScanLocalizer {
     Eigen::Vector2d n;  // unit normal, or zero when the neighbours give none
   };
   void scan_points(const drivers::LaserScan& scan, std::vector<ScanPoint2>* out);
-  const OutlinePoint* nearest(const Eigen::Vector2d& x, double within_m) const;
+  // The nearest outline point within `within_m` of x among the first `among` drawn.
+  const OutlinePoint* nearest(const Eigen::Vector2d& x, double within_m, std::size_t among = SIZE_MAX) const;
   ScanMatch match(const std::vector<ScanPoint2>& points, drivers::Pose2D* pose) const;
   std::size_t draw(const std::vector<ScanPoint2>& points, const drivers::Pose2D& pose, double apart_m);
   std::int64_t bucket_of(const Eigen::Vector2d& p) const;
