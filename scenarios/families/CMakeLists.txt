@@ -33,7 +33,7 @@
 #   to span half the object (and most detections to do so) picks the box,
 #   but its track then takes the strip's detections beside it (1/10)
 #   and viewpoint_bin_before_cabinet falls to 5/10.
-# (viewpoint_cabinet_2m6 passes, 10/10, since nav/scan_localizer.h: the
+# (viewpoint_cabinet_2m6 passes, 9/10, since nav/scan_localizer.h: the
 # odometry had drifted 0.23 m sideways round the cabinet, and the estimate
 # with it.)
 set(known_failures viewpoint_table_overhang)

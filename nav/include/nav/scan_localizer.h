@@ -46,8 +46,10 @@ struct ScanLocalizerConfig {
   int max_iterations = 8;             // Gauss-Newton steps per scan (iterations)
   // A direction of the step (x, y, yaw at 1 m) is estimated only where the
   // pairs give at least this much information (about this many points on
-  // a line across it).
-  double min_information = 1.0;       // (points)
+  // a line across it). At 1, a corridor's along-wall direction, held only
+  // by the odd point near a wall's end once a blocker had gone, wandered
+  // 1.3 cm a cycle and DWA gave up (Goal.AMomentarilyBlockedGoalIsReachedAfterReplanning).
+  double min_information = 3.0;       // (points)
   double max_step_m = 0.05;           // a scan correcting the pose more than this is not believed (m)
   double max_step_rad = 0.05;         // ... or turning it more (rad)
   std::size_t max_outline_points = 20000;  // the outline stops growing here (points)
