@@ -39,7 +39,7 @@ namespace nav {
 struct ScanLocalizerConfig {
   bool enabled = true;
   double max_range_m = 6.0;           // farther returns are neither matched nor drawn (m)
-  double cell_m = 0.03;               // a matched scan's point joins the outline only this far from every point in it (m)
+  double cell_m = 0.03;               // a scan's point joins the outline only this far from every point in it (an unmatched scan's also max_correspondence from what was drawn before) (m)
   double max_correspondence_m = 0.1;  // a scan point pairs with an outline point this near (m)
   double huber_m = 0.02;              // residuals beyond this weigh less (Huber) (m)
   int min_pairs = 8;                  // fewer pairs: the scan corrects nothing (points)
