@@ -119,13 +119,12 @@ ScanMatch ScanLocalizer::match(const std::vector<ScanPoint2>& points, drivers::P
   // A pair is on the same surface: a point of a box's side is not paired
   // with its front near the corner, which would drag the pose round it.
   std::vector<std::pair<const ScanPoint2*, const OutlinePoint*>> pairs;
-  const double c = std::cos(pose->yaw_rad), sn = std::sin(pose->yaw_rad);
+  const drivers::Pose2D turn{0.0, 0.0, pose->yaw_rad};  // turns a normal into the map
   for (const ScanPoint2& s : points) {
     if (s.n.isZero()) continue;
     const OutlinePoint* q = nearest(drivers::apply(*pose, s.p), config_.max_correspondence_m);
     if (q == nullptr) continue;
-    const Eigen::Vector2d n(c * s.n.x() - sn * s.n.y(), sn * s.n.x() + c * s.n.y());
-    if (std::fabs(n.dot(q->n)) >= kSameSurfaceCos) pairs.emplace_back(&s, q);
+    if (std::fabs(drivers::apply(turn, s.n).dot(q->n)) >= kSameSurfaceCos) pairs.emplace_back(&s, q);
   }
   m.pairs = static_cast<int>(pairs.size());
   if (m.pairs < config_.min_pairs) return m;
@@ -167,13 +166,14 @@ ScanMatch ScanLocalizer::match(const std::vector<ScanPoint2>& points, drivers::P
 std::size_t ScanLocalizer::draw(const std::vector<ScanPoint2>& points, const drivers::Pose2D& pose, double apart_m) {
   std::size_t added = 0;
   const std::size_t before = outline_.size();  // `apart_m` from these; the scan's own points only a cell apart
+  const drivers::Pose2D turn{0.0, 0.0, pose.yaw_rad};
   for (const ScanPoint2& s : points) {
     if (outline_.size() >= config_.max_outline_points) break;
     if (s.n.isZero()) continue;  // an outline point is matched along its normal
     const Eigen::Vector2d x = drivers::apply(pose, s.p);
-    if (nearest(x, apart_m, before) != nullptr || nearest(x, config_.cell_m) != nullptr) continue;
-    const double c = std::cos(pose.yaw_rad), sn = std::sin(pose.yaw_rad);
-    outline_.push_back({x, Eigen::Vector2d(c * s.n.x() - sn * s.n.y(), sn * s.n.x() + c * s.n.y())});
+    if (nearest(x, config_.cell_m) != nullptr) continue;
+    if (apart_m > config_.cell_m && nearest(x, apart_m, before) != nullptr) continue;
+    outline_.push_back({x, drivers::apply(turn, s.n)});
     buckets_[bucket_of(x)].push_back(static_cast<std::uint32_t>(outline_.size() - 1));
     ++added;
   }
@@ -183,11 +183,10 @@ std::size_t ScanLocalizer::draw(const std::vector<ScanPoint2>& points, const dri
 ScanMatch ScanLocalizer::add_scan(const drivers::LaserScan& scan, const drivers::Pose2D& odom) {
   ScanMatch m;
   if (!config_.enabled || std::fabs(scan.pitch_rad) > kLevelRad) return m;
-  std::vector<ScanPoint2> points;
-  scan_points(scan, &points);
+  scan_points(scan, &points_);
   drivers::Pose2D pose = corrected(odom);
   if (!outline_.empty()) {
-    m = match(points, &pose);
+    m = match(points_, &pose);
     if (m.matched) {
       correction_ = drivers::compose(pose, drivers::inverse(odom));
       correction_.yaw_rad = drivers::wrap_angle(correction_.yaw_rad);
@@ -200,7 +199,7 @@ ScanMatch ScanLocalizer::add_scan(const drivers::LaserScan& scan, const drivers:
   // where odometry and the last correction put it, but only what is new,
   // farther from the outline than a pair could be, so that a surface seen
   // again with the drift since is not drawn again beside itself.
-  m.added = draw(points, pose, m.matched ? config_.cell_m : config_.max_correspondence_m);
+  m.added = draw(points_, pose, m.matched ? config_.cell_m : config_.max_correspondence_m);
   return m;
 }
 

@@ -104,6 +104,7 @@ class ScanLocalizer {
   perception::LaserMount mount_;
   perception::BeamDirections directions_;
   std::vector<perception::ScanPoint> projected_;
+  std::vector<ScanPoint2> points_;  // the scan being added (storage kept from scan to scan)
   drivers::Pose2D correction_;
   std::vector<OutlinePoint> outline_;
   // Outline points by square of max_correspondence_m: a query looks at 3 x 3.
